@@ -1,0 +1,87 @@
+cmake_minimum_required(VERSION 3.20)
+project(pcaprm VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Adaptive PCA-based sampling and region-based PRM (header-only, C++20)")
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+set(PCAPRM_IS_TOP_LEVEL OFF)
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(PCAPRM_IS_TOP_LEVEL ON)
+endif()
+
+option(PCAPRM_WITH_FCL "Provide the FCL collision checker and the TX90+SAH flagship (pcaprm::fcl)" ON)
+option(PCAPRM_BUILD_TESTS "Build the doctest suites" ${PCAPRM_IS_TOP_LEVEL})
+option(PCAPRM_BUILD_EXAMPLES "Build the examples" ${PCAPRM_IS_TOP_LEVEL})
+option(PCAPRM_BUILD_BENCHMARKS "Build the benchmarks" ${PCAPRM_IS_TOP_LEVEL})
+option(PCAPRM_SANITIZE "Build tests and examples with ASan + UBSan" OFF)
+
+if(PCAPRM_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# --- dependencies (Debian 12 packages) ---------------------------------------------------------
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)            # Boost.Graph and disjoint_sets are header-only here
+find_package(nanoflann 1.4.3 REQUIRED)
+if(PCAPRM_WITH_FCL)
+  find_package(fcl 0.7 REQUIRED)
+endif()
+
+# --- header-only targets -------------------------------------------------------------------------
+add_library(pcaprm_core INTERFACE)
+add_library(pcaprm::core ALIAS pcaprm_core)
+set_target_properties(pcaprm_core PROPERTIES EXPORT_NAME core)
+target_compile_features(pcaprm_core INTERFACE cxx_std_20)
+target_include_directories(pcaprm_core INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(pcaprm_core INTERFACE Eigen3::Eigen Boost::headers nanoflann::nanoflann)
+
+set(_pcaprm_targets pcaprm_core)
+add_library(pcaprm_all INTERFACE)
+add_library(pcaprm::pcaprm ALIAS pcaprm_all)
+set_target_properties(pcaprm_all PROPERTIES EXPORT_NAME pcaprm)
+target_link_libraries(pcaprm_all INTERFACE pcaprm_core)
+if(PCAPRM_WITH_FCL)
+  add_library(pcaprm_fcl INTERFACE)
+  add_library(pcaprm::fcl ALIAS pcaprm_fcl)
+  set_target_properties(pcaprm_fcl PROPERTIES EXPORT_NAME fcl)
+  target_link_libraries(pcaprm_fcl INTERFACE pcaprm_core fcl)
+  target_link_libraries(pcaprm_all INTERFACE pcaprm_fcl)
+  list(APPEND _pcaprm_targets pcaprm_fcl)
+endif()
+list(APPEND _pcaprm_targets pcaprm_all)
+
+# Warnings for everything this project builds itself (not imposed on users).
+add_library(pcaprm_warnings INTERFACE)
+target_compile_options(pcaprm_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(PCAPRM_SANITIZE)
+  target_compile_options(pcaprm_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                                   -fno-sanitize-recover=undefined)
+  target_link_options(pcaprm_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+# --- install + package ---------------------------------------------------------------------------
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS ${_pcaprm_targets} EXPORT pcaprmTargets)
+install(EXPORT pcaprmTargets NAMESPACE pcaprm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pcaprm)
+set(PCAPRM_WITH_FCL_VALUE ${PCAPRM_WITH_FCL})
+configure_package_config_file(cmake/pcaprmConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/pcaprmConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pcaprm)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/pcaprmConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${PROJECT_BINARY_DIR}/pcaprmConfig.cmake ${PROJECT_BINARY_DIR}/pcaprmConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pcaprm)
+
+# --- project's own programs ----------------------------------------------------------------------
+if(PCAPRM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(PCAPRM_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(PCAPRM_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

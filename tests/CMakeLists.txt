@@ -1,0 +1,21 @@
+find_package(doctest 2.4.9 REQUIRED)
+
+# A few test executables (not one per file): template-heavy code compiles slowly on 2 cores.
+function(pcaprm_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} test_main.cpp ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} doctest::doctest pcaprm_warnings)
+  add_test(NAME ${name} COMMAND ${name})
+endfunction()
+
+pcaprm_add_test(test_core SOURCES test_concepts.cpp test_pca.cpp test_regions.cpp test_neighbors.cpp
+                LIBS pcaprm::core)
+pcaprm_add_test(test_planner SOURCES test_prm.cpp test_narrow_passage.cpp test_errors.cpp
+                LIBS pcaprm::core)
+if(PCAPRM_WITH_FCL)
+  foreach(t robot collision hand_arm)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.cpp)
+      pcaprm_add_test(test_${t} SOURCES test_${t}.cpp LIBS pcaprm::pcaprm)
+    endif()
+  endforeach()
+endif()
