@@ -1,0 +1,105 @@
+#pragma once
+// The TX90 arm carrying the SAH hand, in the 11-D control space of the paper (Rosell et al.,
+// Autonomous Robots 2013): 6 arm controls + 5 hand controls, each in [0, 1].
+// Control mapping: Kautham TX90_6dof_RHand_thumb4PMD.cntr (iocroblab/kautham, KauthamPublic
+// 1b621d8a); for the arm it is offset 0.5, eigenvalue 1, identity directions, so
+// q_i = lower_i + c_i (upper_i - lower_i). The palm frame coincides with the flange frame
+// (Kautham TX90_RHand.dh: joint Palm, DH all zero, parent Tcp). Metres and radians.
+
+#include "pcaprm/robots/sah.hpp"
+#include "pcaprm/robots/tx90.hpp"
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <numbers>
+#include <optional>
+
+namespace pcaprm::robots {
+
+struct tx90_sah {
+    static constexpr int dimension = 11;
+    static constexpr int arm_dimension = 6;
+    static constexpr int hand_dimension = 5;
+    using configuration = Eigen::Matrix<double, 11, 1>;
+    // out[0..5]: TX90 frames after joints 1..6 (out[5] = flange = palm); out[6..22]: the 17 SAH
+    // frames in sah::hand_frames order.
+    static constexpr std::size_t link_count = 23;
+    static constexpr std::size_t hand_link_offset = 6;
+    using frames_type = std::array<Eigen::Isometry3d, link_count>;
+
+    // World pose of the robot base.
+    Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+
+    // The placement used by both tasks of the paper: base at (x, y, 0), rotated 180 deg about z.
+    [[nodiscard]] static tx90_sah placed_at(double x, double y) noexcept {
+        tx90_sah r;
+        r.base.linear() = Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitZ()).matrix();
+        r.base.translation() << x, y, 0.0;
+        return r;
+    }
+
+    [[nodiscard]] static tx90::vector6 arm_joints(const configuration& c) noexcept {
+        tx90::vector6 q;
+        for (std::size_t i = 0; i < tx90::joint_count; ++i) {
+            const auto k = static_cast<Eigen::Index>(i);
+            q(k) = std::lerp(tx90::lower[i], tx90::upper[i], std::clamp(c(k), 0.0, 1.0));
+        }
+        return q;
+    }
+
+    // Inverse of arm_joints for joint values within limits.
+    [[nodiscard]] static tx90::vector6 arm_controls(const tx90::vector6& q) noexcept {
+        tx90::vector6 c;
+        for (std::size_t i = 0; i < tx90::joint_count; ++i) {
+            const auto k = static_cast<Eigen::Index>(i);
+            c(k) = (q(k) - tx90::lower[i]) / (tx90::upper[i] - tx90::lower[i]);
+        }
+        return c;
+    }
+
+    [[nodiscard]] static sah::joints hand_joints(const configuration& c) noexcept {
+        return sah::hand_joints(c.tail<hand_dimension>());
+    }
+
+    void link_frames(const configuration& c, frames_type& out) const noexcept {
+        std::array<Eigen::Isometry3d, tx90::joint_count> arm;
+        tx90::forward_kinematics(arm_joints(c), base, arm);
+        std::copy(arm.begin(), arm.end(), out.begin());
+        std::array<Eigen::Isometry3d, sah::joint_count> hand;
+        sah::hand_frames(arm[5], hand_joints(c), hand);
+        std::copy(hand.begin(), hand.end(), out.begin() + hand_link_offset);
+    }
+
+    [[nodiscard]] Eigen::Isometry3d flange_pose(const configuration& c) const noexcept {
+        return tx90::flange_pose(arm_joints(c), base);
+    }
+
+    // pos(c) of the paper: the origin of the frame after joint 6 (the flange, "wrist position").
+    [[nodiscard]] Eigen::Vector3d flange_position(const configuration& c) const noexcept {
+        return flange_pose(c).translation();
+    }
+
+    [[nodiscard]] tx90::branch branch_of(const configuration& c) const noexcept {
+        return tx90::branch_of(arm_joints(c));
+    }
+
+    // The configuration with the flange at `flange_in_world`, on IK branch `br`, with the hand
+    // controls of `reference` and joints 4, 6 nearest to those of `reference`; nullopt if the
+    // pose is unreachable or out of limits on that branch.
+    [[nodiscard]] std::optional<configuration>
+    with_flange_pose(const Eigen::Isometry3d& flange_in_world, tx90::branch br,
+                     const configuration& reference) const noexcept {
+        const auto q = tx90::solve_branch(flange_in_world, base, br, arm_joints(reference));
+        if (!q) return std::nullopt;
+        configuration c = reference;
+        c.head<arm_dimension>() = arm_controls(*q);
+        return c;
+    }
+};
+
+} // namespace pcaprm::robots
