@@ -147,8 +147,10 @@ enum class solution_status { ok, out_of_limits, unreachable };
 
 struct ik_result {
     ik_status status = ik_status::unreachable;
-    std::array<vector6, branch_count> q{};                // indexed by branch::index()
-    std::array<solution_status, branch_count> solution{}; // all unreachable if status is
+    std::array<vector6, branch_count> q{}; // indexed by branch::index()
+    // A single branch can be unreachable while others are not: with the 50 mm offset a1 of
+    // joint 2 the wrist centre is nearer the shoulder on the front (shoulder = false) branches.
+    std::array<solution_status, branch_count> solution{};
 
     [[nodiscard]] bool valid(branch b) const noexcept {
         return solution[static_cast<std::size_t>(b.index())] == solution_status::ok;
@@ -165,6 +167,9 @@ inline constexpr double limit_slack = 1e-12;
 inline constexpr double reach_slack = 1e-12;
 // Below this sin(q5) the wrist is treated as singular (q4, q6 not separable).
 inline constexpr double wrist_singular = 1e-12;
+
+// The closed form below uses these two properties of the TX90.
+static_assert(opw::a2 == 0.0 && opw::c2 == opw::c3);
 
 // Solves one branch for a flange pose given in the robot base frame. q4 at a wrist singularity
 // is `q4_singular`. Angles are wrapped to (-pi, pi]. Returns false if the pose is out of reach.
