@@ -183,31 +183,45 @@ inline constexpr std::array<std::array<std::string_view, 3>, 4> phalanx_names{{
     return out;
 }
 
+// Which self-collision pairs to test.
+//  full (default): all of the below.
+//  arm_only: only hand vs arm (the hand folding onto the forearm, upper arm, shoulder).
+//  none: robot vs scene only.
+// Why the choice: with `full`, about half of the hand's control box [0, 1]^5 self-collides (mostly
+// thumb vs index: the PMD mean posture itself puts the thumb tip ~5 mm into the index's proximal
+// phalanx), while the paper's planner (Kautham, 2013) most likely tested the hand against the
+// scene only. The reference queries are free under every level.
+enum class self_collision { full, arm_only, none };
+
 // Self-collision pairs: links that are not neighbours in the chain and can meet.
-//  - every hand link vs the upper arm, the elbow and the shoulder; fingers and thumb module vs the
-//    forearm, fingers vs the wrist; palm vs the forearm (the wrist folding the hand back);
-//  - middle and distal phalanges of every finger (thumb too) vs the palm;
+//  - hand vs arm: every hand link vs the upper arm, the elbow and the shoulder; fingers and thumb
+//    module vs the forearm, fingers vs the wrist; palm vs the forearm (the wrist folding back);
 //  - thumb phalanges vs the other fingers' phalanges;
-//  - phalanges of different fingers (index-mid, mid-ring, index-ring).
+//  - phalanges of different fingers (index-mid, mid-ring, index-ring);
+//  - middle and distal phalanges of every finger (thumb too) vs the palm.
 // Not paired: a link with its neighbours, base modules and proximal phalanges with the palm (they
 // are mounted in it), the thumb module with the palm and the wrist (>= 11 mm apart by
 // construction).
-[[nodiscard]] inline std::vector<collision::link_pair> tx90_sah_self_pairs() {
+[[nodiscard]] inline std::vector<collision::link_pair>
+tx90_sah_self_pairs(self_collision level = self_collision::full) {
     using namespace tx90_sah_links;
     std::vector<collision::link_pair> out;
-    // Fingers first: they are where self-collisions happen.
-    for (std::size_t p = 1; p <= 3; ++p)
-        for (std::size_t f = 1; f <= 3; ++f)
-            for (std::size_t q = 1; q <= 3; ++q)
-                out.push_back({finger_link(0, p), finger_link(f, q)});
-    for (std::size_t f = 1; f <= 3; ++f)
-        for (std::size_t g = f + 1; g <= 3; ++g)
-            for (std::size_t p = 1; p <= 3; ++p)
+    if (level == self_collision::none) return out;
+    if (level == self_collision::full) {
+        // Fingers first: they are where self-collisions happen.
+        for (std::size_t p = 1; p <= 3; ++p)
+            for (std::size_t f = 1; f <= 3; ++f)
                 for (std::size_t q = 1; q <= 3; ++q)
-                    out.push_back({finger_link(f, p), finger_link(g, q)});
-    for (std::size_t f = 0; f <= 3; ++f)
-        for (std::size_t p = 2; p <= 3; ++p)
-            out.push_back({finger_link(f, p), palm});
+                    out.push_back({finger_link(0, p), finger_link(f, q)});
+        for (std::size_t f = 1; f <= 3; ++f)
+            for (std::size_t g = f + 1; g <= 3; ++g)
+                for (std::size_t p = 1; p <= 3; ++p)
+                    for (std::size_t q = 1; q <= 3; ++q)
+                        out.push_back({finger_link(f, p), finger_link(g, q)});
+        for (std::size_t f = 0; f <= 3; ++f)
+            for (std::size_t p = 2; p <= 3; ++p)
+                out.push_back({finger_link(f, p), palm});
+    }
     for (std::size_t l = thumb_module; l < tx90_sah::link_count; ++l)
         for (std::size_t arm : {forearm, wrist, elbow, upper_arm, shoulder})
             if (l != thumb_module || arm != wrist) out.push_back({l, arm});
@@ -239,12 +253,13 @@ using tx90_sah_checker = collision::fcl_checker<tx90_sah>;
 }
 
 // The collision checker of a task: copy it for each thread.
-[[nodiscard]] inline tx90_sah_checker make_tx90_sah_checker(const tasks::task& t) {
+[[nodiscard]] inline tx90_sah_checker
+make_tx90_sah_checker(const tasks::task& t, self_collision level = self_collision::full) {
     auto scene = task_scene(t);
     const std::vector<collision::obstacle_exclusion> ex{
         {tx90_sah_links::shoulder, scene.size() - 1}};
     return tx90_sah_checker(make_tx90_sah(t), tx90_sah_shapes(), std::move(scene),
-                            tx90_sah_self_pairs(), ex);
+                            tx90_sah_self_pairs(level), ex);
 }
 
 } // namespace pcaprm::robots
