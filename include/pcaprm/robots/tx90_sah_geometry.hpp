@@ -12,13 +12,17 @@
 // Conservative, but not blindly: the reference goals are low-clearance grasps (fingers a few mm
 // around the T's stem), so two places are deliberately tighter than the mesh bounding boxes:
 //  - the palm's front face (+x, the side the fingers close to) reaches x = 36.9 mm only below the
-//    finger modules; above z = 115 mm it is at x = 20 mm (the finger base modules, 33 mm deep
+//    finger modules; above z = 110 mm it is at x = 20 mm (the finger base modules, 33 mm deep
 //    around x = -4.3 mm). A full-height box would put the T's stem 1 mm inside the palm at the
 //    t-object goal (stem surface at palm x = 35.9 mm, z = 132 mm), which the original (mesh-based)
 //    planner accepted.
-//  - phalanx capsule radii are half the smaller cross-section extent (proximal 41 x 37 "with joint
-//    housings" -> r 17; middle 28 x 31 -> r 14.5; distal 29 x 28 -> r 14): at the t-object goal the
-//    ring finger's proximal phalanx axis passes 19.9 mm from the stem surface.
+//  - phalanx capsules are thinner than the mesh bounding boxes (proximal 41 x 37 "with joint
+//    housings", middle 28 x 31, distal 29 x 28): radii 14, 13, 13.5 mm. At the yellow-can goal the
+//    ring finger's proximal and middle phalanx axes pass 15.4 and 14.2 mm from the can, at the
+//    three-can t-object goal the index's proximal axis 17.1 mm from the back can: radii of half the
+//    bounding boxes (17-18.5, 14-15.5) make those reference goals collide, which they do not with
+//    the original meshes (the boxes include the joint housings). With these radii the goals keep
+//    1.2-2 mm of clearance.
 // Units: the tables are in millimetres (as the sources); the builders convert to metres.
 
 #include "pcaprm/collision/fcl_checker.hpp"
@@ -86,7 +90,7 @@ using namespace tx90_sah_links;
 //    URDF link_5 +-39 x +-39, -60..89 along the tool axis.
 //  flange disc (frame 6 = flange, z out of the flange): diameter 78, thickness 10.5.
 // Hand, in the palm (= flange) frame and the SAH link frames:
-//  palm: x -44.7..36.9, y -60..63.2, z -7..158.9, front stepped back to x 20 above z 115 (see top).
+//  palm: x -44.7..36.9, y -60..63.2, z -7..158.9, front stepped back to x 20 above z 110 (see top).
 //  thumb module (rotates about palm z at (-3, 27.1, 0); carries Thumb-Base at (-6, 86.9, 97)):
 //    a capsule r 18 from its axis up to just short of the thumb's base module.
 //  finger base modules: 33 x 25 x 40 -> 40 along the finger (Base x) x 33 x 33.
