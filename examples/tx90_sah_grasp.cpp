@@ -1,0 +1,230 @@
+// The flagship demo: plan a grasping motion for the TX90 arm + SAH hand in one of the paper's
+// scenes (Rosell et al., Autonomous Robots 2013) with the adaptive PCA-based PRM or a baseline.
+//
+//   tx90_sah_grasp --task t-object --sampler pca --seed 1 --smooth 200 --out path.json
+//
+// Prints a summary, then as the last line one JSON object with the run's numbers. Every returned
+// path is re-verified on a fresh checker at a 10x finer motion resolution. Exit code: 0 solved
+// (and verified), 1 not solved (or verification failed), 2 bad arguments.
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <pcaprm/robots/hand_arm_regions.hpp>
+
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace {
+
+using pcaprm::robots::tx90_sah;
+using configuration = tx90_sah::configuration;
+using path_type = std::vector<configuration>;
+
+// Random shortcutting: `tries` times pick two waypoints i < j - 1 and replace the waypoints
+// between them by the straight segment if it is collision-free at `resolution`.
+template <class Rng>
+std::size_t shortcut(path_type& path, const pcaprm::tasks::task& t,
+                     pcaprm::robots::self_collision level, double resolution, int tries,
+                     Rng& rng) {
+    const auto space = pcaprm::box_space<tx90_sah::dimension>::unit_cube();
+    auto checker = pcaprm::robots::make_tx90_sah_checker(t, level);
+    pcaprm::discrete_motion_validator motion(space, checker, resolution);
+    std::size_t applied = 0;
+    for (int k = 0; k < tries && path.size() > 2; ++k) {
+        std::uniform_int_distribution<std::size_t> pick(0, path.size() - 1);
+        std::size_t i = pick(rng), j = pick(rng);
+        if (i > j) std::swap(i, j);
+        if (j < i + 2) continue;
+        if (!motion.is_valid(path[i], path[j])) continue;
+        path.erase(path.begin() + static_cast<std::ptrdiff_t>(i) + 1,
+                   path.begin() + static_cast<std::ptrdiff_t>(j));
+        ++applied;
+    }
+    return applied;
+}
+
+nlohmann::json vec_json(const auto& v, double scale = 1.0) {
+    nlohmann::json a = nlohmann::json::array();
+    for (Eigen::Index i = 0; i < v.size(); ++i)
+        a.push_back(v(i) * scale);
+    return a;
+}
+
+nlohmann::json path_json(const pcaprm::tasks::task& t, const path_type& path,
+                         const std::string& sampler, std::uint64_t seed, const char* level) {
+    constexpr double rad2deg = 180.0 / 3.14159265358979323846;
+    const tx90_sah model = pcaprm::robots::make_tx90_sah(t);
+    nlohmann::json j;
+    j["task"] = std::string(t.name);
+    j["sampler"] = sampler;
+    j["seed"] = seed;
+    j["self_collision"] = level;
+    j["units"] = {{"controls", "[0,1]"}, {"joints", "deg"}, {"flange", "m"}, {"scene", "m, rad"}};
+    j["base"] = {{"position", vec_json(t.base.position)}, {"yaw", t.base.yaw}};
+    nlohmann::json obs = nlohmann::json::array();
+    for (const auto& o : t.obstacles) {
+        obs.push_back({{"name", std::string(o.name)},
+                       {"kind", o.kind == pcaprm::tasks::obstacle_kind::box ? "box" : "cylinder"},
+                       {"dims", vec_json(o.dims)},
+                       {"centre", vec_json(o.centre)},
+                       {"yaw", o.yaw}});
+    }
+    j["scene"] = {{"obstacles", obs}};
+    nlohmann::json wps = nlohmann::json::array();
+    for (const auto& c : path) {
+        nlohmann::json joints = vec_json(tx90_sah::arm_joints(c), rad2deg);
+        for (const auto& x : vec_json(tx90_sah::hand_joints(c), rad2deg))
+            joints.push_back(x);
+        wps.push_back({{"controls", vec_json(c)},
+                       {"joints_deg", joints},
+                       {"flange_position", vec_json(model.flange_position(c))}});
+    }
+    j["path"] = wps;
+    return j;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    using namespace pcaprm::robots;
+    CLI::App app{"Plan a grasp for the TX90 + SAH hand with the adaptive PCA-based PRM "
+                 "(Rosell et al. 2013) or a baseline sampler."};
+    std::string task_name = "t-object", sampler_name = "pca", level_name = "full", out_file;
+    std::uint64_t seed = 1;
+    int k_vs = 10, k_ms = 1, smooth = 0;
+    std::size_t max_samples = 40000, neighbors = 10;
+    double delta_r = 0.150, delta_i = 0.050, resolution = 0.005, half_width_sigmas = 3.0;
+    app.add_option("--task", task_name, "Task")
+        ->check(CLI::IsMember({"t-object", "t-object-three-cans", "yellow-can"}))
+        ->capture_default_str();
+    app.add_option("--sampler", sampler_name, "Sampler in the V_S slot")
+        ->check(CLI::IsMember({"pca", "gaussian", "bridge", "uniform"}))
+        ->capture_default_str();
+    app.add_option("--seed", seed, "Seed of the std::mt19937_64 used for every draw")
+        ->capture_default_str();
+    app.add_option("--k-vs", k_vs, "Draws from V_S (or G_S) per round")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    app.add_option("--k-ms", k_ms, "Draws from M_S per round")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    app.add_option("--max-samples", max_samples, "Collision-checked sample budget")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    app.add_option("--delta-r", delta_r, "R_S radius [m of wrist position]")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    app.add_option("--delta-i", delta_i, "I_S radius and M_S step [m]")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    app.add_option("--neighbors", neighbors, "Nearest neighbours tried per new node")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    app.add_option("--resolution", resolution, "Motion check resolution [control units]")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    app.add_option("--half-width-sigmas", half_width_sigmas,
+                   "PCA box half-width in standard deviations")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    app.add_option("--self-collision", level_name, "Self-collision pairs tested")
+        ->check(CLI::IsMember({"full", "arm_only", "none"}))
+        ->capture_default_str();
+    app.add_option("--smooth", smooth, "Random shortcutting tries (0: none)")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    app.add_option("--out", out_file, "Write the path (controls, joints, flange) and scene as JSON");
+    try {
+        app.parse(argc, argv);
+        if (k_vs + k_ms == 0) throw CLI::ValidationError("--k-vs, --k-ms", "must not both be 0");
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        (void)app.exit(e);
+        return 2;
+    }
+
+    const auto task = *pcaprm::tasks::task_by_name(task_name);
+    const auto kind = *sampler_kind_from_name(sampler_name);
+    grasp_options opt = grasp_options_for(task);
+    opt.level = *self_collision_from_name(level_name);
+    opt.prm.delta_r = delta_r;
+    opt.prm.delta_i = delta_i;
+    opt.prm.k_vs = k_vs;
+    opt.prm.k_ms = k_ms;
+    opt.prm.max_samples = max_samples;
+    opt.prm.roadmap.neighbors = neighbors;
+    opt.prm.resolution = resolution;
+    opt.half_width_sigmas = half_width_sigmas;
+
+    std::mt19937_64 rng(seed);
+    pcaprm::plan_result<configuration> r;
+    try {
+        r = plan_grasp(task, kind, rng, opt);
+    } catch (const std::exception& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return 2;
+    }
+
+    std::printf("task %s, sampler %s, seed %llu, self-collision %s\n", task_name.c_str(),
+                sampler_name.c_str(), static_cast<unsigned long long>(seed), level_name.c_str());
+    std::printf("status: %s%s%s\n", pcaprm::to_string(r.status), r.message.empty() ? "" : ": ",
+                r.message.c_str());
+    std::printf("samples %zu (free %zu), roadmap %zu nodes / %zu edges, |S| %zu, "
+                "motion checks %zu, %.3f s\n",
+                r.samples, r.free_samples, r.nodes, r.edges, r.pca_set_size, r.motion_checks,
+                r.time_s);
+
+    path_type path = r.path;
+    bool verified = false;
+    if (r.solved()) {
+        const double raw = path_length(path);
+        std::printf("path: %zu waypoints, length %.4f (control space)\n", path.size(), raw);
+        if (smooth > 0) {
+            const std::size_t applied = shortcut(path, task, opt.level, resolution, smooth, rng);
+            std::printf("smoothing: %d tries, %zu shortcuts, %zu waypoints, length %.4f -> %.4f\n",
+                        smooth, applied, path.size(), raw, path_length(path));
+        }
+        const double fine = resolution / 10.0;
+        const auto v = verify_path(task, opt.level, path, fine);
+        verified = v.valid;
+        if (v.valid)
+            std::printf("verification at resolution %.6g: collision-free (%zu checks)\n", fine,
+                        v.checks);
+        else
+            std::printf("verification at resolution %.6g: FAILED at %s %zu\n", fine,
+                        v.invalid_waypoint ? "waypoint" : "segment", v.first_invalid);
+        if (v.valid && !out_file.empty()) {
+            std::ofstream f(out_file);
+            f << path_json(task, path, sampler_name, seed, to_string(opt.level)).dump(1) << "\n";
+            if (!f) {
+                std::cerr << "error: cannot write " << out_file << "\n";
+                return 2;
+            }
+            std::printf("path written to %s\n", out_file.c_str());
+        }
+    }
+
+    nlohmann::json j;
+    j["task"] = task_name;
+    j["sampler"] = sampler_name;
+    j["seed"] = seed;
+    j["solved"] = r.solved();
+    j["status"] = pcaprm::to_string(r.status);
+    j["samples"] = r.samples;
+    j["free_samples"] = r.free_samples;
+    j["nodes"] = r.nodes;
+    j["edges"] = r.edges;
+    j["time_s"] = r.time_s;
+    j["path_length"] = r.solved() ? path_length(path) : 0.0;
+    j["path_waypoints"] = path.size();
+    j["verified"] = verified;
+    j["self_collision"] = level_name;
+    std::cout << j.dump() << std::endl;
+    return r.solved() && verified ? 0 : 1;
+}
