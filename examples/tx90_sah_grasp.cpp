@@ -3,7 +3,8 @@
 //
 //   tx90_sah_grasp --task t-object --sampler pca --seed 1 --smooth 200 --out path.json
 //
-// Prints a summary, then as the last line one JSON object with the run's numbers. Every returned
+// Prints a summary, then as the last line one JSON object with the run's numbers (path_length and
+// path_waypoints of the final path, after --smooth; path_length_raw before it). Every returned
 // path is re-verified on a fresh checker at a 10x finer motion resolution. Exit code: 0 solved
 // (and verified), 1 not solved (or verification failed), 2 bad arguments.
 #include <CLI/CLI.hpp>
@@ -29,8 +30,7 @@ using path_type = std::vector<configuration>;
 // between them by the straight segment if it is collision-free at `resolution`.
 template <class Rng>
 std::size_t shortcut(path_type& path, const pcaprm::tasks::task& t,
-                     pcaprm::robots::self_collision level, double resolution, int tries,
-                     Rng& rng) {
+                     pcaprm::robots::self_collision level, double resolution, int tries, Rng& rng) {
     const auto space = pcaprm::box_space<tx90_sah::dimension>::unit_cube();
     auto checker = pcaprm::robots::make_tx90_sah_checker(t, level);
     pcaprm::discrete_motion_validator motion(space, checker, resolution);
@@ -138,7 +138,8 @@ int main(int argc, char** argv) {
     app.add_option("--smooth", smooth, "Random shortcutting tries (0: none)")
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
-    app.add_option("--out", out_file, "Write the path (controls, joints, flange) and scene as JSON");
+    app.add_option("--out", out_file,
+                   "Write the path (controls, joints, flange) and scene as JSON");
     try {
         app.parse(argc, argv);
         if (k_vs + k_ms == 0) throw CLI::ValidationError("--k-vs, --k-ms", "must not both be 0");
@@ -181,9 +182,10 @@ int main(int argc, char** argv) {
                 r.time_s);
 
     path_type path = r.path;
+    const double raw_length = path_length(path);
     bool verified = false;
     if (r.solved()) {
-        const double raw = path_length(path);
+        const double raw = raw_length;
         std::printf("path: %zu waypoints, length %.4f (control space)\n", path.size(), raw);
         if (smooth > 0) {
             const std::size_t applied = shortcut(path, task, opt.level, resolution, smooth, rng);
@@ -223,6 +225,7 @@ int main(int argc, char** argv) {
     j["time_s"] = r.time_s;
     j["path_length"] = r.solved() ? path_length(path) : 0.0;
     j["path_waypoints"] = path.size();
+    j["path_length_raw"] = r.solved() ? raw_length : 0.0; // before --smooth
     j["verified"] = verified;
     j["self_collision"] = level_name;
     std::cout << j.dump() << std::endl;

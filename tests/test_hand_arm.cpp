@@ -51,13 +51,13 @@ TEST_CASE("hand-arm lifts: wrist on the sampled point, goal branch, hand ranges"
                 CHECK(model.branch_of(*c) == goal_branch);
                 CHECK(((c->array() >= 0.0) && (c->array() <= 1.0)).all());
                 for (Eigen::Index k = tx90_sah::arm_dimension; k < tx90_sah::dimension; ++k)
-                    CHECK(std::abs((*c)(k) - t.goal(k)) <= 0.5 + 1e-12);
+                    CHECK(std::abs((*c)(k)-t.goal(k)) <= 0.5 + 1e-12);
             }
             if (const auto c = is.sample(rng)) {
                 CHECK(is.contains(*c));
                 CHECK(model.branch_of(*c) == goal_branch);
                 for (Eigen::Index k = tx90_sah::arm_dimension; k < tx90_sah::dimension; ++k)
-                    CHECK(std::abs((*c)(k) - t.goal(k)) <= 0.5 + 1e-12);
+                    CHECK(std::abs((*c)(k)-t.goal(k)) <= 0.5 + 1e-12);
             }
             if (const auto c = ms.sample(rng)) {
                 ++lifted_growth;

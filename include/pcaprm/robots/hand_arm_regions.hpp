@@ -143,9 +143,9 @@ using hand_arm_regions =
     ball_regions<tx90_sah::configuration, flange_projection, hand_arm_lift, hand_arm_lift>;
 
 // The regions for a query: both lifts solve IK on the goal's branch.
-[[nodiscard]] inline hand_arm_regions
-make_hand_arm_regions(const tx90_sah& model, const tx90_sah::configuration& goal,
-                      const hand_arm_region_options& o = {}) {
+[[nodiscard]] inline hand_arm_regions make_hand_arm_regions(const tx90_sah& model,
+                                                            const tx90_sah::configuration& goal,
+                                                            const hand_arm_region_options& o = {}) {
     const tx90::branch br = model.branch_of(goal);
     hand_arm_lift initial{model, br, o.initial_orientation_perturbation,
                           hand_sampling::around_centre, o.initial_hand_half_range};
@@ -172,10 +172,14 @@ enum class sampler_kind { pca, gaussian, bridge, uniform };
 
 [[nodiscard]] constexpr const char* to_string(sampler_kind k) noexcept {
     switch (k) {
-    case sampler_kind::pca: return "pca";
-    case sampler_kind::gaussian: return "gaussian";
-    case sampler_kind::bridge: return "bridge";
-    case sampler_kind::uniform: return "uniform";
+    case sampler_kind::pca:
+        return "pca";
+    case sampler_kind::gaussian:
+        return "gaussian";
+    case sampler_kind::bridge:
+        return "bridge";
+    case sampler_kind::uniform:
+        return "uniform";
     }
     return "unknown";
 }
@@ -190,9 +194,12 @@ enum class sampler_kind { pca, gaussian, bridge, uniform };
 
 [[nodiscard]] constexpr const char* to_string(self_collision l) noexcept {
     switch (l) {
-    case self_collision::full: return "full";
-    case self_collision::arm_only: return "arm_only";
-    case self_collision::none: return "none";
+    case self_collision::full:
+        return "full";
+    case self_collision::arm_only:
+        return "arm_only";
+    case self_collision::none:
+        return "none";
     }
     return "unknown";
 }
@@ -253,14 +260,17 @@ plan_grasp(const tasks::task& t, sampler_kind kind, Rng& rng, const grasp_option
         return prm.solve(t.init, t.goal, rng);
     };
     switch (kind) {
-    case sampler_kind::gaussian: return run(gaussian_sampling<tx90_sah::dimension>{o.sigma});
+    case sampler_kind::gaussian:
+        return run(gaussian_sampling<tx90_sah::dimension>{o.sigma});
     case sampler_kind::bridge:
         return run(bridge_sampling<tx90_sah::dimension>{o.sigma, o.bridge_points});
-    case sampler_kind::uniform: return run(uniform_sampling{});
-    case sampler_kind::pca: break;
+    case sampler_kind::uniform:
+        return run(uniform_sampling{});
+    case sampler_kind::pca:
+        break;
     }
-    return run(pca_sampling<tx90_sah::dimension>{
-        pca_box_options{o.half_width_sigmas, o.min_half_width}});
+    return run(
+        pca_sampling<tx90_sah::dimension>{pca_box_options{o.half_width_sigmas, o.min_half_width}});
 }
 
 // Same, with a std::mt19937_64 seeded with `seed`.
@@ -279,9 +289,9 @@ struct path_verification {
 
 // Re-checks a path on a fresh checker of the task: every waypoint, and every segment at
 // `resolution` (control units).
-[[nodiscard]] inline path_verification
-verify_path(const tasks::task& t, self_collision level,
-            const std::vector<tx90_sah::configuration>& path, double resolution) {
+[[nodiscard]] inline path_verification verify_path(const tasks::task& t, self_collision level,
+                                                   const std::vector<tx90_sah::configuration>& path,
+                                                   double resolution) {
     const auto space = box_space<tx90_sah::dimension>::unit_cube();
     auto checker = make_tx90_sah_checker(t, level);
     discrete_motion_validator motion(space, checker, resolution);
@@ -305,8 +315,7 @@ verify_path(const tasks::task& t, self_collision level,
 }
 
 // Path length in control space.
-[[nodiscard]] inline double
-path_length(const std::vector<tx90_sah::configuration>& path) noexcept {
+[[nodiscard]] inline double path_length(const std::vector<tx90_sah::configuration>& path) noexcept {
     double l = 0.0;
     for (std::size_t i = 0; i + 1 < path.size(); ++i)
         l += (path[i + 1] - path[i]).norm();
