@@ -23,7 +23,7 @@ endif()
 # --- dependencies (Debian 12 packages) ---------------------------------------------------------
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)            # Boost.Graph and disjoint_sets are header-only here
-find_package(nanoflann 1.4.3 REQUIRED)
+find_package(nanoflann REQUIRED)         # Debian 1.4.3+ds ships a config that says 1.4.2
 if(PCAPRM_WITH_FCL)
   find_package(fcl 0.7 REQUIRED)
 endif()

@@ -1,0 +1,8 @@
+add_executable(point_robot_slot point_robot_slot.cpp)
+target_link_libraries(point_robot_slot PRIVATE pcaprm::core pcaprm_warnings)
+if(PCAPRM_WITH_FCL AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tx90_sah_grasp.cpp)
+  find_package(CLI11 REQUIRED)
+  find_package(nlohmann_json 3 REQUIRED)
+  add_executable(tx90_sah_grasp tx90_sah_grasp.cpp)
+  target_link_libraries(tx90_sah_grasp PRIVATE pcaprm::pcaprm CLI11::CLI11 nlohmann_json::nlohmann_json pcaprm_warnings)
+endif()

@@ -1,0 +1,106 @@
+#pragma once
+// What fills the V_S slot of Algorithm 2, chosen at compile time by the planner's Strategy type:
+//  * pca_sampling      the paper's method: V_S from the PCA of S (I_S until |S| is enough);
+//  * gaussian_sampling Boor 1999 in G_S;
+//  * bridge_sampling   Hsu 2003 in G_S;
+//  * uniform_sampling  the plain baseline: M_S only.
+// A strategy sees the planner through its search context (region_prm::context): the space, the
+// counted checker and the regions I_S, M_S, G_S of the current search. Write your own by
+// providing the three members below; goal_sampling_strategy checks them.
+#include <concepts>
+#include <optional>
+#include <random>
+
+#include <Eigen/Core>
+
+#include "../sampling/adaptive_pca_sampler.hpp"
+#include "../sampling/bridge_sampler.hpp"
+#include "../sampling/gaussian_sampler.hpp"
+#include "../sampling/uniform_sampler.hpp"
+
+namespace pcaprm {
+
+template <class S, class Ctx, class Rng = std::mt19937_64>
+concept goal_sampling_strategy =
+    requires(S& s, Ctx& ctx, Rng& rng, const typename Ctx::configuration& q, bool joins) {
+        s.reset(ctx);                 // a new search starts (S = {goal})
+        { s.sample(ctx, rng) } -> std::same_as<std::optional<typename Ctx::configuration>>;
+        s.observe(ctx, q, joins);     // q became a roadmap node; joins: in R_S and goal component
+    };
+
+template <int Dim = Eigen::Dynamic>
+class pca_sampling {
+public:
+    explicit pca_sampling(pca_box_options box = {}, std::size_t min_samples = 0)
+        : box_(box), min_samples_(min_samples) {}
+
+    template <class Ctx>
+    void reset(Ctx& ctx) {
+        sampler_.emplace(ctx.space().dim(), box_, min_samples_);
+    }
+    template <class Ctx, random_engine Rng>
+    [[nodiscard]] std::optional<typename Ctx::configuration> sample(Ctx& ctx, Rng& rng) {
+        if (sampler_->ready()) return sampler_->sample(ctx.space(), ctx.checker(), rng);
+        return uniform_sampler{}.sample(ctx.initial_region(rng), ctx.space(), ctx.checker(), rng);
+    }
+    template <class Ctx>
+    void observe(Ctx&, const typename Ctx::configuration& q, bool joins_set) {
+        if (joins_set) sampler_->add(q);
+    }
+
+    [[nodiscard]] const adaptive_pca_sampler<Dim>& sampler() const { return *sampler_; }
+    [[nodiscard]] std::size_t set_size() const { return sampler_ ? sampler_->set_size() : 0; }
+
+private:
+    pca_box_options box_;
+    std::size_t min_samples_;
+    std::optional<adaptive_pca_sampler<Dim>> sampler_;
+};
+
+template <int Dim = Eigen::Dynamic>
+class gaussian_sampling {
+public:
+    explicit gaussian_sampling(Eigen::Matrix<double, Dim, 1> sigma) : sampler_(std::move(sigma)) {}
+    template <class Ctx>
+    void reset(Ctx&) {}
+    template <class Ctx, random_engine Rng>
+    [[nodiscard]] std::optional<typename Ctx::configuration> sample(Ctx& ctx, Rng& rng) {
+        return sampler_.sample(ctx.goal_region(), ctx.space(), ctx.checker(), rng);
+    }
+    template <class Ctx>
+    void observe(Ctx&, const typename Ctx::configuration&, bool) {}
+
+private:
+    gaussian_sampler<Dim> sampler_;
+};
+
+template <int Dim = Eigen::Dynamic>
+class bridge_sampling {
+public:
+    explicit bridge_sampling(Eigen::Matrix<double, Dim, 1> sigma, int bridge_points = 1)
+        : sampler_(std::move(sigma), bridge_points) {}
+    template <class Ctx>
+    void reset(Ctx&) {}
+    template <class Ctx, random_engine Rng>
+    [[nodiscard]] std::optional<typename Ctx::configuration> sample(Ctx& ctx, Rng& rng) {
+        return sampler_.sample(ctx.goal_region(), ctx.space(), ctx.checker(), rng);
+    }
+    template <class Ctx>
+    void observe(Ctx&, const typename Ctx::configuration&, bool) {}
+
+private:
+    bridge_sampler<Dim> sampler_;
+};
+
+struct uniform_sampling {
+    template <class Ctx>
+    void reset(Ctx&) {}
+    template <class Ctx, random_engine Rng>
+    [[nodiscard]] std::optional<typename Ctx::configuration> sample(Ctx& ctx, Rng& rng) {
+        return uniform_sampler{}.sample(ctx.growth_region(rng), ctx.space(), ctx.checker(), rng);
+    }
+    template <class Ctx>
+    void observe(Ctx&, const typename Ctx::configuration&, bool) {}
+};
+
+} // namespace pcaprm

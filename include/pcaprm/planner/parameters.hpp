@@ -1,0 +1,51 @@
+#pragma once
+// Parameters of the region-based PRM (Algorithms 2 and 3). Radii are in projected units (metres of
+// wrist position for the hand-arm, configuration units for a point robot). Defaults: the paper's
+// Table 1 (delta_R 150 mm, delta_I 50 mm, k_VS 10, k_MS 1, 40,000 samples).
+#include <cstddef>
+#include <limits>
+
+#include "../error.hpp"
+#include "../roadmap/roadmap.hpp"
+
+namespace pcaprm {
+
+enum class delta_m_restart {
+    query_distance, // paper: restart when delta_M > dist(pos(c_ini), pos(c_goal))
+    goal_region,    // authors' code: restart when delta_M > delta_R
+};
+
+struct region_prm_parameters {
+    double delta_r = 0.150; // R_S radius: free samples within it (in the goal's component) form S
+    double delta_i = 0.050; // I_S radius, and the start and step of delta_M
+    double delta_g = 0.0;   // G_S radius for the baselines; 0 means delta_r
+    int k_vs = 10;          // draws from V_S (or the baseline's G_S sampler) per round
+    int k_ms = 1;           // draws from M_S per round
+    std::size_t max_samples = 40000; // MaxTrials: collision-checked samples
+    double goal_bias = 0.2; // I_S centred at the goal with this probability, else at a random
+                            // node of the goal's component (authors' code: 20% / 80%)
+    delta_m_restart restart = delta_m_restart::query_distance;
+    double resolution = 0.01; // motion-check resolution, in the space's metric
+    // A found path is re-checked at resolution / verify_factor before it is returned; edges that
+    // fail are removed and the search goes on (1 disables the extra check).
+    double verify_factor = 10.0;
+    roadmap_parameters roadmap{};
+    std::size_t max_dry_attempts = 10000; // consecutive attempts with no check: report a stall
+
+    void validate() const {
+        detail::require_positive(delta_r, "delta_R");
+        detail::require_positive(delta_i, "delta_I");
+        if (delta_g < 0.0) throw error(errc::non_positive_radius, "delta_G must be >= 0 (0: delta_R)");
+        detail::require_positive(resolution, "motion resolution");
+        if (!(verify_factor >= 1.0)) throw error(errc::invalid_parameter, "verify_factor must be >= 1");
+        if (k_vs < 0 || k_ms < 0 || k_vs + k_ms == 0)
+            throw error(errc::invalid_parameter, "k_VS and k_MS must be >= 0 and not both 0");
+        if (max_samples == 0) throw error(errc::invalid_parameter, "max_samples must be >= 1");
+        if (!(goal_bias >= 0.0 && goal_bias <= 1.0))
+            throw error(errc::invalid_parameter, "goal_bias must be in [0, 1]");
+        if (roadmap.neighbors == 0) throw error(errc::invalid_parameter, "k neighbours must be >= 1");
+        if (max_dry_attempts == 0) throw error(errc::invalid_parameter, "max_dry_attempts must be >= 1");
+    }
+};
+
+} // namespace pcaprm

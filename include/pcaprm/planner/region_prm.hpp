@@ -1,0 +1,253 @@
+#pragma once
+// The region-based PRM of the paper: Algorithm 2 (PCA-based PRM) and Algorithm 3
+// (Sample-and-Solve), generic over the space, the checker, the regions (through pos(c)) and the
+// strategy that fills the V_S slot (pca_sampling, or a baseline: gaussian_sampling,
+// bridge_sampling, uniform_sampling).
+//
+//   Algorithm 2                                  Algorithm 3: sample_and_solve(c)
+//   add c_ini, c_goal; S = {c_goal}; dM = dI      PRM-ADD(c)
+//   while samples < MaxTrials:                    if pos(c) in R_S and c in CONN-COMP(c_goal):
+//     k_VS times: c = sample V_S (or G_S)            S = S + {c}   (V_S is recomputed from S)
+//                 sample_and_solve(c)             PRM-SOLVE(c_ini, c_goal)
+//     k_MS times: c = sample M_S(dM) around a
+//                 random node of the goal's component; sample_and_solve(c)
+//                 dM += dI; restart dM = dI when dM > dist(pos(c_ini), pos(c_goal))
+//
+// MaxTrials counts collision-checked samples. No virtual calls: every component is a template
+// parameter, so a sampler composition is a compile-time expression.
+#include <chrono>
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <utility>
+
+#include "../error.hpp"
+#include "../neighbors/nanoflann_index.hpp"
+#include "../random.hpp"
+#include "../roadmap/roadmap.hpp"
+#include "../sampling/uniform_sampler.hpp"
+#include "../validity/motion_validator.hpp"
+#include "goal_sampling.hpp"
+#include "parameters.hpp"
+#include "region_family.hpp"
+#include "result.hpp"
+
+namespace pcaprm {
+
+template <configuration_space Space, class Checker, class Regions, class Strategy,
+          class Index = nanoflann_index<configuration_t<Space>>>
+    requires state_validity_checker<Checker, configuration_t<Space>> &&
+             region_family<Regions, configuration_t<Space>> &&
+             neighbor_index<Index, configuration_t<Space>>
+class region_prm {
+public:
+    using configuration = configuration_t<Space>;
+    using result_type = plan_result<configuration>;
+
+    region_prm(const Space& space, Checker& checker, Regions regions, Strategy strategy,
+               region_prm_parameters params = {})
+        : space_(&space), checker_(&checker), regions_(std::move(regions)),
+          strategy_(std::move(strategy)), params_(params) {
+        params_.validate();
+    }
+
+    // One planning query. Dimension, NaN and bounds problems throw pcaprm::error; a colliding
+    // start or goal returns status invalid_start / invalid_goal.
+    template <random_engine Rng>
+    [[nodiscard]] result_type solve(const configuration& init, const configuration& goal, Rng& rng) {
+        validate_query(init, "start configuration");
+        validate_query(goal, "goal configuration");
+        const auto t0 = std::chrono::steady_clock::now();
+        context ctx(*this);
+        result_type r = ctx.run(init, goal, rng);
+        r.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        return r;
+    }
+
+    [[nodiscard]] const region_prm_parameters& parameters() const noexcept { return params_; }
+    [[nodiscard]] const Strategy& strategy() const noexcept { return strategy_; }
+    [[nodiscard]] const Regions& regions() const noexcept { return regions_; }
+
+    // The search state a strategy sees: space, counted checker, and the regions of this search.
+    class context {
+    public:
+        using configuration = region_prm::configuration;
+        using vertex = typename roadmap<Space, Index>::vertex;
+
+        explicit context(region_prm& p)
+            : p_(&p), counted_(*p.checker_, samples_), motion_(*p.space_, *p.checker_, p.params_.resolution),
+              fine_(*p.space_, *p.checker_, p.params_.resolution / p.params_.verify_factor),
+              roadmap_(*p.space_, p.params_.roadmap), delta_m_(p.params_.delta_i) {}
+
+        [[nodiscard]] const Space& space() const noexcept { return *p_->space_; }
+        [[nodiscard]] counted_checker<Checker>& checker() noexcept { return counted_; }
+        [[nodiscard]] const region_prm_parameters& parameters() const noexcept { return p_->params_; }
+        [[nodiscard]] roadmap<Space, Index>& graph() noexcept { return roadmap_; }
+        [[nodiscard]] const configuration& goal() const noexcept { return roadmap_[goal_]; }
+
+        // I_S: radius delta_I around the goal (goal_bias) or a random node of its component.
+        template <random_engine Rng>
+        [[nodiscard]] auto initial_region(Rng& rng) {
+            const configuration& c = uniform01(rng) < parameters().goal_bias ? goal() : random_goal_node(rng);
+            return p_->regions_.initial_region(c, parameters().delta_i);
+        }
+        // M_S: radius delta_M around a random node of the goal's component.
+        template <random_engine Rng>
+        [[nodiscard]] auto growth_region(Rng& rng) {
+            return p_->regions_.growth_region(random_goal_node(rng), delta_m_);
+        }
+        // G_S: the baselines' region around the goal (radius delta_G, default delta_R).
+        [[nodiscard]] auto goal_region() const {
+            const double r = parameters().delta_g > 0.0 ? parameters().delta_g : parameters().delta_r;
+            return p_->regions_.goal_region(roadmap_[goal_], r);
+        }
+
+        template <random_engine Rng>
+        [[nodiscard]] const configuration& random_goal_node(Rng& rng) {
+            const auto& members = roadmap_.component_members(goal_);
+            const auto i = std::uniform_int_distribution<std::size_t>(0, members.size() - 1)(rng);
+            return roadmap_[members[i]];
+        }
+
+        template <random_engine Rng>
+        result_type run(const configuration& init, const configuration& goal, Rng& rng) {
+            static_assert(goal_sampling_strategy<Strategy, context, Rng>,
+                          "Strategy must provide reset(ctx), sample(ctx, rng) -> optional<Q>, "
+                          "observe(ctx, q, bool)");
+            result_type r;
+            std::size_t end_checks = 0;
+            counted_checker<Checker> ends(*p_->checker_, end_checks);
+            if (!ends.is_valid(init)) return finish(r, plan_status::invalid_start, "start configuration is in collision", end_checks);
+            if (!ends.is_valid(goal)) return finish(r, plan_status::invalid_goal, "goal configuration is in collision", end_checks);
+
+            init_ = roadmap_.add_vertex(init);
+            goal_ = roadmap_.add(goal, motion_);
+            const auto& prm = parameters();
+            goal_pos_ = p_->regions_.pos(goal);
+            delta_m_max_ = prm.restart == delta_m_restart::query_distance
+                               ? (p_->regions_.pos(init) - goal_pos_).norm()
+                               : prm.delta_r;
+            if (delta_m_max_ < prm.delta_i) delta_m_max_ = prm.delta_i;
+            p_->strategy_.reset(*this);
+            p_->strategy_.observe(*this, goal, true);
+            if (try_solve(r)) return finish(r, plan_status::solved, "", end_checks);
+
+            std::size_t dry = 0;
+            // Returns true when the search must stop (solved, budget, stall).
+            auto attempt = [&](auto&& draw) {
+                const std::size_t before = samples_;
+                if (auto q = draw()) {
+                    if (sample_and_solve(*q, r)) return true;
+                }
+                dry = samples_ == before ? dry + 1 : 0;
+                return samples_ >= prm.max_samples || dry >= prm.max_dry_attempts;
+            };
+            while (samples_ < prm.max_samples && dry < prm.max_dry_attempts) {
+                for (int i = 0; i < prm.k_vs; ++i)
+                    if (attempt([&] { return p_->strategy_.sample(*this, rng); })) break;
+                if (solved_ || samples_ >= prm.max_samples || dry >= prm.max_dry_attempts) break;
+                for (int i = 0; i < prm.k_ms; ++i) {
+                    const bool stop = attempt([&] {
+                        return uniform_sampler{}.sample(growth_region(rng), space(), counted_, rng);
+                    });
+                    delta_m_ += prm.delta_i;
+                    if (delta_m_ > delta_m_max_) delta_m_ = prm.delta_i;
+                    if (stop) break;
+                }
+                if (solved_) break;
+            }
+            if (solved_) return finish(r, plan_status::solved, "", end_checks);
+            if (dry >= prm.max_dry_attempts)
+                return finish(r, plan_status::sampling_stalled,
+                              std::to_string(dry) + " consecutive draws produced nothing to check "
+                                                    "(regions outside the bounds, or lifts failing)",
+                              end_checks);
+            return finish(r, plan_status::budget_exhausted,
+                          "no path within " + std::to_string(prm.max_samples) + " collision-checked samples",
+                          end_checks);
+        }
+
+    private:
+        // Algorithm 3.
+        bool sample_and_solve(const configuration& q, result_type& r) {
+            ++free_;
+            const vertex v = roadmap_.add(q, motion_);
+            const bool in_rs = (p_->regions_.pos(q) - goal_pos_).norm() <= parameters().delta_r;
+            p_->strategy_.observe(*this, q, in_rs && roadmap_.same_component(v, goal_));
+            return try_solve(r);
+        }
+        // PRM-SOLVE, then the path's edges re-checked at the fine resolution (once per edge);
+        // an edge that fails is removed and A* runs again on what is left.
+        bool try_solve(result_type& r) {
+            if (!roadmap_.same_component(init_, goal_)) return false;
+            // After a removal the components are optimistic; A* again only once the roadmap has
+            // grown by an eighth, so failed searches cost O(E) amortised, not O(E) per sample.
+            if (roadmap_.num_edges() < retry_at_edges_) return false;
+            while (auto path = roadmap_.solve(init_, goal_)) {
+                bool valid = true;
+                for (std::size_t i = 1; i < path->size(); ++i) {
+                    const vertex u = (*path)[i - 1], v = (*path)[i];
+                    auto& e = roadmap_.edge(u, v);
+                    if (e.verified) continue;
+                    if (parameters().verify_factor <= 1.0 || fine_.is_valid(roadmap_[u], roadmap_[v])) {
+                        e.verified = true;
+                    } else {
+                        roadmap_.remove_edge(u, v);
+                        ++rejected_edges_;
+                        valid = false;
+                    }
+                }
+                if (!valid) continue;
+                r.path = roadmap_.configurations(*path);
+                solved_ = true;
+                return true;
+            }
+            retry_at_edges_ = roadmap_.num_edges() + roadmap_.num_edges() / 8 + 1;
+            return false;
+        }
+        result_type& finish(result_type& r, plan_status s, std::string msg, std::size_t end_checks) {
+            r.status = s;
+            r.message = std::move(msg);
+            r.samples = samples_;
+            r.free_samples = free_;
+            r.nodes = roadmap_.num_vertices();
+            r.edges = roadmap_.num_edges();
+            r.motion_checks = motion_.motions() + fine_.motions();
+            r.motion_config_checks = motion_.checks() + fine_.checks();
+            r.collision_checks = samples_ + r.motion_config_checks + end_checks;
+            r.rejected_edges = rejected_edges_;
+            if constexpr (requires(const Strategy& st) { st.set_size(); })
+                r.pca_set_size = p_->strategy_.set_size();
+            return r;
+        }
+
+        region_prm* p_;
+        std::size_t samples_ = 0, free_ = 0;
+        counted_checker<Checker> counted_;
+        discrete_motion_validator<Space, Checker> motion_;
+        discrete_motion_validator<Space, Checker> fine_; // final-path verification
+        std::size_t rejected_edges_ = 0;
+        std::size_t retry_at_edges_ = 0;
+        roadmap<Space, Index> roadmap_;
+        vertex init_{}, goal_{};
+        Eigen::VectorXd goal_pos_;
+        double delta_m_, delta_m_max_ = 0.0;
+        bool solved_ = false;
+    };
+
+private:
+    void validate_query(const configuration& q, const char* what) const {
+        detail::require_dimension(q, static_cast<long>(space_->dim()), what);
+        detail::require_finite(q, what);
+        if (!in_bounds(*space_, q))
+            throw error(errc::out_of_bounds, std::string(what) + " is outside the space bounds");
+    }
+
+    const Space* space_;
+    Checker* checker_;
+    Regions regions_;
+    Strategy strategy_;
+    region_prm_parameters params_;
+};
+
+} // namespace pcaprm

@@ -1,0 +1,145 @@
+// Bad input gets a clear error naming the problem; one test per error.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <string>
+
+#include <pcaprm/pcaprm.hpp>
+
+using namespace pcaprm;
+
+namespace {
+using Q2 = Eigen::Vector2d;
+struct disc_obstacle { // collides within 0.1 of (0.5, 0.5)
+    bool is_valid(const Q2& q) const { return (q - Q2(0.5, 0.5)).norm() > 0.1; }
+};
+template <class F>
+void expect_error(F&& f, errc code, const std::string& words) {
+    try {
+        f();
+        FAIL("no error thrown, expected: " << words);
+    } catch (const pcaprm::error& e) {
+        CHECK(e.code() == code);
+        CHECK_MESSAGE(std::string(e.what()).find(words) != std::string::npos, e.what());
+    }
+}
+using planner_t = region_prm<box_space<2>, disc_obstacle, ball_regions<Q2>, pca_sampling<2>>;
+} // namespace
+
+TEST_CASE("dimension mismatch") {
+    const box_space<> space = box_space<>::unit_cube(3);
+    expect_error([&] { space.validate(Eigen::VectorXd::Zero(2), "start"); }, errc::dimension_mismatch,
+                 "start has dimension 2, expected 3");
+    incremental_covariance<> acc(3);
+    expect_error([&] { acc.add(Eigen::VectorXd::Zero(4)); }, errc::dimension_mismatch, "dimension 4");
+}
+
+TEST_CASE("NaN or Inf in a configuration") {
+    const auto space = box_space<2>::unit_cube();
+    disc_obstacle w;
+    planner_t planner(space, w, {}, pca_sampling<2>{});
+    std::mt19937_64 rng(1);
+    expect_error([&] { (void)planner.solve(Q2(std::nan(""), 0.1), Q2(0.9, 0.9), rng); }, errc::not_finite,
+                 "start configuration contains NaN");
+    incremental_covariance<2> acc;
+    expect_error([&] { acc.add(Q2(std::numeric_limits<double>::infinity(), 0)); }, errc::not_finite, "NaN or Inf");
+}
+
+TEST_CASE("out-of-bounds start or goal") {
+    const auto space = box_space<2>::unit_cube();
+    disc_obstacle w;
+    planner_t planner(space, w, {}, pca_sampling<2>{});
+    std::mt19937_64 rng(1);
+    expect_error([&] { (void)planner.solve(Q2(0.1, 0.1), Q2(1.2, 0.9), rng); }, errc::out_of_bounds,
+                 "goal configuration is outside the space bounds");
+}
+
+TEST_CASE("colliding start or goal is reported in the result") {
+    const auto space = box_space<2>::unit_cube();
+    disc_obstacle w;
+    planner_t planner(space, w, {}, pca_sampling<2>{});
+    std::mt19937_64 rng(1);
+    auto r = planner.solve(Q2(0.5, 0.5), Q2(0.9, 0.9), rng);
+    CHECK(r.status == plan_status::invalid_start);
+    CHECK(r.message.find("start") != std::string::npos);
+    r = planner.solve(Q2(0.1, 0.1), Q2(0.55, 0.5), rng);
+    CHECK(r.status == plan_status::invalid_goal);
+    CHECK_FALSE(r.solved());
+    CHECK(r.samples == 0);
+}
+
+TEST_CASE("too few samples for PCA") {
+    std::vector<Eigen::Vector3d> two{Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones()};
+    expect_error([&] { (void)pca(two); }, errc::too_few_samples, "needs at least 3 samples, got 2");
+    adaptive_pca_sampler<3> vs;
+    expect_error([&] { (void)vs.box(); }, errc::too_few_samples, "needs at least 3");
+    const auto space = box_space<3>::unit_cube();
+    struct all_free { bool is_valid(const Eigen::Vector3d&) const { return true; } } w;
+    std::size_t n = 0;
+    counted_checker<all_free> c(w, n);
+    std::mt19937_64 rng(1);
+    expect_error([&] { (void)pca_based_sampling(vs, space, c, rng, 10); }, errc::too_few_samples,
+                 "initial set S");
+    expect_error([] { adaptive_pca_sampler<3>(3, {}, 2); }, errc::too_few_samples, "min_samples 2");
+}
+
+TEST_CASE("non-positive radii, widths and resolutions") {
+    expect_error([] { projected_ball<Q2>(Q2(0.5, 0.5), 0.0); }, errc::non_positive_radius, "ball radius");
+    expect_error([] { projected_ball<Q2>(Q2(0.5, 0.5), -1.0); }, errc::non_positive_radius, "got -1");
+    region_prm_parameters p;
+    p.delta_r = 0.0;
+    expect_error([&] { p.validate(); }, errc::non_positive_radius, "delta_R");
+    p = {};
+    p.delta_i = -0.1;
+    expect_error([&] { p.validate(); }, errc::non_positive_radius, "delta_I");
+    p = {};
+    p.resolution = 0.0;
+    expect_error([&] { p.validate(); }, errc::non_positive_radius, "motion resolution");
+    expect_error([] { pca_box<2>(Q2::Zero(), Eigen::Matrix2d::Identity(), Q2(0.1, 0.0)); },
+                 errc::non_positive_radius, "half-widths");
+    expect_error([] { gaussian_sampler<2>(Q2(0.1, -0.1)); }, errc::non_positive_radius, "sigma");
+    expect_error([] { pca_box<2>(pca(std::vector<Q2>{Q2(0, 0), Q2(1, 1)}), {0.0, 1e-3}); },
+                 errc::non_positive_radius, "half_width_sigmas");
+}
+
+TEST_CASE("other invalid parameters") {
+    region_prm_parameters p;
+    p.k_vs = 0;
+    p.k_ms = 0;
+    expect_error([&] { p.validate(); }, errc::invalid_parameter, "k_VS and k_MS");
+    p = {};
+    p.goal_bias = 1.5;
+    expect_error([&] { p.validate(); }, errc::invalid_parameter, "goal_bias");
+    p = {};
+    p.max_samples = 0;
+    expect_error([&] { p.validate(); }, errc::invalid_parameter, "max_samples");
+    expect_error([] { box_space<2>(Q2(0, 0), Q2(1, 0)); }, errc::invalid_parameter, "lower < upper");
+    const auto space = box_space<2>::unit_cube();
+    disc_obstacle w;
+    p = {};
+    p.roadmap.neighbors = 0;
+    expect_error([&] { planner_t(space, w, {}, pca_sampling<2>{}, p); }, errc::invalid_parameter, "neighbours");
+}
+
+namespace {
+struct never {
+    template <class G>
+    std::optional<Q2> operator()(const Q2&, const Q2&, G&) const { return std::nullopt; }
+};
+} // namespace
+
+TEST_CASE("a lift that always fails stops with sampling_stalled instead of hanging") {
+    using regions = ball_regions<Q2, identity_projection, never>;
+    const auto space = box_space<2>::unit_cube();
+    disc_obstacle w;
+    region_prm_parameters p;
+    p.max_dry_attempts = 50;
+    region_prm planner(space, w, regions{}, pca_sampling<2>{}, p);
+    std::mt19937_64 rng(1);
+    const auto r = planner.solve(Q2(0.1, 0.5), Q2(0.9, 0.5), rng);
+    CHECK(r.status == plan_status::sampling_stalled);
+    CHECK(r.samples == 0);
+    CHECK(r.message.find("lifts failing") != std::string::npos);
+}
