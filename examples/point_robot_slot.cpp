@@ -18,7 +18,8 @@ int main() {
     params.resolution = 0.005;
 
     // The sampler in the V_S slot is a template argument: swap pca_sampling for a baseline.
-    pcaprm::region_prm pca(space, world, pcaprm::ball_regions<Q>{}, pcaprm::pca_sampling<D>{}, params);
+    pcaprm::region_prm pca(space, world, pcaprm::ball_regions<Q>{}, pcaprm::pca_sampling<D>{},
+                           params);
     pcaprm::region_prm gauss(space, world, pcaprm::ball_regions<Q>{},
                              pcaprm::gaussian_sampling<D>{Q::Constant(0.03)}, params);
 

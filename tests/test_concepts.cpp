@@ -27,7 +27,9 @@ struct line_without_distance {
     std::size_t dim() const { return 1; }
     configuration lower() const { return configuration::Zero(); }
     configuration upper() const { return configuration::Ones(); }
-    configuration interpolate(const configuration& a, const configuration&, double) const { return a; }
+    configuration interpolate(const configuration& a, const configuration&, double) const {
+        return a;
+    }
 };
 struct float_space : line {
     using configuration = Eigen::Matrix<float, 1, 1>; // not double: rejected
@@ -39,7 +41,9 @@ struct no_check {};
 struct dot_region {
     bool contains(const Q2& q) const { return q == Q2(0.5, 0.5); }
     template <class G>
-    std::optional<Q2> sample(G&) const { return Q2(0.5, 0.5); }
+    std::optional<Q2> sample(G&) const {
+        return Q2(0.5, 0.5);
+    }
 };
 struct contains_only {
     bool contains(const Q2&) const { return true; }
@@ -48,7 +52,9 @@ struct always_free_strategy_missing_observe {
     template <class C>
     void reset(C&) {}
     template <class C, class G>
-    std::optional<Q2> sample(C&, G&) { return std::nullopt; }
+    std::optional<Q2> sample(C&, G&) {
+        return std::nullopt;
+    }
 };
 } // namespace
 
@@ -79,7 +85,8 @@ TEST_CASE("regions, checkers, samplers and indices model their concepts") {
     static_assert(motion_validator<discrete_motion_validator<box_space<2>, free_everywhere>, Q2>);
 
     static_assert(region_sampler<uniform_sampler, box_region<2>, box_space<2>, free_everywhere>);
-    static_assert(region_sampler<gaussian_sampler<2>, box_region<2>, box_space<2>, free_everywhere>);
+    static_assert(
+        region_sampler<gaussian_sampler<2>, box_region<2>, box_space<2>, free_everywhere>);
     static_assert(region_sampler<bridge_sampler<2>, pca_box<2>, box_space<2>, free_everywhere>);
 
     static_assert(neighbor_index<nanoflann_index<Q2>, Q2>);

@@ -30,10 +30,11 @@ using planner_t = region_prm<box_space<2>, disc_obstacle, ball_regions<Q2>, pca_
 
 TEST_CASE("dimension mismatch") {
     const box_space<> space = box_space<>::unit_cube(3);
-    expect_error([&] { space.validate(Eigen::VectorXd::Zero(2), "start"); }, errc::dimension_mismatch,
-                 "start has dimension 2, expected 3");
+    expect_error([&] { space.validate(Eigen::VectorXd::Zero(2), "start"); },
+                 errc::dimension_mismatch, "start has dimension 2, expected 3");
     incremental_covariance<> acc(3);
-    expect_error([&] { acc.add(Eigen::VectorXd::Zero(4)); }, errc::dimension_mismatch, "dimension 4");
+    expect_error([&] { acc.add(Eigen::VectorXd::Zero(4)); }, errc::dimension_mismatch,
+                 "dimension 4");
 }
 
 TEST_CASE("NaN or Inf in a configuration") {
@@ -41,10 +42,11 @@ TEST_CASE("NaN or Inf in a configuration") {
     disc_obstacle w;
     planner_t planner(space, w, {}, pca_sampling<2>{});
     std::mt19937_64 rng(1);
-    expect_error([&] { (void)planner.solve(Q2(std::nan(""), 0.1), Q2(0.9, 0.9), rng); }, errc::not_finite,
-                 "start configuration contains NaN");
+    expect_error([&] { (void)planner.solve(Q2(std::nan(""), 0.1), Q2(0.9, 0.9), rng); },
+                 errc::not_finite, "start configuration contains NaN");
     incremental_covariance<2> acc;
-    expect_error([&] { acc.add(Q2(std::numeric_limits<double>::infinity(), 0)); }, errc::not_finite, "NaN or Inf");
+    expect_error([&] { acc.add(Q2(std::numeric_limits<double>::infinity(), 0)); }, errc::not_finite,
+                 "NaN or Inf");
 }
 
 TEST_CASE("out-of-bounds start or goal") {
@@ -76,7 +78,9 @@ TEST_CASE("too few samples for PCA") {
     adaptive_pca_sampler<3> vs;
     expect_error([&] { (void)vs.box(); }, errc::too_few_samples, "needs at least 3");
     const auto space = box_space<3>::unit_cube();
-    struct all_free { bool is_valid(const Eigen::Vector3d&) const { return true; } } w;
+    struct all_free {
+        bool is_valid(const Eigen::Vector3d&) const { return true; }
+    } w;
     std::size_t n = 0;
     counted_checker<all_free> c(w, n);
     std::mt19937_64 rng(1);
@@ -86,8 +90,10 @@ TEST_CASE("too few samples for PCA") {
 }
 
 TEST_CASE("non-positive radii, widths and resolutions") {
-    expect_error([] { projected_ball<Q2>(Q2(0.5, 0.5), 0.0); }, errc::non_positive_radius, "ball radius");
-    expect_error([] { projected_ball<Q2>(Q2(0.5, 0.5), -1.0); }, errc::non_positive_radius, "got -1");
+    expect_error([] { projected_ball<Q2>(Q2(0.5, 0.5), 0.0); }, errc::non_positive_radius,
+                 "ball radius");
+    expect_error([] { projected_ball<Q2>(Q2(0.5, 0.5), -1.0); }, errc::non_positive_radius,
+                 "got -1");
     region_prm_parameters p;
     p.delta_r = 0.0;
     expect_error([&] { p.validate(); }, errc::non_positive_radius, "delta_R");
@@ -100,8 +106,11 @@ TEST_CASE("non-positive radii, widths and resolutions") {
     expect_error([] { pca_box<2>(Q2::Zero(), Eigen::Matrix2d::Identity(), Q2(0.1, 0.0)); },
                  errc::non_positive_radius, "half-widths");
     expect_error([] { gaussian_sampler<2>(Q2(0.1, -0.1)); }, errc::non_positive_radius, "sigma");
-    expect_error([] { pca_box<2>(pca(std::vector<Q2>{Q2(0, 0), Q2(1, 1)}), {0.0, 1e-3}); },
-                 errc::non_positive_radius, "half_width_sigmas");
+    expect_error(
+        [] {
+            pca_box<2>(pca(std::vector<Q2>{Q2(0, 0), Q2(1, 1)}), {0.0, 1e-3});
+        },
+        errc::non_positive_radius, "half_width_sigmas");
 }
 
 TEST_CASE("other invalid parameters") {
@@ -115,18 +124,22 @@ TEST_CASE("other invalid parameters") {
     p = {};
     p.max_samples = 0;
     expect_error([&] { p.validate(); }, errc::invalid_parameter, "max_samples");
-    expect_error([] { box_space<2>(Q2(0, 0), Q2(1, 0)); }, errc::invalid_parameter, "lower < upper");
+    expect_error([] { box_space<2>(Q2(0, 0), Q2(1, 0)); }, errc::invalid_parameter,
+                 "lower < upper");
     const auto space = box_space<2>::unit_cube();
     disc_obstacle w;
     p = {};
     p.roadmap.neighbors = 0;
-    expect_error([&] { planner_t(space, w, {}, pca_sampling<2>{}, p); }, errc::invalid_parameter, "neighbours");
+    expect_error([&] { planner_t(space, w, {}, pca_sampling<2>{}, p); }, errc::invalid_parameter,
+                 "neighbours");
 }
 
 namespace {
 struct never {
     template <class G>
-    std::optional<Q2> operator()(const Q2&, const Q2&, G&) const { return std::nullopt; }
+    std::optional<Q2> operator()(const Q2&, const Q2&, G&) const {
+        return std::nullopt;
+    }
 };
 } // namespace
 

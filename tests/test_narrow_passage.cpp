@@ -57,10 +57,11 @@ void compare(int narrow_dims, int min_solved, bool expect_ratio) {
     const tally gauss = run<D>(world, gaussian_sampling<D>{sigma});
     const tally bridge = run<D>(world, bridge_sampling<D>{sigma});
     const tally uni = run<D>(world, uniform_sampling{});
-    std::printf("narrow passage %2d-D (%d narrow dirs): solved/50 pca %d gaussian %d bridge %d uniform %d; "
-                "median samples pca %.0f gaussian %.0f bridge %.0f uniform %.0f\n",
-                D, narrow_dims, pca.solved, gauss.solved, bridge.solved, uni.solved, pca.median_samples,
-                gauss.median_samples, bridge.median_samples, uni.median_samples);
+    std::printf(
+        "narrow passage %2d-D (%d narrow dirs): solved/50 pca %d gaussian %d bridge %d uniform %d; "
+        "median samples pca %.0f gaussian %.0f bridge %.0f uniform %.0f\n",
+        D, narrow_dims, pca.solved, gauss.solved, bridge.solved, uni.solved, pca.median_samples,
+        gauss.median_samples, bridge.median_samples, uni.median_samples);
     CHECK(pca.solved >= min_solved);
     if (!expect_ratio) return;
     CHECK(3.0 * pca.median_samples <= gauss.median_samples);
@@ -69,13 +70,17 @@ void compare(int narrow_dims, int min_solved, bool expect_ratio) {
 }
 } // namespace
 
-TEST_CASE("narrow oblique slot, 6-D: PCA solves >= 70% with >= 3x fewer samples than every baseline") {
+TEST_CASE(
+    "narrow oblique slot, 6-D: PCA solves >= 70% with >= 3x fewer samples than every baseline") {
     compare<6>(5, 35, true);
 }
-TEST_CASE("narrow oblique slot, 11-D: PCA solves >= 70% with >= 3x fewer samples than every baseline") {
+TEST_CASE(
+    "narrow oblique slot, 11-D: PCA solves >= 70% with >= 3x fewer samples than every baseline") {
     compare<11>(5, 35, true);
 }
 // In 2-D a corridor is found cheaply by every local sampler (the M_S ball around the goal hits it
 // a third of the time), so the 3x ratio does not hold there and is not asserted; see
 // docs/narrow_passage.md for the measured numbers.
-TEST_CASE("narrow oblique corridor, 2-D: PCA solves >= 90%") { compare<2>(1, 45, false); }
+TEST_CASE("narrow oblique corridor, 2-D: PCA solves >= 90%") {
+    compare<2>(1, 45, false);
+}

@@ -19,11 +19,13 @@ void compare_indices(unsigned seed) {
     int queries = 0;
     for (int i = 0; i < 3000; ++i) {
         Q q;
-        for (int j = 0; j < D; ++j) q[j] = uniform01(rng);
+        for (int j = 0; j < D; ++j)
+            q[j] = uniform01(rng);
         REQUIRE(kd.add(q) == bf.add(q));
         if (i % 97 == 0 || i < 12) {
             Q x;
-            for (int j = 0; j < D; ++j) x[j] = uniform01(rng);
+            for (int j = 0; j < D; ++j)
+                x[j] = uniform01(rng);
             for (std::size_t k : {1u, 5u, 10u, 30u}) {
                 kd.k_nearest(x, k, a);
                 bf.k_nearest(x, k, b);
@@ -37,7 +39,8 @@ void compare_indices(unsigned seed) {
             kd.within_radius(x, r, a);
             bf.within_radius(x, r, b);
             REQUIRE(a.size() == b.size());
-            for (std::size_t n = 0; n < a.size(); ++n) CHECK(a[n].id == b[n].id);
+            for (std::size_t n = 0; n < a.size(); ++n)
+                CHECK(a[n].id == b[n].id);
             ++queries;
         }
     }
@@ -46,8 +49,12 @@ void compare_indices(unsigned seed) {
 }
 } // namespace
 
-TEST_CASE("nanoflann == brute force in 2-D") { compare_indices<2>(1); }
-TEST_CASE("nanoflann == brute force in 11-D") { compare_indices<11>(2); }
+TEST_CASE("nanoflann == brute force in 2-D") {
+    compare_indices<2>(1);
+}
+TEST_CASE("nanoflann == brute force in 11-D") {
+    compare_indices<11>(2);
+}
 TEST_CASE("nanoflann with a run-time dimension") {
     nanoflann_index<Eigen::VectorXd> kd(4);
     std::vector<neighbor> out;

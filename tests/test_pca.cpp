@@ -36,10 +36,13 @@ TEST_CASE("PCA of points on an oriented ellipse gives its axes and sigmas") {
 TEST_CASE("PCA recovers a known 11-D covariance from Gaussian samples") {
     std::mt19937_64 rng(42);
     Eigen::Matrix<double, 11, 11> m;
-    for (int i = 0; i < m.size(); ++i) m.data()[i] = standard_normal(rng);
-    const Eigen::Matrix<double, 11, 11> rot = Eigen::HouseholderQR<Eigen::Matrix<double, 11, 11>>(m).householderQ();
+    for (int i = 0; i < m.size(); ++i)
+        m.data()[i] = standard_normal(rng);
+    const Eigen::Matrix<double, 11, 11> rot =
+        Eigen::HouseholderQR<Eigen::Matrix<double, 11, 11>>(m).householderQ();
     Eigen::Matrix<double, 11, 1> sig;
-    for (int i = 0; i < 11; ++i) sig[i] = 2.0 / (1.0 + i); // 2, 1, 0.67, ... distinct
+    for (int i = 0; i < 11; ++i)
+        sig[i] = 2.0 / (1.0 + i); // 2, 1, 0.67, ... distinct
     incremental_covariance<11> acc;
     for (int s = 0; s < 200000; ++s) {
         Eigen::Matrix<double, 11, 1> z;
@@ -59,7 +62,8 @@ TEST_CASE("incremental covariance equals the batch PCA to 1e-9") {
     incremental_covariance<11> acc;
     for (int s = 0; s < 1000; ++s) {
         Eigen::Matrix<double, 11, 1> x;
-        for (int i = 0; i < 11; ++i) x[i] = uniform(rng, 0.0, 1.0 + i);
+        for (int i = 0; i < 11; ++i)
+            x[i] = uniform(rng, 0.0, 1.0 + i);
         pts.push_back(x);
         acc.add(x);
     }
@@ -67,7 +71,8 @@ TEST_CASE("incremental covariance equals the batch PCA to 1e-9") {
     const auto inc = pca(acc);
     CHECK((batch.mean - inc.mean).cwiseAbs().maxCoeff() < 1e-9);
     CHECK((batch.sigmas - inc.sigmas).cwiseAbs().maxCoeff() < 1e-9);
-    const Eigen::Matrix<double, 11, 11> cb = batch.axes * batch.sigmas.cwiseAbs2().asDiagonal() * batch.axes.transpose();
+    const Eigen::Matrix<double, 11, 11> cb =
+        batch.axes * batch.sigmas.cwiseAbs2().asDiagonal() * batch.axes.transpose();
     CHECK((cb - acc.covariance()).cwiseAbs().maxCoeff() < 1e-9);
     acc.clear();
     CHECK(acc.count() == 0);
@@ -76,7 +81,8 @@ TEST_CASE("incremental covariance equals the batch PCA to 1e-9") {
 TEST_CASE("pca_box: half-widths are k sigma, degenerate directions get the minimum width") {
     std::mt19937_64 rng(5);
     std::vector<Eigen::Vector3d> plane; // z == 0.3 exactly: zero variance along z
-    for (int i = 0; i < 500; ++i) plane.emplace_back(uniform01(rng), 2.0 * uniform01(rng), 0.3);
+    for (int i = 0; i < 500; ++i)
+        plane.emplace_back(uniform01(rng), 2.0 * uniform01(rng), 0.3);
     const auto pc = pca(plane);
     CHECK(pc.sigmas[2] < 1e-12);
     const pca_box<3> paper(pc, {1.5, 1e-3}), code(pc, {3.0, 1e-3});
@@ -97,11 +103,13 @@ TEST_CASE("principal_subspace projects and reconstructs; explained variance") {
     fill_standard_normal(v, rng);
     fill_standard_normal(c, rng);
     std::vector<Eigen::Matrix<double, 5, 1>> pts;
-    for (int i = 0; i < 300; ++i) pts.push_back(c + uniform(rng, -1, 1) * u + uniform(rng, -1, 1) * v);
+    for (int i = 0; i < 300; ++i)
+        pts.push_back(c + uniform(rng, -1, 1) * u + uniform(rng, -1, 1) * v);
     const auto pc = pca(pts);
     principal_subspace<5, 2> sub(pc);
     CHECK(sub.explained_variance(pc) == doctest::Approx(1.0).epsilon(1e-9));
-    for (const auto& p : pts) CHECK((sub.reconstruct(sub.project(p)) - p).norm() < 1e-9);
+    for (const auto& p : pts)
+        CHECK((sub.reconstruct(sub.project(p)) - p).norm() < 1e-9);
     principal_subspace<5> one(pc, 1);
     CHECK(one.explained_variance(pc) < 1.0);
     CHECK(one.explained_variance(pc) > 0.3);

@@ -23,8 +23,8 @@ struct wall_with_gap {
 
 // Re-check a path's segments at `resolution` (the issue asks for 10x finer than planning).
 template <class Space, class Checker>
-bool path_valid(const Space& space, Checker& checker, const std::vector<typename Space::configuration>& path,
-                double resolution) {
+bool path_valid(const Space& space, Checker& checker,
+                const std::vector<typename Space::configuration>& path, double resolution) {
     if (path.empty()) return false;
     for (const auto& q : path)
         if (!checker.is_valid(q)) return false;
@@ -127,8 +127,10 @@ TEST_CASE("same seed, same result; another seed, another roadmap") {
     CHECK((a.samples != c.samples || a.path != c.path));
 }
 
-TEST_CASE("Algorithm 1: V_S aligns with an oblique corridor and samples it far better than its bounding ball") {
-    // 3-D corridor narrow in 2 directions along axis u; S starts with a few free points near the goal.
+TEST_CASE("Algorithm 1: V_S aligns with an oblique corridor and samples it far better than its "
+          "bounding ball") {
+    // 3-D corridor narrow in 2 directions along axis u; S starts with a few free points near the
+    // goal.
     constexpr int D = 3;
     using Q = Eigen::Vector3d;
     scenarios::oblique_slot<D>::options o;

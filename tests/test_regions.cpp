@@ -13,7 +13,8 @@ using namespace pcaprm;
 TEST_CASE("the oriented PCA box is sampled uniformly (moments in box coordinates)") {
     std::mt19937_64 rng(11);
     Eigen::Matrix3d m;
-    for (int i = 0; i < 9; ++i) m.data()[i] = standard_normal(rng);
+    for (int i = 0; i < 9; ++i)
+        m.data()[i] = standard_normal(rng);
     const Eigen::Matrix3d axes = Eigen::HouseholderQR<Eigen::Matrix3d>(m).householderQ();
     const Eigen::Vector3d centre(0.2, 0.5, -0.3), hw(0.3, 0.1, 0.02);
     const pca_box<3> box(centre, axes, hw);
@@ -61,7 +62,8 @@ struct first_two {
 };
 struct keep_z {
     template <class G>
-    std::optional<Eigen::Vector3d> operator()(const Eigen::Vector2d& p, const Eigen::Vector3d& c, G&) const {
+    std::optional<Eigen::Vector3d> operator()(const Eigen::Vector2d& p, const Eigen::Vector3d& c,
+                                              G&) const {
         return Eigen::Vector3d(p.x(), p.y(), c.z());
     }
 };
@@ -69,7 +71,8 @@ struct keep_z {
 
 TEST_CASE("projected ball through a projection: membership uses pos(c)") {
     std::mt19937_64 rng(1);
-    const projected_ball<Eigen::Vector3d, first_two, keep_z> ball(Eigen::Vector3d(0.5, 0.5, 0.9), 0.1);
+    const projected_ball<Eigen::Vector3d, first_two, keep_z> ball(Eigen::Vector3d(0.5, 0.5, 0.9),
+                                                                  0.1);
     CHECK(ball.contains(Eigen::Vector3d(0.55, 0.5, -7.0))); // z is ignored by pos
     CHECK_FALSE(ball.contains(Eigen::Vector3d(0.65, 0.5, 0.9)));
     for (int i = 0; i < 1000; ++i) {
@@ -82,7 +85,10 @@ TEST_CASE("projected ball through a projection: membership uses pos(c)") {
 TEST_CASE("bisection order visits every interior index once, midpoint first") {
     for (std::uint64_t n : {2u, 3u, 7u, 8u, 9u, 100u, 1025u}) {
         std::vector<std::uint64_t> order;
-        CHECK(for_each_bisection_index(n, [&](std::uint64_t i) { order.push_back(i); return true; }));
+        CHECK(for_each_bisection_index(n, [&](std::uint64_t i) {
+            order.push_back(i);
+            return true;
+        }));
         std::set<std::uint64_t> unique(order.begin(), order.end());
         CHECK(order.size() == n - 1);
         CHECK(unique.size() == n - 1);

@@ -20,14 +20,22 @@ enum class errc {
 
 [[nodiscard]] constexpr const char* to_string(errc e) noexcept {
     switch (e) {
-    case errc::dimension_mismatch: return "dimension mismatch";
-    case errc::not_finite: return "not finite";
-    case errc::out_of_bounds: return "out of bounds";
-    case errc::invalid_start: return "invalid start";
-    case errc::invalid_goal: return "invalid goal";
-    case errc::too_few_samples: return "too few samples";
-    case errc::non_positive_radius: return "non-positive radius";
-    case errc::invalid_parameter: return "invalid parameter";
+    case errc::dimension_mismatch:
+        return "dimension mismatch";
+    case errc::not_finite:
+        return "not finite";
+    case errc::out_of_bounds:
+        return "out of bounds";
+    case errc::invalid_start:
+        return "invalid start";
+    case errc::invalid_goal:
+        return "invalid goal";
+    case errc::too_few_samples:
+        return "too few samples";
+    case errc::non_positive_radius:
+        return "non-positive radius";
+    case errc::invalid_parameter:
+        return "invalid parameter";
     }
     return "unknown";
 }

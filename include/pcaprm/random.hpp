@@ -30,7 +30,8 @@ template <random_engine Rng>
 // Fill v (already sized) with i.i.d. N(0,1).
 template <class Vec, random_engine Rng>
 void fill_standard_normal(Eigen::MatrixBase<Vec>& v, Rng& rng) {
-    for (Eigen::Index i = 0; i < v.size(); ++i) v[i] = standard_normal(rng);
+    for (Eigen::Index i = 0; i < v.size(); ++i)
+        v[i] = standard_normal(rng);
 }
 
 // Uniform point in the unit ball of v.size() dimensions: Gaussian direction, radius u^(1/k).

@@ -13,13 +13,16 @@ namespace pcaprm {
 
 struct euclidean_distance {
     template <class Q>
-    [[nodiscard]] double operator()(const Q& a, const Q& b) const noexcept { return (a - b).norm(); }
+    [[nodiscard]] double operator()(const Q& a, const Q& b) const noexcept {
+        return (a - b).norm();
+    }
 };
 
 template <class Q, class Distance = euclidean_distance>
 class brute_force_index {
 public:
-    explicit brute_force_index(std::size_t /*dim*/ = 0, Distance d = {}) : distance_(std::move(d)) {}
+    explicit brute_force_index(std::size_t /*dim*/ = 0, Distance d = {})
+        : distance_(std::move(d)) {}
 
     std::size_t add(const Q& q) {
         points_.push_back(q);
@@ -33,16 +36,19 @@ public:
     }
     void within_radius(const Q& q, double r, std::vector<neighbor>& out) const {
         all_sorted(q, out);
-        out.erase(std::find_if(out.begin(), out.end(), [r](const neighbor& n) { return n.distance > r; }),
-                  out.end());
+        out.erase(
+            std::find_if(out.begin(), out.end(), [r](const neighbor& n) { return n.distance > r; }),
+            out.end());
     }
 
 private:
     void all_sorted(const Q& q, std::vector<neighbor>& out) const {
         out.clear();
-        for (std::size_t i = 0; i < points_.size(); ++i) out.push_back({i, distance_(q, points_[i])});
-        std::stable_sort(out.begin(), out.end(),
-                         [](const neighbor& a, const neighbor& b) { return a.distance < b.distance; });
+        for (std::size_t i = 0; i < points_.size(); ++i)
+            out.push_back({i, distance_(q, points_[i])});
+        std::stable_sort(out.begin(), out.end(), [](const neighbor& a, const neighbor& b) {
+            return a.distance < b.distance;
+        });
     }
 
     Distance distance_;

@@ -32,7 +32,8 @@ template <class Q>
 class nanoflann_index {
 public:
     explicit nanoflann_index(std::size_t dim = Q::RowsAtCompileTime > 0 ? Q::RowsAtCompileTime : 0)
-        : cloud_{{}, dim}, tree_(static_cast<int>(dim), cloud_, nanoflann::KDTreeSingleIndexAdaptorParams(leaf_size)) {
+        : cloud_{{}, dim}, tree_(static_cast<int>(dim), cloud_,
+                                 nanoflann::KDTreeSingleIndexAdaptorParams(leaf_size)) {
         if (dim == 0) throw error(errc::invalid_parameter, "nanoflann_index of dimension 0");
     }
     nanoflann_index(const nanoflann_index&) = delete;
@@ -66,7 +67,8 @@ public:
         radius_hits_.clear();
         nanoflann::RadiusResultSet<double, std::uint32_t> result(r * r, radius_hits_);
         tree_.findNeighbors(result, q.data(), nanoflann::SearchParams());
-        for (const auto& [id, d2] : radius_hits_) out.push_back({id, std::sqrt(d2)});
+        for (const auto& [id, d2] : radius_hits_)
+            out.push_back({id, std::sqrt(d2)});
         // The dynamic index searches several trees: merge their results into one order.
         std::sort(out.begin(), out.end(), [](const neighbor& a, const neighbor& b) {
             return a.distance < b.distance || (a.distance == b.distance && a.id < b.id);
@@ -82,7 +84,9 @@ public:
             return points[i][static_cast<Eigen::Index>(d)];
         }
         template <class BBox>
-        bool kdtree_get_bbox(BBox&) const noexcept { return false; }
+        bool kdtree_get_bbox(BBox&) const noexcept {
+            return false;
+        }
     };
 
 private:

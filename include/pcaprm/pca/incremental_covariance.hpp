@@ -44,7 +44,9 @@ public:
     }
 
     [[nodiscard]] std::size_t count() const noexcept { return n_; }
-    [[nodiscard]] std::size_t dim() const noexcept { return static_cast<std::size_t>(mean_.size()); }
+    [[nodiscard]] std::size_t dim() const noexcept {
+        return static_cast<std::size_t>(mean_.size());
+    }
     [[nodiscard]] const vector& mean() const noexcept { return mean_; }
     // Unbiased sample covariance (divides by n - 1, as Matlab's princomp in the authors' code).
     [[nodiscard]] matrix covariance() const {

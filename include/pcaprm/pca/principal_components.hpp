@@ -30,9 +30,9 @@ struct principal_components {
 
 namespace detail {
 template <int Dim>
-[[nodiscard]] principal_components<Dim>
-decompose(const Eigen::Matrix<double, Dim, 1>& mean, const Eigen::Matrix<double, Dim, Dim>& cov,
-          std::size_t n) {
+[[nodiscard]] principal_components<Dim> decompose(const Eigen::Matrix<double, Dim, 1>& mean,
+                                                  const Eigen::Matrix<double, Dim, Dim>& cov,
+                                                  std::size_t n) {
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, Dim, Dim>> solver(cov);
     if (solver.info() != Eigen::Success)
         throw error(errc::not_finite, "eigen-decomposition of the sample covariance failed");
@@ -78,7 +78,8 @@ pca(const std::vector<Eigen::Matrix<double, Dim, 1>>& samples) {
     }
     mean /= static_cast<double>(samples.size());
     Eigen::Matrix<double, Dim, Dim> cov = Eigen::Matrix<double, Dim, Dim>::Zero(d, d);
-    for (const auto& s : samples) cov.noalias() += (s - mean) * (s - mean).transpose();
+    for (const auto& s : samples)
+        cov.noalias() += (s - mean) * (s - mean).transpose();
     cov /= static_cast<double>(samples.size() - 1);
     return detail::decompose<Dim>(mean, cov, samples.size());
 }

@@ -45,7 +45,8 @@ private:
     static int check_m(const principal_components<Dim>& pc, int m) {
         if (m < 1 || m > static_cast<int>(pc.dim()))
             throw error(errc::invalid_parameter, "principal_subspace keeps " + std::to_string(m) +
-                                                     " of " + std::to_string(pc.dim()) + " directions");
+                                                     " of " + std::to_string(pc.dim()) +
+                                                     " directions");
         if (M != Eigen::Dynamic && m != M)
             throw error(errc::dimension_mismatch, "principal_subspace<.., M> with m != M");
         return m;

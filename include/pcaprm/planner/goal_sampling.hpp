@@ -21,12 +21,12 @@
 namespace pcaprm {
 
 template <class S, class Ctx, class Rng = std::mt19937_64>
-concept goal_sampling_strategy =
-    requires(S& s, Ctx& ctx, Rng& rng, const typename Ctx::configuration& q, bool joins) {
-        s.reset(ctx);                 // a new search starts (S = {goal})
-        { s.sample(ctx, rng) } -> std::same_as<std::optional<typename Ctx::configuration>>;
-        s.observe(ctx, q, joins);     // q became a roadmap node; joins: in R_S and goal component
-    };
+concept goal_sampling_strategy = requires(S& s, Ctx& ctx, Rng& rng,
+                                          const typename Ctx::configuration& q, bool joins) {
+    s.reset(ctx); // a new search starts (S = {goal})
+    { s.sample(ctx, rng) } -> std::same_as<std::optional<typename Ctx::configuration>>;
+    s.observe(ctx, q, joins); // q became a roadmap node; joins: in R_S and goal component
+};
 
 template <int Dim = Eigen::Dynamic>
 class pca_sampling {

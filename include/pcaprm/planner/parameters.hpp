@@ -35,16 +35,20 @@ struct region_prm_parameters {
     void validate() const {
         detail::require_positive(delta_r, "delta_R");
         detail::require_positive(delta_i, "delta_I");
-        if (delta_g < 0.0) throw error(errc::non_positive_radius, "delta_G must be >= 0 (0: delta_R)");
+        if (delta_g < 0.0)
+            throw error(errc::non_positive_radius, "delta_G must be >= 0 (0: delta_R)");
         detail::require_positive(resolution, "motion resolution");
-        if (!(verify_factor >= 1.0)) throw error(errc::invalid_parameter, "verify_factor must be >= 1");
+        if (!(verify_factor >= 1.0))
+            throw error(errc::invalid_parameter, "verify_factor must be >= 1");
         if (k_vs < 0 || k_ms < 0 || k_vs + k_ms == 0)
             throw error(errc::invalid_parameter, "k_VS and k_MS must be >= 0 and not both 0");
         if (max_samples == 0) throw error(errc::invalid_parameter, "max_samples must be >= 1");
         if (!(goal_bias >= 0.0 && goal_bias <= 1.0))
             throw error(errc::invalid_parameter, "goal_bias must be in [0, 1]");
-        if (roadmap.neighbors == 0) throw error(errc::invalid_parameter, "k neighbours must be >= 1");
-        if (max_dry_attempts == 0) throw error(errc::invalid_parameter, "max_dry_attempts must be >= 1");
+        if (roadmap.neighbors == 0)
+            throw error(errc::invalid_parameter, "k neighbours must be >= 1");
+        if (max_dry_attempts == 0)
+            throw error(errc::invalid_parameter, "max_dry_attempts must be >= 1");
     }
 };
 

@@ -23,12 +23,17 @@ concept region_family = requires(const F& f, const Q& q, double r) {
     f.initial_region(q, r);
     f.growth_region(q, r);
     f.goal_region(q, r);
-} && samplable_region<decltype(std::declval<const F&>().initial_region(std::declval<const Q&>(), 1.0)), Q> &&
-     samplable_region<decltype(std::declval<const F&>().growth_region(std::declval<const Q&>(), 1.0)), Q> &&
-     samplable_region<decltype(std::declval<const F&>().goal_region(std::declval<const Q&>(), 1.0)), Q>;
+}
+&&samplable_region<decltype(std::declval<const F&>().initial_region(std::declval<const Q&>(), 1.0)),
+                   Q>&&
+    samplable_region<
+        decltype(std::declval<const F&>().growth_region(std::declval<const Q&>(), 1.0)), Q>&&
+        samplable_region<
+            decltype(std::declval<const F&>().goal_region(std::declval<const Q&>(), 1.0)), Q>;
 
 template <eigen_vector Q, projection<Q> Projection = identity_projection,
-          lift<Projection, Q> InitialLift = identity_lift, lift<Projection, Q> GrowthLift = InitialLift>
+          lift<Projection, Q> InitialLift = identity_lift,
+          lift<Projection, Q> GrowthLift = InitialLift>
 class ball_regions {
 public:
     ball_regions() = default;
@@ -36,13 +41,16 @@ public:
         : pos_(std::move(pos)), initial_(std::move(initial)), growth_(std::move(growth)) {}
 
     [[nodiscard]] auto pos(const Q& q) const { return pos_(q).eval(); }
-    [[nodiscard]] projected_ball<Q, Projection, InitialLift> initial_region(const Q& c, double r) const {
+    [[nodiscard]] projected_ball<Q, Projection, InitialLift> initial_region(const Q& c,
+                                                                            double r) const {
         return {c, r, pos_, initial_};
     }
-    [[nodiscard]] projected_ball<Q, Projection, GrowthLift> growth_region(const Q& c, double r) const {
+    [[nodiscard]] projected_ball<Q, Projection, GrowthLift> growth_region(const Q& c,
+                                                                          double r) const {
         return {c, r, pos_, growth_};
     }
-    [[nodiscard]] projected_ball<Q, Projection, InitialLift> goal_region(const Q& c, double r) const {
+    [[nodiscard]] projected_ball<Q, Projection, InitialLift> goal_region(const Q& c,
+                                                                         double r) const {
         return {c, r, pos_, initial_};
     }
 

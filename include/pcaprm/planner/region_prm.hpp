@@ -36,9 +36,8 @@ namespace pcaprm {
 
 template <configuration_space Space, class Checker, class Regions, class Strategy,
           class Index = nanoflann_index<configuration_t<Space>>>
-    requires state_validity_checker<Checker, configuration_t<Space>> &&
-             region_family<Regions, configuration_t<Space>> &&
-             neighbor_index<Index, configuration_t<Space>>
+requires state_validity_checker<Checker, configuration_t<Space>> &&
+    region_family<Regions, configuration_t<Space>> && neighbor_index<Index, configuration_t<Space>>
 class region_prm {
 public:
     using configuration = configuration_t<Space>;
@@ -54,7 +53,8 @@ public:
     // One planning query. Dimension, NaN and bounds problems throw pcaprm::error; a colliding
     // start or goal returns status invalid_start / invalid_goal.
     template <random_engine Rng>
-    [[nodiscard]] result_type solve(const configuration& init, const configuration& goal, Rng& rng) {
+    [[nodiscard]] result_type solve(const configuration& init, const configuration& goal,
+                                    Rng& rng) {
         validate_query(init, "start configuration");
         validate_query(goal, "goal configuration");
         const auto t0 = std::chrono::steady_clock::now();
@@ -75,20 +75,24 @@ public:
         using vertex = typename roadmap<Space, Index>::vertex;
 
         explicit context(region_prm& p)
-            : p_(&p), counted_(*p.checker_, samples_), motion_(*p.space_, *p.checker_, p.params_.resolution),
+            : p_(&p), counted_(*p.checker_, samples_),
+              motion_(*p.space_, *p.checker_, p.params_.resolution),
               fine_(*p.space_, *p.checker_, p.params_.resolution / p.params_.verify_factor),
               roadmap_(*p.space_, p.params_.roadmap), delta_m_(p.params_.delta_i) {}
 
         [[nodiscard]] const Space& space() const noexcept { return *p_->space_; }
         [[nodiscard]] counted_checker<Checker>& checker() noexcept { return counted_; }
-        [[nodiscard]] const region_prm_parameters& parameters() const noexcept { return p_->params_; }
+        [[nodiscard]] const region_prm_parameters& parameters() const noexcept {
+            return p_->params_;
+        }
         [[nodiscard]] roadmap<Space, Index>& graph() noexcept { return roadmap_; }
         [[nodiscard]] const configuration& goal() const noexcept { return roadmap_[goal_]; }
 
         // I_S: radius delta_I around the goal (goal_bias) or a random node of its component.
         template <random_engine Rng>
         [[nodiscard]] auto initial_region(Rng& rng) {
-            const configuration& c = uniform01(rng) < parameters().goal_bias ? goal() : random_goal_node(rng);
+            const configuration& c =
+                uniform01(rng) < parameters().goal_bias ? goal() : random_goal_node(rng);
             return p_->regions_.initial_region(c, parameters().delta_i);
         }
         // M_S: radius delta_M around a random node of the goal's component.
@@ -98,7 +102,8 @@ public:
         }
         // G_S: the baselines' region around the goal (radius delta_G, default delta_R).
         [[nodiscard]] auto goal_region() const {
-            const double r = parameters().delta_g > 0.0 ? parameters().delta_g : parameters().delta_r;
+            const double r =
+                parameters().delta_g > 0.0 ? parameters().delta_g : parameters().delta_r;
             return p_->regions_.goal_region(roadmap_[goal_], r);
         }
 
@@ -117,8 +122,12 @@ public:
             result_type r;
             std::size_t end_checks = 0;
             counted_checker<Checker> ends(*p_->checker_, end_checks);
-            if (!ends.is_valid(init)) return finish(r, plan_status::invalid_start, "start configuration is in collision", end_checks);
-            if (!ends.is_valid(goal)) return finish(r, plan_status::invalid_goal, "goal configuration is in collision", end_checks);
+            if (!ends.is_valid(init))
+                return finish(r, plan_status::invalid_start, "start configuration is in collision",
+                              end_checks);
+            if (!ends.is_valid(goal))
+                return finish(r, plan_status::invalid_goal, "goal configuration is in collision",
+                              end_checks);
 
             init_ = roadmap_.add_vertex(init);
             goal_ = roadmap_.add(goal, motion_);
@@ -159,11 +168,13 @@ public:
             if (solved_) return finish(r, plan_status::solved, "", end_checks);
             if (dry >= prm.max_dry_attempts)
                 return finish(r, plan_status::sampling_stalled,
-                              std::to_string(dry) + " consecutive draws produced nothing to check "
-                                                    "(regions outside the bounds, or lifts failing)",
+                              std::to_string(dry) +
+                                  " consecutive draws produced nothing to check "
+                                  "(regions outside the bounds, or lifts failing)",
                               end_checks);
             return finish(r, plan_status::budget_exhausted,
-                          "no path within " + std::to_string(prm.max_samples) + " collision-checked samples",
+                          "no path within " + std::to_string(prm.max_samples) +
+                              " collision-checked samples",
                           end_checks);
         }
 
@@ -189,7 +200,8 @@ public:
                     const vertex u = (*path)[i - 1], v = (*path)[i];
                     auto& e = roadmap_.edge(u, v);
                     if (e.verified) continue;
-                    if (parameters().verify_factor <= 1.0 || fine_.is_valid(roadmap_[u], roadmap_[v])) {
+                    if (parameters().verify_factor <= 1.0 ||
+                        fine_.is_valid(roadmap_[u], roadmap_[v])) {
                         e.verified = true;
                     } else {
                         roadmap_.remove_edge(u, v);
@@ -205,7 +217,8 @@ public:
             retry_at_edges_ = roadmap_.num_edges() + roadmap_.num_edges() / 8 + 1;
             return false;
         }
-        result_type& finish(result_type& r, plan_status s, std::string msg, std::size_t end_checks) {
+        result_type& finish(result_type& r, plan_status s, std::string msg,
+                            std::size_t end_checks) {
             r.status = s;
             r.message = std::move(msg);
             r.samples = samples_;

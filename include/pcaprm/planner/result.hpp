@@ -17,11 +17,16 @@ enum class plan_status {
 
 [[nodiscard]] constexpr const char* to_string(plan_status s) noexcept {
     switch (s) {
-    case plan_status::solved: return "solved";
-    case plan_status::budget_exhausted: return "budget exhausted";
-    case plan_status::sampling_stalled: return "sampling stalled";
-    case plan_status::invalid_start: return "invalid start";
-    case plan_status::invalid_goal: return "invalid goal";
+    case plan_status::solved:
+        return "solved";
+    case plan_status::budget_exhausted:
+        return "budget exhausted";
+    case plan_status::sampling_stalled:
+        return "sampling stalled";
+    case plan_status::invalid_start:
+        return "invalid start";
+    case plan_status::invalid_goal:
+        return "invalid goal";
     }
     return "unknown";
 }
@@ -29,18 +34,18 @@ enum class plan_status {
 template <class Q>
 struct plan_result {
     plan_status status = plan_status::budget_exhausted;
-    std::vector<Q> path;              // start ... goal, straight segments between waypoints
-    std::size_t samples = 0;          // configurations collision-checked by the samplers
-    std::size_t free_samples = 0;     // of those, free ones added to the roadmap
-    std::size_t nodes = 0;            // roadmap vertices (free samples + start + goal)
+    std::vector<Q> path;          // start ... goal, straight segments between waypoints
+    std::size_t samples = 0;      // configurations collision-checked by the samplers
+    std::size_t free_samples = 0; // of those, free ones added to the roadmap
+    std::size_t nodes = 0;        // roadmap vertices (free samples + start + goal)
     std::size_t edges = 0;
-    std::size_t motion_checks = 0;    // segments validated
+    std::size_t motion_checks = 0;        // segments validated
     std::size_t motion_config_checks = 0; // configurations checked inside those segments
     std::size_t collision_checks = 0; // all single-configuration checks (samples + motions + ends)
     std::size_t pca_set_size = 0;     // |S| at the end (PCA strategy)
     std::size_t rejected_edges = 0;   // edges removed by the final-path verification
     double time_s = 0.0;
-    std::string message;              // human-readable reason on failure
+    std::string message; // human-readable reason on failure
 
     [[nodiscard]] bool solved() const noexcept { return status == plan_status::solved; }
 };

@@ -15,7 +15,8 @@ class box_region {
 public:
     using configuration = Eigen::Matrix<double, Dim, 1>;
 
-    box_region(configuration lower, configuration upper) : lower_(std::move(lower)), upper_(std::move(upper)) {
+    box_region(configuration lower, configuration upper)
+        : lower_(std::move(lower)), upper_(std::move(upper)) {
         detail::require_dimension(upper_, lower_.size(), "box_region upper corner");
         detail::require_finite(lower_, "box_region lower corner");
         detail::require_finite(upper_, "box_region upper corner");
@@ -30,7 +31,8 @@ public:
     template <random_engine Rng>
     [[nodiscard]] std::optional<configuration> sample(Rng& rng) const {
         configuration q(lower_.size());
-        for (Eigen::Index i = 0; i < q.size(); ++i) q[i] = uniform(rng, lower_[i], upper_[i]);
+        for (Eigen::Index i = 0; i < q.size(); ++i)
+            q[i] = uniform(rng, lower_[i], upper_[i]);
         return q;
     }
 

@@ -58,7 +58,8 @@ public:
     template <random_engine Rng>
     [[nodiscard]] std::optional<configuration> sample(Rng& rng) const {
         configuration u(centre_.size());
-        for (Eigen::Index j = 0; j < u.size(); ++j) u[j] = uniform(rng, -half_widths_[j], half_widths_[j]);
+        for (Eigen::Index j = 0; j < u.size(); ++j)
+            u[j] = uniform(rng, -half_widths_[j], half_widths_[j]);
         return configuration(centre_ + axes_ * u);
     }
 
@@ -68,7 +69,8 @@ public:
     [[nodiscard]] double volume() const noexcept { return (2.0 * half_widths_.array()).prod(); }
 
 private:
-    static configuration half_widths_of(const principal_components<Dim>& pc, const pca_box_options& opt) {
+    static configuration half_widths_of(const principal_components<Dim>& pc,
+                                        const pca_box_options& opt) {
         detail::require_positive(opt.half_width_sigmas, "pca_box half_width_sigmas");
         detail::require_positive(opt.min_half_width, "pca_box min_half_width");
         return (opt.half_width_sigmas * pc.sigmas.array()).max(opt.min_half_width).matrix();

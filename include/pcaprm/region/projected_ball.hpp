@@ -26,7 +26,10 @@ using projected_t =
     std::remove_cvref_t<decltype(std::declval<const P&>()(std::declval<const Q&>()).eval())>;
 
 template <class P, class Q>
-concept projection = requires(const P& p, const Q& q) { p(q).eval(); } && eigen_vector<projected_t<P, Q>>;
+concept projection = requires(const P& p, const Q& q) {
+    p(q).eval();
+}
+&&eigen_vector<projected_t<P, Q>>;
 
 // lift(point, centre_configuration, rng) -> optional configuration whose projection is `point`.
 template <class L, class P, class Q, class Rng = std::mt19937_64>
@@ -37,13 +40,17 @@ concept lift = requires(const L& l, const projected_t<P, Q>& x, const Q& centre,
 // pos(c) = c.
 struct identity_projection {
     template <class Q>
-    [[nodiscard]] const Q& operator()(const Q& q) const noexcept { return q; }
+    [[nodiscard]] const Q& operator()(const Q& q) const noexcept {
+        return q;
+    }
 };
 
 // For identity_projection: the point is the configuration.
 struct identity_lift {
     template <class Q, random_engine Rng>
-    [[nodiscard]] std::optional<Q> operator()(const Q& x, const Q&, Rng&) const { return x; }
+    [[nodiscard]] std::optional<Q> operator()(const Q& x, const Q&, Rng&) const {
+        return x;
+    }
 };
 
 template <eigen_vector Q, projection<Q> Projection = identity_projection,

@@ -8,8 +8,10 @@
 //
 // Smallest models:
 //   struct everywhere { bool contains(const Eigen::Vector2d&) const { return true; } };
-//   struct dot { std::optional<Eigen::Vector2d> sample(auto&) const { return Eigen::Vector2d(0.5, 0.5); }
-//                bool contains(const Eigen::Vector2d& q) const { return q == Eigen::Vector2d(0.5, 0.5); } };
+//   struct dot { std::optional<Eigen::Vector2d> sample(auto&) const { return Eigen::Vector2d(0.5,
+//   0.5); }
+//                bool contains(const Eigen::Vector2d& q) const { return q == Eigen::Vector2d(0.5,
+//                0.5); } };
 #include <concepts>
 #include <optional>
 #include <random>

@@ -26,7 +26,7 @@
 namespace pcaprm {
 
 struct roadmap_parameters {
-    std::size_t neighbors = 10;                                      // k of k-nearest
+    std::size_t neighbors = 10;                                       // k of k-nearest
     double max_edge_length = std::numeric_limits<double>::infinity(); // distance threshold
     bool connect_same_component = false;
 };
@@ -54,7 +54,8 @@ public:
         : space_(&space), params_(params), index_(space.dim()),
           components_(boost::get(&roadmap_vertex<configuration>::rank, graph_),
                       boost::get(&roadmap_vertex<configuration>::parent, graph_)) {
-        if (params_.neighbors == 0) throw error(errc::invalid_parameter, "roadmap needs k >= 1 neighbours");
+        if (params_.neighbors == 0)
+            throw error(errc::invalid_parameter, "roadmap needs k >= 1 neighbours");
         detail::require_positive(params_.max_edge_length, "roadmap max_edge_length");
     }
     roadmap(const roadmap&) = delete; // the disjoint-sets maps point into graph_
@@ -99,7 +100,8 @@ public:
         if (!same_component(a, b)) return std::nullopt;
         const std::size_t n = boost::num_vertices(graph_);
         pred_.resize(n);
-        for (std::size_t i = 0; i < n; ++i) pred_[i] = static_cast<vertex>(i);
+        for (std::size_t i = 0; i < n; ++i)
+            pred_[i] = static_cast<vertex>(i);
         dist_.assign(n, std::numeric_limits<double>::infinity());
         const configuration& target = graph_[b].q;
         auto heuristic = [&](vertex v) { return space_->distance(graph_[v].q, target); };
@@ -126,12 +128,15 @@ public:
     [[nodiscard]] std::vector<configuration> configurations(const std::vector<vertex>& path) const {
         std::vector<configuration> qs;
         qs.reserve(path.size());
-        for (vertex v : path) qs.push_back(graph_[v].q);
+        for (vertex v : path)
+            qs.push_back(graph_[v].q);
         return qs;
     }
 
     // Final-path verification support: edges found invalid at a finer resolution are removed.
-    [[nodiscard]] roadmap_edge& edge(vertex u, vertex v) { return graph_[boost::edge(u, v, graph_).first]; }
+    [[nodiscard]] roadmap_edge& edge(vertex u, vertex v) {
+        return graph_[boost::edge(u, v, graph_).first];
+    }
     void remove_edge(vertex u, vertex v) { boost::remove_edge(u, v, graph_); }
 
     [[nodiscard]] std::size_t num_vertices() const noexcept { return boost::num_vertices(graph_); }
@@ -169,7 +174,9 @@ private:
         std::vector<vertex>().swap(from);
     }
 
-    using rank_map = typename boost::property_map<graph_type, std::size_t roadmap_vertex<configuration>::*>::type;
+    using rank_map =
+        typename boost::property_map<graph_type,
+                                     std::size_t roadmap_vertex<configuration>::*>::type;
 
     const Space* space_;
     roadmap_parameters params_;

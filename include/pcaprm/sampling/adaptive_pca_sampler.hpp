@@ -94,8 +94,10 @@ std::vector<configuration_t<Space>> pca_based_sampling(adaptive_pca_sampler<Dim>
                                                        counted_checker<Checker>& checker, Rng& rng,
                                                        std::size_t budget, Accept&& accept) {
     if (!sampler.ready())
-        throw error(errc::too_few_samples, "pca_based_sampling needs an initial set S of at least d "
-                                           "free samples, has " + std::to_string(sampler.set_size()));
+        throw error(errc::too_few_samples,
+                    "pca_based_sampling needs an initial set S of at least d "
+                    "free samples, has " +
+                        std::to_string(sampler.set_size()));
     std::vector<configuration_t<Space>> free;
     const std::size_t start = checker.count();
     std::size_t dry = 0;
@@ -111,10 +113,9 @@ std::vector<configuration_t<Space>> pca_based_sampling(adaptive_pca_sampler<Dim>
 }
 
 template <int Dim, configuration_space Space, class Checker, random_engine Rng>
-std::vector<configuration_t<Space>> pca_based_sampling(adaptive_pca_sampler<Dim>& sampler,
-                                                       const Space& space,
-                                                       counted_checker<Checker>& checker, Rng& rng,
-                                                       std::size_t budget) {
+std::vector<configuration_t<Space>>
+pca_based_sampling(adaptive_pca_sampler<Dim>& sampler, const Space& space,
+                   counted_checker<Checker>& checker, Rng& rng, std::size_t budget) {
     return pca_based_sampling(sampler, space, checker, rng, budget,
                               [](const configuration_t<Space>&) { return true; });
 }

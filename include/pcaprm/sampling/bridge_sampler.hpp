@@ -22,7 +22,8 @@ public:
         : sigma_(std::move(sigma)), points_(bridge_points) {
         if (!(sigma_.array() > 0.0).all())
             throw error(errc::non_positive_radius, "bridge_sampler sigma must be > 0");
-        if (points_ < 1) throw error(errc::invalid_parameter, "bridge_sampler needs >= 1 bridge point");
+        if (points_ < 1)
+            throw error(errc::invalid_parameter, "bridge_sampler needs >= 1 bridge point");
     }
 
     template <configuration_space Space, class R, class Checker, random_engine Rng>

@@ -8,7 +8,8 @@
 // Smallest model:
 //   struct first_draw { template <class R, class S, class C, class G>
 //     std::optional<typename S::configuration> sample(const R& r, const S& s, C& c, G& g) const {
-//       auto q = draw_in_bounds(r, s, g); if (q && c.is_valid(*q)) return q; return std::nullopt; } };
+//       auto q = draw_in_bounds(r, s, g); if (q && c.is_valid(*q)) return q; return std::nullopt; }
+//       };
 #include <concepts>
 #include <cstddef>
 #include <optional>
@@ -21,20 +22,21 @@
 namespace pcaprm {
 
 template <class S, class R, class Space, class Checker, class Rng = std::mt19937_64>
-concept region_sampler =
-    configuration_space<Space> && samplable_region<R, configuration_t<Space>, Rng> &&
+concept region_sampler = configuration_space<Space> &&
+    samplable_region<R, configuration_t<Space>, Rng> &&
     requires(const S& s, const R& r, const Space& space, counted_checker<Checker>& c, Rng& rng) {
-        { s.sample(r, space, c, rng) } -> std::same_as<std::optional<configuration_t<Space>>>;
-    };
+    { s.sample(r, space, c, rng) } -> std::same_as<std::optional<configuration_t<Space>>>;
+};
 
 // How many region draws a sampler may reject (out of bounds, failed lift) before giving up.
 inline constexpr std::size_t default_max_draws = 100;
 
 // A draw from r inside the space bounds, or nothing after max_draws rejected draws.
 template <configuration_space Space, class R, random_engine Rng>
-    requires samplable_region<R, configuration_t<Space>, Rng>
+requires samplable_region<R, configuration_t<Space>, Rng>
 [[nodiscard]] std::optional<configuration_t<Space>>
-draw_in_bounds(const R& r, const Space& space, Rng& rng, std::size_t max_draws = default_max_draws) {
+draw_in_bounds(const R& r, const Space& space, Rng& rng,
+               std::size_t max_draws = default_max_draws) {
     for (std::size_t i = 0; i < max_draws; ++i) {
         auto q = r.sample(rng);
         if (q && q->allFinite() && in_bounds(space, *q)) return q;

@@ -18,14 +18,16 @@ public:
     using configuration = Eigen::Matrix<double, Dim, 1>;
     static constexpr int dimension = Dim;
 
-    box_space(configuration lower, configuration upper) : lower_(std::move(lower)), upper_(std::move(upper)) {
+    box_space(configuration lower, configuration upper)
+        : lower_(std::move(lower)), upper_(std::move(upper)) {
         detail::require_dimension(upper_, lower_.size(), "box_space upper bound");
         if (Dim != Eigen::Dynamic) detail::require_dimension(lower_, Dim, "box_space lower bound");
         if (lower_.size() == 0) throw error(errc::invalid_parameter, "box_space of dimension 0");
         detail::require_finite(lower_, "box_space lower bound");
         detail::require_finite(upper_, "box_space upper bound");
         if (!(upper_.array() > lower_.array()).all())
-            throw error(errc::invalid_parameter, "box_space needs lower < upper in every coordinate");
+            throw error(errc::invalid_parameter,
+                        "box_space needs lower < upper in every coordinate");
     }
 
     // [0,1]^dim; dim defaults to Dim for fixed-size spaces.
@@ -38,7 +40,9 @@ public:
                          configuration::Ones(static_cast<Eigen::Index>(dim)));
     }
 
-    [[nodiscard]] std::size_t dim() const noexcept { return static_cast<std::size_t>(lower_.size()); }
+    [[nodiscard]] std::size_t dim() const noexcept {
+        return static_cast<std::size_t>(lower_.size());
+    }
     [[nodiscard]] const configuration& lower() const noexcept { return lower_; }
     [[nodiscard]] const configuration& upper() const noexcept { return upper_; }
 

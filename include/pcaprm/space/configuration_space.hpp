@@ -20,18 +20,19 @@ concept eigen_vector = std::derived_from<Q, Eigen::MatrixBase<Q>> && Q::ColsAtCo
                        std::same_as<typename Q::Scalar, double>;
 
 template <class S>
-concept configuration_space =
-    requires { typename S::configuration; } && eigen_vector<typename S::configuration> &&
-    requires(const S& s, const typename S::configuration& a, const typename S::configuration& b,
-             double t) {
-        // Compile-time dimension (Eigen::Dynamic if only known at run time).
-        { S::dimension } -> std::convertible_to<int>;
-        { s.dim() } -> std::convertible_to<std::size_t>;
-        { s.lower() } -> std::convertible_to<typename S::configuration>;
-        { s.upper() } -> std::convertible_to<typename S::configuration>;
-        { s.distance(a, b) } -> std::convertible_to<double>;
-        { s.interpolate(a, b, t) } -> std::convertible_to<typename S::configuration>;
-    };
+concept configuration_space = requires {
+    typename S::configuration;
+}
+&&eigen_vector<typename S::configuration>&& requires(const S& s, const typename S::configuration& a,
+                                                     const typename S::configuration& b, double t) {
+    // Compile-time dimension (Eigen::Dynamic if only known at run time).
+    { S::dimension } -> std::convertible_to<int>;
+    { s.dim() } -> std::convertible_to<std::size_t>;
+    { s.lower() } -> std::convertible_to<typename S::configuration>;
+    { s.upper() } -> std::convertible_to<typename S::configuration>;
+    { s.distance(a, b) } -> std::convertible_to<double>;
+    { s.interpolate(a, b, t) } -> std::convertible_to<typename S::configuration>;
+};
 
 template <configuration_space S>
 using configuration_t = typename S::configuration;

@@ -25,7 +25,7 @@ public:
         : checker_(&checker), counter_(&counter) {}
 
     template <class Q>
-        requires state_validity_checker<Checker, Q>
+    requires state_validity_checker<Checker, Q>
     [[nodiscard]] bool is_valid(const Q& q) {
         ++*counter_;
         return static_cast<bool>(checker_->is_valid(q));
