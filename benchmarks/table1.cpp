@@ -1,0 +1,247 @@
+// Table 1 of Rosell et al. (Autonomous Robots 2013): for each task and sampler, R planning runs
+// with per-run seeds derived from --seed, then mean and median collision-checked samples, success
+// rate and mean time of the successful runs, next to the paper's numbers.
+//
+//   bench_table1 --runs 72 --threads 2 --json table1.json --csv table1.csv --ompl-log table1.log
+//   bench_table1 --shard 0/4 --json s0.json   ...   bench_table1 --merge s0.json s1.json ...
+//
+// Each run goes through bench::plan_grasp_timed (pcaprm::robots::plan_grasp with the collision
+// checker timed; --untimed calls plan_grasp itself). Records are independent of --threads.
+#include <CLI/CLI.hpp>
+
+#include "bench_common.hpp"
+
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace {
+
+struct paper_row {
+    double mean_samples, success, time_s;
+};
+
+// Table 1 of the paper (72 runs; times on the authors' 2013 machine).
+std::optional<paper_row> paper(const std::string& task, const std::string& sampler) {
+    static const std::map<std::pair<std::string, std::string>, paper_row> t{
+        {{"t-object", "pca"}, {1240, 1.00, 43.1}},
+        {{"t-object", "gaussian"}, {15740, 0.76, 1558.3}},
+        {{"t-object", "bridge"}, {15586, 0.79, 1627.8}},
+        {{"yellow-can", "pca"}, {12307, 1.00, 269.9}},
+        {{"yellow-can", "gaussian"}, {20778, 0.85, 1264.0}},
+        {{"yellow-can", "bridge"}, {21595, 0.76, 1245.5}},
+    };
+    const auto it = t.find({task, sampler});
+    if (it == t.end()) return std::nullopt;
+    return it->second;
+}
+
+struct summary {
+    std::size_t runs = 0, solved = 0;
+    double mean_samples = 0, median_samples = 0, p90_samples = 0, mean_time_solved = 0,
+           median_time = 0, median_time_solved = 0, collision_share = 0, mean_time = 0;
+};
+
+summary summarize(const std::vector<const bench::record*>& rs) {
+    summary s;
+    std::vector<double> samples, time_all, time_solved;
+    double coll = 0, total = 0;
+    for (const auto* r : rs) {
+        ++s.runs;
+        samples.push_back(static_cast<double>(r->samples));
+        time_all.push_back(r->time_s);
+        if (r->solved) {
+            ++s.solved;
+            time_solved.push_back(r->time_s);
+        }
+        coll += r->collision_time_s;
+        total += r->time_s;
+    }
+    s.mean_samples = bench::mean(samples);
+    s.median_samples = bench::median(samples);
+    s.p90_samples = bench::quantile(samples, 0.9);
+    s.mean_time = bench::mean(time_all);
+    s.median_time = bench::median(time_all);
+    s.mean_time_solved = bench::mean(time_solved);
+    s.median_time_solved = bench::median(time_solved);
+    s.collision_share = total > 0 ? coll / total : 0.0;
+    return s;
+}
+
+void print_table(const std::vector<bench::record>& rs, const std::vector<std::string>& tasks,
+                 const std::vector<std::string>& samplers, const nlohmann::json& config) {
+    std::printf("Table 1 (Rosell et al. 2013): %d runs per cell, k_VS %d, k_MS %d, max %zu "
+                "collision-checked samples, --seed %llu\n",
+                config.value("runs", 0), config.value("k_vs", 0), config.value("k_ms", 0),
+                config.value("max_samples", std::size_t{0}),
+                static_cast<unsigned long long>(config.value("seed", std::uint64_t{0})));
+    std::printf("samples = collision-checked samples of the samplers; time = mean over solved "
+                "runs [s]; coll = share of planning time in collision checks\n");
+    for (const auto& task : tasks) {
+        std::map<std::string, summary> sum;
+        for (const auto& s : samplers) {
+            std::vector<const bench::record*> g;
+            for (const auto& r : rs)
+                if (r.j.task == task && r.j.sampler == s) g.push_back(&r);
+            if (!g.empty()) sum[s] = summarize(g);
+        }
+        std::printf("\n%s\n", task.c_str());
+        std::printf("%-9s | %9s %9s %9s %5s %9s %9s %9s %6s %6s | %9s %5s %8s %6s\n", "sampler",
+                    "mean smp", "med smp", "p90 smp", "succ", "time(ok)", "med t(ok)", "med t(all)",
+                    "coll", "PCA/x", "paper smp", "succ", "time", "PCA/x");
+        const auto pca = sum.find("pca");
+        const auto ppca = paper(task, "pca");
+        for (const auto& s : samplers) {
+            if (!sum.count(s)) continue;
+            const summary& m = sum[s];
+            char ratio[16] = "", pratio[16] = "", prow[64] = "";
+            if (pca != sum.end() && s != "pca")
+                std::snprintf(ratio, sizeof ratio, "%.3f",
+                              pca->second.mean_samples / m.mean_samples);
+            const auto p = paper(task, s);
+            if (p) {
+                std::snprintf(prow, sizeof prow, "%9.0f %4.0f%% %8.1f", p->mean_samples,
+                              100.0 * p->success, p->time_s);
+                if (ppca && s != "pca")
+                    std::snprintf(pratio, sizeof pratio, "%.3f",
+                                  ppca->mean_samples / p->mean_samples);
+            } else {
+                std::snprintf(prow, sizeof prow, "%9s %5s %8s", "-", "-", "-");
+            }
+            std::printf("%-9s | %9.0f %9.0f %9.0f %4.0f%% %9.4f %9.4f %9.4f %5.1f%% %6s | %s %6s\n",
+                        s.c_str(), m.mean_samples, m.median_samples, m.p90_samples,
+                        100.0 * static_cast<double>(m.solved) / static_cast<double>(m.runs),
+                        m.mean_time_solved, m.median_time_solved, m.median_time,
+                        100.0 * m.collision_share, ratio, prow, pratio);
+        }
+    }
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"Table 1 of Rosell et al. (Autonomous Robots 2013) on the TX90 + SAH tasks"};
+    std::string tasks_arg = "t-object,yellow-can", samplers_arg = "pca,gaussian,bridge,uniform";
+    std::size_t runs = 72, max_samples = 40000;
+    std::uint64_t seed = 1;
+    int k_vs = 10, k_ms = 1;
+    unsigned threads = std::max(1u, std::thread::hardware_concurrency());
+    std::string shard_arg = "0/1", csv, json, ompl_log;
+    std::vector<std::string> merge;
+    bool untimed = false, quiet = false;
+    app.add_option("--tasks", tasks_arg, "Comma-separated tasks")->capture_default_str();
+    app.add_option("--samplers", samplers_arg,
+                   "Comma-separated samplers (pca, gaussian, bridge, "
+                   "uniform)")
+        ->capture_default_str();
+    app.add_option("--runs", runs, "Runs per task and sampler")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    app.add_option("--seed", seed, "Base seed; run i uses bench::run_seed(seed, i)")
+        ->capture_default_str();
+    app.add_option("--k-vs", k_vs, "Draws from V_S per round")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    app.add_option("--k-ms", k_ms, "Draws from M_S per round")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    app.add_option("--max-samples", max_samples, "Collision-checked sample budget per run")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    app.add_option("--threads", threads, "Worker threads")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    app.add_option("--shard", shard_arg, "Run only jobs j with j % N == i")->capture_default_str();
+    app.add_option("--csv", csv, "Per-run records as CSV");
+    app.add_option("--json", json, "Per-run records and the configuration as JSON");
+    app.add_option("--ompl-log", ompl_log,
+                   "OMPL benchmark log (one file per task: FILE -> FILE.<task>.log if several)");
+    app.add_option("--merge", merge, "Merge these JSON outputs of shards instead of running")
+        ->expected(1, -1);
+    app.add_flag("--untimed", untimed,
+                 "Call pcaprm::robots::plan_grasp directly (no collision timing)");
+    app.add_flag("--quiet", quiet, "No progress line");
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e);
+    }
+
+    try {
+        nlohmann::json config;
+        std::vector<bench::record> records;
+        double wall = 0.0;
+        if (!merge.empty()) {
+            records = bench::merge_json(merge, config);
+        } else {
+            const auto tasks = bench::split(tasks_arg), samplers = bench::split(samplers_arg);
+            for (const auto& t : tasks)
+                if (!pcaprm::tasks::task_by_name(t))
+                    throw std::invalid_argument("unknown task " + t);
+            for (const auto& s : samplers)
+                if (!pcaprm::robots::sampler_kind_from_name(s))
+                    throw std::invalid_argument("unknown sampler " + s);
+            if (k_vs + k_ms == 0) throw std::invalid_argument("--k-vs, --k-ms both 0");
+            const auto sh = bench::parse_shard(shard_arg);
+            // Job order: run-major, so every sampler progresses alike (machine drift, sharding).
+            std::vector<bench::job> all;
+            for (std::size_t r = 0; r < runs; ++r)
+                for (const auto& t : tasks)
+                    for (const auto& s : samplers)
+                        all.push_back({all.size(), t, s, r, bench::run_seed(seed, r), k_vs, k_ms,
+                                       max_samples});
+            config = {{"experiment", "table1"},
+                      {"tasks", tasks},
+                      {"samplers", samplers},
+                      {"runs", runs},
+                      {"seed", seed},
+                      {"k_vs", k_vs},
+                      {"k_ms", k_ms},
+                      {"max_samples", max_samples},
+                      {"total_jobs", all.size()},
+                      {"timed", !untimed}};
+            const auto mine = bench::select_shard(all, sh);
+            const auto t0 = bench::clock_type::now();
+            records = bench::run_all(
+                mine, threads, [&](const bench::job& j) { return bench::run_job(j, !untimed); },
+                "table1", !quiet);
+            wall = std::chrono::duration<double>(bench::clock_type::now() - t0).count();
+            config["threads"] = threads;
+            config["shard"] = shard_arg;
+            std::fprintf(stderr, "%zu runs in %.1f s wall on %u threads\n", records.size(), wall,
+                         threads);
+        }
+        const auto tasks = config.at("tasks").get<std::vector<std::string>>();
+        const auto samplers = config.at("samplers").get<std::vector<std::string>>();
+        print_table(records, tasks, samplers, config);
+        if (!csv.empty()) bench::write_csv(csv, records);
+        if (!json.empty()) {
+            nlohmann::json c = config;
+            c["wall_s"] = wall;
+            bench::write_json(json, c, records);
+        }
+        if (!ompl_log.empty()) {
+            for (const auto& t : tasks) {
+                std::vector<bench::record> rt;
+                double total = 0;
+                for (const auto& r : records)
+                    if (r.j.task == t) {
+                        rt.push_back(r);
+                        total += r.time_s;
+                    }
+                bench::write_ompl_log(
+                    bench::per_task_file(ompl_log, t, tasks.size() > 1), "pcaprm_table1_" + t,
+                    config.dump(), config.value("seed", std::uint64_t{1}), rt,
+                    [](const bench::record& r) { return "pcaprm_prm_" + r.j.sampler; }, total);
+            }
+        }
+    } catch (const std::exception& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return 2;
+    }
+    return 0;
+}
