@@ -1,0 +1,190 @@
+// Fig. 6 of Rosell et al. (Autonomous Robots 2013): success rate of the PCA-based PRM over a
+// k_MS x k_VS grid in [1, 20], 29 runs per cell, with a small budget (2,000 collision-checked
+// samples for t-object, 10,000 for yellow-can).
+//
+//   bench_fig6 --grid 1,5,10,15,20 --threads 2 --json fig6.json
+//   bench_fig6 --shard 1/8 --json s1.json   ...   bench_fig6 --merge s*.json --json fig6.json
+#include <CLI/CLI.hpp>
+
+#include "bench_common.hpp"
+
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace {
+
+std::vector<int> parse_grid(const std::string& s) {
+    std::vector<int> g;
+    for (const auto& x : bench::split(s)) {
+        const auto dash = x.find('-');
+        if (dash != std::string::npos && dash > 0) {
+            const int a = std::stoi(x.substr(0, dash)), b = std::stoi(x.substr(dash + 1));
+            for (int i = a; i <= b; ++i)
+                g.push_back(i);
+        } else {
+            g.push_back(std::stoi(x));
+        }
+    }
+    for (int v : g)
+        if (v < 1 || v > 20) throw std::invalid_argument("--grid values must be in [1, 20]");
+    return g;
+}
+
+void print_grid(const std::vector<bench::record>& rs, const nlohmann::json& config) {
+    const auto tasks = config.at("tasks").get<std::vector<std::string>>();
+    const auto grid = config.at("grid").get<std::vector<int>>();
+    const auto sampler = config.at("sampler").get<std::string>();
+    for (const auto& task : tasks) {
+        std::map<std::pair<int, int>, std::pair<int, int>> cell; // (k_ms, k_vs) -> solved, runs
+        std::size_t budget = 0;
+        for (const auto& r : rs) {
+            if (r.j.task != task) continue;
+            auto& c = cell[{r.j.k_ms, r.j.k_vs}];
+            c.first += r.solved ? 1 : 0;
+            ++c.second;
+            budget = r.j.max_samples;
+        }
+        std::printf("\n%s, sampler %s, max %zu samples: success rate [%%], rows k_MS, columns "
+                    "k_VS\n",
+                    task.c_str(), sampler.c_str(), budget);
+        std::printf("k_MS\\k_VS");
+        for (int kv : grid)
+            std::printf(" %4d", kv);
+        std::printf("\n");
+        for (int km : grid) {
+            std::printf("%9d", km);
+            for (int kv : grid) {
+                const auto it = cell.find({km, kv});
+                if (it == cell.end() || it->second.second == 0)
+                    std::printf(" %4s", "-");
+                else
+                    std::printf(" %4.0f",
+                                100.0 * it->second.first / static_cast<double>(it->second.second));
+            }
+            std::printf("\n");
+        }
+    }
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"Fig. 6 of Rosell et al. (Autonomous Robots 2013): success over k_MS x k_VS"};
+    std::string tasks_arg = "t-object,yellow-can", sampler = "pca", grid_arg = "1-20";
+    std::size_t runs = 29, max_t = 2000, max_can = 10000;
+    std::uint64_t seed = 1;
+    unsigned threads = std::max(1u, std::thread::hardware_concurrency());
+    std::string shard_arg = "0/1", csv, json, ompl_log;
+    std::vector<std::string> merge;
+    bool quiet = false;
+    app.add_option("--tasks", tasks_arg, "Comma-separated tasks")->capture_default_str();
+    app.add_option("--sampler", sampler, "Sampler in the V_S slot")
+        ->check(CLI::IsMember({"pca", "gaussian", "bridge", "uniform"}))
+        ->capture_default_str();
+    app.add_option("--grid", grid_arg, "k values for both axes: list and ranges, e.g. 1,5,10-12")
+        ->capture_default_str();
+    app.add_option("--runs", runs, "Runs per cell")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    app.add_option("--seed", seed, "Base seed; run i uses bench::run_seed(seed, i)")
+        ->capture_default_str();
+    app.add_option("--max-samples-t-object", max_t, "Budget for t-object tasks")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    app.add_option("--max-samples-yellow-can", max_can, "Budget for yellow-can")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    app.add_option("--threads", threads, "Worker threads")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    app.add_option("--shard", shard_arg, "Run only jobs j with j % N == i")->capture_default_str();
+    app.add_option("--csv", csv, "Per-run records as CSV");
+    app.add_option("--json", json, "Per-run records and the configuration as JSON");
+    app.add_option("--ompl-log", ompl_log,
+                   "OMPL benchmark log (one planner per grid cell; FILE.<task>.log if several)");
+    app.add_option("--merge", merge, "Merge these JSON outputs of shards instead of running")
+        ->expected(1, -1);
+    app.add_flag("--quiet", quiet, "No progress line");
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e);
+    }
+
+    try {
+        nlohmann::json config;
+        std::vector<bench::record> records;
+        double wall = 0.0;
+        if (!merge.empty()) {
+            records = bench::merge_json(merge, config);
+        } else {
+            const auto tasks = bench::split(tasks_arg);
+            const auto grid = parse_grid(grid_arg);
+            for (const auto& t : tasks)
+                if (!pcaprm::tasks::task_by_name(t))
+                    throw std::invalid_argument("unknown task " + t);
+            const auto sh = bench::parse_shard(shard_arg);
+            std::vector<bench::job> all;
+            for (std::size_t r = 0; r < runs; ++r)
+                for (const auto& t : tasks)
+                    for (int km : grid)
+                        for (int kv : grid)
+                            all.push_back({all.size(), t, sampler, r, bench::run_seed(seed, r), kv,
+                                           km, t == "yellow-can" ? max_can : max_t});
+            config = {{"experiment", "fig6"},
+                      {"tasks", tasks},
+                      {"sampler", sampler},
+                      {"grid", grid},
+                      {"runs", runs},
+                      {"seed", seed},
+                      {"max_samples_t_object", max_t},
+                      {"max_samples_yellow_can", max_can},
+                      {"total_jobs", all.size()}};
+            const auto mine = bench::select_shard(all, sh);
+            const auto t0 = bench::clock_type::now();
+            records = bench::run_all(
+                mine, threads, [](const bench::job& j) { return bench::run_job(j, true); }, "fig6",
+                !quiet);
+            wall = std::chrono::duration<double>(bench::clock_type::now() - t0).count();
+            config["threads"] = threads;
+            config["shard"] = shard_arg;
+            std::fprintf(stderr, "%zu runs in %.1f s wall on %u threads\n", records.size(), wall,
+                         threads);
+        }
+        print_grid(records, config);
+        if (!csv.empty()) bench::write_csv(csv, records);
+        if (!json.empty()) {
+            nlohmann::json c = config;
+            c["wall_s"] = wall;
+            bench::write_json(json, c, records);
+        }
+        if (!ompl_log.empty()) {
+            const auto tasks = config.at("tasks").get<std::vector<std::string>>();
+            for (const auto& t : tasks) {
+                std::vector<bench::record> rt;
+                double total = 0;
+                for (const auto& r : records)
+                    if (r.j.task == t) {
+                        rt.push_back(r);
+                        total += r.time_s;
+                    }
+                bench::write_ompl_log(
+                    bench::per_task_file(ompl_log, t, tasks.size() > 1), "pcaprm_fig6_" + t,
+                    config.dump(), config.value("seed", std::uint64_t{1}), rt,
+                    [](const bench::record& r) {
+                        return "pcaprm_prm_" + r.j.sampler + "_kms" + std::to_string(r.j.k_ms) +
+                               "_kvs" + std::to_string(r.j.k_vs);
+                    },
+                    total);
+            }
+        }
+    } catch (const std::exception& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return 2;
+    }
+    return 0;
+}
