@@ -29,7 +29,7 @@ tally run(const scenarios::oblique_slot<D>& world, Strategy strategy) {
     const auto space = box_space<D>::unit_cube();
     region_prm_parameters p;
     p.max_samples = budget;
-    p.resolution = 0.005; // a sixth of the slot width
+    p.resolution = 0.0025; // a twelfth of the slot width
     std::vector<double> samples;
     tally t;
     for (unsigned seed = 0; seed < seeds; ++seed) {
@@ -44,16 +44,14 @@ tally run(const scenarios::oblique_slot<D>& world, Strategy strategy) {
     return t;
 }
 
-// min_solved: the measured success rate is below the 95% in 6-D and 11-D (39/50 and 42/50
-// at this commit, see docs/narrow_passage.md); the threshold guards against regressions.
 template <int D>
 void compare(int narrow_dims, int min_solved, bool expect_ratio) {
     using Q = Eigen::Matrix<double, D, 1>;
     typename scenarios::oblique_slot<D>::options o;
     o.narrow_dims = narrow_dims; // width 0.03, length 0.15: defaults
     const scenarios::oblique_slot<D> world(D, o);
-    const Q sigma = Q::Constant(o.width); // Gaussian / bridge spread: the slot width
-    const tally pca = run<D>(world, pca_sampling<D>{});
+    const Q sigma = Q::Constant(o.width);               // Gaussian / bridge spread: the slot width
+    const tally pca = run<D>(world, pca_sampling<D>{}); // defaults: box +-3 sigma
     const tally gauss = run<D>(world, gaussian_sampling<D>{sigma});
     const tally bridge = run<D>(world, bridge_sampling<D>{sigma});
     const tally uni = run<D>(world, uniform_sampling{});
@@ -71,16 +69,16 @@ void compare(int narrow_dims, int min_solved, bool expect_ratio) {
 } // namespace
 
 TEST_CASE(
-    "narrow oblique slot, 6-D: PCA solves >= 70% with >= 3x fewer samples than every baseline") {
-    compare<6>(5, 35, true);
+    "narrow oblique slot, 6-D: PCA solves >= 95% with >= 3x fewer samples than every baseline") {
+    compare<6>(5, 48, true);
 }
 TEST_CASE(
-    "narrow oblique slot, 11-D: PCA solves >= 70% with >= 3x fewer samples than every baseline") {
-    compare<11>(5, 35, true);
+    "narrow oblique slot, 11-D: PCA solves >= 95% with >= 3x fewer samples than every baseline") {
+    compare<11>(5, 48, true);
 }
 // In 2-D a corridor is found cheaply by every local sampler (the M_S ball around the goal hits it
-// a third of the time), so the 3x ratio does not hold there and is not asserted; see
+// often), so the 3x ratio does not hold there and is not asserted; see
 // docs/narrow_passage.md for the measured numbers.
-TEST_CASE("narrow oblique corridor, 2-D: PCA solves >= 90%") {
-    compare<2>(1, 45, false);
+TEST_CASE("narrow oblique corridor, 2-D: PCA solves >= 95%") {
+    compare<2>(1, 48, false);
 }

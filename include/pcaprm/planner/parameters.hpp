@@ -19,8 +19,20 @@ struct region_prm_parameters {
     double delta_r = 0.150; // R_S radius: free samples within it (in the goal's component) form S
     double delta_i = 0.050; // I_S radius, and the start and step of delta_M
     double delta_g = 0.0;   // G_S radius for the baselines; 0 means delta_r
-    int k_vs = 10;          // draws from V_S (or the baseline's G_S sampler) per round
-    int k_ms = 1;           // draws from M_S per round
+    int k_vs = 10;          // samples from V_S (or the baseline's G_S sampler) per round
+    int k_ms = 1;           // samples from M_S per round
+    // false (default): k_VS and k_MS count draws. true: they count *free* samples, as the
+    // authors' code does, with at most draws_per_free * k draws per round. Measured on t-object
+    // (pca, seeds 1-20): draws 19/20 solved, free samples 15/20 (M_S's free rate is low).
+    bool count_free = false;
+    std::size_t draws_per_free = 50;
+    // Authors' code: each round also samples around points interpolated between pos(c_ini) and
+    // pos(c_goal) (t = 0, 1/2, 1 for 3), radius delta_M; this is what connects the start.
+    // 0 disables it (the paper's text does not describe it).
+    int interpolated_samples = 3;
+    // Kautham's PRM: with this probability a new node also tries a direct edge to the start and
+    // to the goal (P(connect to Ini-Goal), 0.1 there); 0 disables.
+    double connect_query_probability = 0.1;
     std::size_t max_samples = 40000; // MaxTrials: collision-checked samples
     double goal_bias = 0.2; // I_S centred at the goal with this probability, else at a random
                             // node of the goal's component (authors' code: 20% / 80%)
@@ -42,6 +54,12 @@ struct region_prm_parameters {
             throw error(errc::invalid_parameter, "verify_factor must be >= 1");
         if (k_vs < 0 || k_ms < 0 || k_vs + k_ms == 0)
             throw error(errc::invalid_parameter, "k_VS and k_MS must be >= 0 and not both 0");
+        if (!(connect_query_probability >= 0.0 && connect_query_probability <= 1.0))
+            throw error(errc::invalid_parameter, "connect_query_probability must be in [0, 1]");
+        if (interpolated_samples < 0)
+            throw error(errc::invalid_parameter, "interpolated_samples must be >= 0");
+        if (count_free && draws_per_free == 0)
+            throw error(errc::invalid_parameter, "draws_per_free must be >= 1");
         if (max_samples == 0) throw error(errc::invalid_parameter, "max_samples must be >= 1");
         if (!(goal_bias >= 0.0 && goal_bias <= 1.0))
             throw error(errc::invalid_parameter, "goal_bias must be in [0, 1]");

@@ -7,11 +7,11 @@
 //   Algorithm 2                                  Algorithm 3: sample_and_solve(c)
 //   add c_ini, c_goal; S = {c_goal}; dM = dI      PRM-ADD(c)
 //   while samples < MaxTrials:                    if pos(c) in R_S and c in CONN-COMP(c_goal):
-//     k_VS times: c = sample V_S (or G_S)            S = S + {c}   (V_S is recomputed from S)
-//                 sample_and_solve(c)             PRM-SOLVE(c_ini, c_goal)
-//     k_MS times: c = sample M_S(dM) around a
-//                 random node of the goal's component; sample_and_solve(c)
-//                 dM += dI; restart dM = dI when dM > dist(pos(c_ini), pos(c_goal))
+//     [authors' code: 3 samples around the          S = S + {c}   (V_S is recomputed from S)
+//      init-goal line, radius dM]                 PRM-SOLVE(c_ini, c_goal)
+//     k_VS free samples from V_S (or G_S): sample_and_solve(c)
+//     k_MS free samples from M_S(dM) around a random node of the goal's component
+//     dM += dI; restart dM = dI when dM > dist(pos(c_ini), pos(c_goal))
 //
 // MaxTrials counts collision-checked samples. No virtual calls: every component is a template
 // parameter, so a sampler composition is a compile-time expression.
@@ -146,24 +146,51 @@ public:
             auto attempt = [&](auto&& draw) {
                 const std::size_t before = samples_;
                 if (auto q = draw()) {
-                    if (sample_and_solve(*q, r)) return true;
+                    if (sample_and_solve(*q, r, rng)) return true;
                 }
                 dry = samples_ == before ? dry + 1 : 0;
                 return samples_ >= prm.max_samples || dry >= prm.max_dry_attempts;
             };
-            while (samples_ < prm.max_samples && dry < prm.max_dry_attempts) {
-                for (int i = 0; i < prm.k_vs; ++i)
-                    if (attempt([&] { return p_->strategy_.sample(*this, rng); })) break;
-                if (solved_ || samples_ >= prm.max_samples || dry >= prm.max_dry_attempts) break;
-                for (int i = 0; i < prm.k_ms; ++i) {
-                    const bool stop = attempt([&] {
-                        return uniform_sampler{}.sample(growth_region(rng), space(), counted_, rng);
-                    });
-                    delta_m_ += prm.delta_i;
-                    if (delta_m_ > delta_m_max_) delta_m_ = prm.delta_i;
-                    if (stop) break;
+            const auto stop_now = [&] {
+                return solved_ || samples_ >= prm.max_samples || dry >= prm.max_dry_attempts;
+            };
+            // k samples from draw: k free ones (at most draws_per_free * k attempts) or k draws.
+            const auto fill = [&](int k, auto&& draw) {
+                if (!prm.count_free) {
+                    for (int i = 0; i < k && !stop_now(); ++i)
+                        if (attempt(draw)) return true;
+                    return stop_now();
                 }
-                if (solved_) break;
+                const std::size_t cap = static_cast<std::size_t>(k) * prm.draws_per_free;
+                int got = 0;
+                for (std::size_t a = 0; got < k && a < cap && !stop_now(); ++a) {
+                    const std::size_t before = free_;
+                    if (attempt(draw)) return true;
+                    got += free_ > before;
+                }
+                return stop_now();
+            };
+            const int n_interp = prm.interpolated_samples;
+            while (!stop_now()) {
+                // Around the init-goal line (authors' code), then V_S (or G_S), then M_S.
+                for (int i = 0; i < n_interp && !stop_now(); ++i) {
+                    const double t = n_interp == 1 ? 0.5 : double(i) / double(n_interp - 1);
+                    const configuration centre = space().interpolate(init, goal, t);
+                    attempt([&] {
+                        return uniform_sampler{}.sample(
+                            p_->regions_.initial_region(centre, delta_m_), space(), counted_, rng);
+                    });
+                }
+                if (stop_now()) break;
+                if (fill(prm.k_vs, [&] { return p_->strategy_.sample(*this, rng); })) break;
+                if (fill(prm.k_ms, [&] {
+                        return uniform_sampler{}.sample(growth_region(rng), space(), counted_, rng);
+                    }))
+                    break;
+                // delta_M schedule: start at delta_I, grow by delta_I each round, restart above
+                // the limit (query distance, or delta_R for the authors' variant).
+                delta_m_ += prm.delta_i;
+                if (delta_m_ > delta_m_max_) delta_m_ = prm.delta_i;
             }
             if (solved_) return finish(r, plan_status::solved, "", end_checks);
             if (dry >= prm.max_dry_attempts)
@@ -180,9 +207,15 @@ public:
 
     private:
         // Algorithm 3.
-        bool sample_and_solve(const configuration& q, result_type& r) {
+        template <random_engine Rng>
+        bool sample_and_solve(const configuration& q, result_type& r, Rng& rng) {
             ++free_;
             const vertex v = roadmap_.add(q, motion_);
+            if (parameters().connect_query_probability > 0.0 &&
+                uniform01(rng) < parameters().connect_query_probability) {
+                roadmap_.connect(init_, v, motion_);
+                roadmap_.connect(goal_, v, motion_);
+            }
             const bool in_rs = (p_->regions_.pos(q) - goal_pos_).norm() <= parameters().delta_r;
             p_->strategy_.observe(*this, q, in_rs && roadmap_.same_component(v, goal_));
             return try_solve(r);
@@ -190,11 +223,9 @@ public:
         // PRM-SOLVE, then the path's edges re-checked at the fine resolution (once per edge);
         // an edge that fails is removed and A* runs again on what is left.
         bool try_solve(result_type& r) {
-            if (!roadmap_.same_component(init_, goal_)) return false;
-            // After a removal the components are optimistic; A* again only once the roadmap has
-            // grown by an eighth, so failed searches cost O(E) amortised, not O(E) per sample.
-            if (roadmap_.num_edges() < retry_at_edges_) return false;
-            while (auto path = roadmap_.solve(init_, goal_)) {
+            while (roadmap_.same_component(init_, goal_)) {
+                auto path = roadmap_.solve(init_, goal_);
+                if (!path) return false;
                 bool valid = true;
                 for (std::size_t i = 1; i < path->size(); ++i) {
                     const vertex u = (*path)[i - 1], v = (*path)[i];
@@ -209,12 +240,13 @@ public:
                         valid = false;
                     }
                 }
-                if (!valid) continue;
-                r.path = roadmap_.configurations(*path);
-                solved_ = true;
-                return true;
+                if (valid) {
+                    r.path = roadmap_.configurations(*path);
+                    solved_ = true;
+                    return true;
+                }
+                roadmap_.rebuild_components(); // removals may have split a component
             }
-            retry_at_edges_ = roadmap_.num_edges() + roadmap_.num_edges() / 8 + 1;
             return false;
         }
         result_type& finish(result_type& r, plan_status s, std::string msg,
@@ -240,7 +272,6 @@ public:
         discrete_motion_validator<Space, Checker> motion_;
         discrete_motion_validator<Space, Checker> fine_; // final-path verification
         std::size_t rejected_edges_ = 0;
-        std::size_t retry_at_edges_ = 0;
         roadmap<Space, Index> roadmap_;
         vertex init_{}, goal_{};
         Eigen::VectorXd goal_pos_;

@@ -86,6 +86,15 @@ public:
         return v;
     }
 
+    // Try one edge u-v (skipped if already connected); true if it was added.
+    template <motion_validator<configuration> Motion>
+    bool connect(vertex u, vertex v, Motion& motion) {
+        if (same_component(u, v) || !motion.is_valid(graph_[u].q, graph_[v].q)) return false;
+        boost::add_edge(u, v, roadmap_edge{space_->distance(graph_[u].q, graph_[v].q)}, graph_);
+        merge(u, v);
+        return true;
+    }
+
     [[nodiscard]] bool same_component(vertex a, vertex b) {
         return components_.find_set(a) == components_.find_set(b);
     }
@@ -95,14 +104,11 @@ public:
     }
 
     // PRM-SOLVE: the vertices of the shortest roadmap path from a to b, if one exists.
-    // (same_component is a fast necessary test; after remove_edge it may be optimistic.)
     [[nodiscard]] std::optional<std::vector<vertex>> solve(vertex a, vertex b) {
         if (!same_component(a, b)) return std::nullopt;
         const std::size_t n = boost::num_vertices(graph_);
         pred_.resize(n);
-        for (std::size_t i = 0; i < n; ++i)
-            pred_[i] = static_cast<vertex>(i);
-        dist_.assign(n, std::numeric_limits<double>::infinity());
+        dist_.resize(n);
         const configuration& target = graph_[b].q;
         auto heuristic = [&](vertex v) { return space_->distance(graph_[v].q, target); };
         try {
@@ -113,13 +119,13 @@ public:
                                     .visitor(stop_at{b}));
         } catch (const found&) {
         }
-        if (!(dist_[b] < std::numeric_limits<double>::infinity())) return std::nullopt;
+        // A* sets pred[v] = v for every vertex it did not reach (and its "infinite" distance is
+        // DBL_MAX, not inf): an unreached goal is a fixed point of pred.
+        if (a != b && pred_[b] == b) return std::nullopt;
         std::vector<vertex> path;
-        for (vertex v = b;; v = pred_[v]) {
+        for (vertex v = b; v != a; v = pred_[v])
             path.push_back(v);
-            if (v == a) break;
-            if (pred_[v] == v || path.size() > n) return std::nullopt; // not reached: no path
-        }
+        path.push_back(a);
         std::reverse(path.begin(), path.end());
         return path;
     }
@@ -161,6 +167,20 @@ private:
         double operator()(vertex v) const { return f(v); }
     };
 
+public:
+    void rebuild_components() {
+        const std::size_t n = boost::num_vertices(graph_);
+        for (std::size_t v = 0; v < n; ++v)
+            components_.make_set(static_cast<vertex>(v));
+        for (auto& m : members_)
+            std::vector<vertex>().swap(m);
+        for (std::size_t v = 0; v < n; ++v)
+            members_[v].push_back(static_cast<vertex>(v));
+        for (auto [e, end] = boost::edges(graph_); e != end; ++e)
+            merge(boost::source(*e, graph_), boost::target(*e, graph_));
+    }
+
+private:
     void merge(vertex a, vertex b) {
         const vertex ra = components_.find_set(a), rb = components_.find_set(b);
         if (ra == rb) return;
