@@ -19,3 +19,11 @@ if(PCAPRM_WITH_FCL)
     endif()
   endforeach()
 endif()
+
+# A type that misses a concept requirement must fail with a message naming the requirement.
+get_target_property(_eigen_inc Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+add_test(NAME concept_error_names_requirement
+         COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -I${PROJECT_SOURCE_DIR}/include
+                 -isystem ${_eigen_inc} ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/missing_distance.cpp)
+set_tests_properties(concept_error_names_requirement PROPERTIES
+  PASS_REGULAR_EXPRESSION "required expression [^\n]*s\\.distance\\(a, b\\)[^\n]* is invalid")
