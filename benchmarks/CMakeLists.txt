@@ -31,10 +31,13 @@ endif()
 
 if(ompl_FOUND OR OMPL_FOUND)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ompl_peer.cpp)
+    # Debian's omplConfig.cmake appends the Boost .so dev links and ode to OMPL_LIBRARIES
+    # whether or not they are installed; libompl itself carries its runtime dependencies.
+    list(GET OMPL_LIBRARIES 0 _pcaprm_ompl_library)
     add_executable(bench_ompl_peer ompl_peer.cpp)
     target_include_directories(bench_ompl_peer SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
     target_link_libraries(bench_ompl_peer PRIVATE pcaprm::pcaprm CLI11::CLI11
-                          nlohmann_json::nlohmann_json ${OMPL_LIBRARIES} pcaprm_warnings)
+                          nlohmann_json::nlohmann_json ${_pcaprm_ompl_library} pcaprm_warnings)
   endif()
 else()
   message(STATUS "pcaprm benchmarks: OMPL not found, bench_ompl_peer skipped")

@@ -328,7 +328,10 @@ struct shard {
     const double pos = q * static_cast<double>(v.size() - 1);
     const auto lo = static_cast<std::size_t>(std::floor(pos));
     const auto hi = std::min(lo + 1, v.size() - 1);
-    return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+    const double frac = pos - static_cast<double>(lo);
+    if (frac == 0.0 || v[hi] == v[lo]) return v[lo];
+    if (std::isinf(v[hi])) return v[hi]; // failed runs counted as infinite times
+    return v[lo] + frac * (v[hi] - v[lo]);
 }
 
 [[nodiscard]] inline double median(std::vector<double> v) {
