@@ -27,3 +27,10 @@ add_test(NAME concept_error_names_requirement
                  -isystem ${_eigen_inc} ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/missing_distance.cpp)
 set_tests_properties(concept_error_names_requirement PROPERTIES
   PASS_REGULAR_EXPRESSION "required expression [^\n]*s\\.distance\\(a, b\\)[^\n]* is invalid")
+
+# The CMake package works for downstream projects: installed + find_package, and add_subdirectory.
+set(_pkg ${CMAKE_CURRENT_BINARY_DIR}/package)
+add_test(NAME package_find_package
+         COMMAND sh -c "'${CMAKE_COMMAND}' --install '${PROJECT_BINARY_DIR}' --prefix '${_pkg}/prefix' >/dev/null && '${CMAKE_COMMAND}' -S '${CMAKE_CURRENT_SOURCE_DIR}/package' -B '${_pkg}/fp' -DCMAKE_PREFIX_PATH='${_pkg}/prefix' -DCMAKE_BUILD_TYPE=Release >/dev/null && '${CMAKE_COMMAND}' --build '${_pkg}/fp' && '${_pkg}/fp/consumer'")
+add_test(NAME package_add_subdirectory
+         COMMAND sh -c "'${CMAKE_COMMAND}' -S '${CMAKE_CURRENT_SOURCE_DIR}/package' -B '${_pkg}/sub' -DPCAPRM_SOURCE_DIR='${PROJECT_SOURCE_DIR}' -DCMAKE_BUILD_TYPE=Release >/dev/null && '${CMAKE_COMMAND}' --build '${_pkg}/sub' --target consumer && '${_pkg}/sub/consumer'")

@@ -1,0 +1,10 @@
+# A downstream project: consumes pcaprm through find_package (default) or add_subdirectory.
+cmake_minimum_required(VERSION 3.20)
+project(pcaprm_consumer CXX)
+if(PCAPRM_SOURCE_DIR)
+  add_subdirectory(${PCAPRM_SOURCE_DIR} pcaprm)
+else()
+  find_package(pcaprm REQUIRED)
+endif()
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE pcaprm::core)
