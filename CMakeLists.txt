@@ -57,8 +57,10 @@ list(APPEND _pcaprm_targets pcaprm_all)
 add_library(pcaprm_warnings INTERFACE)
 target_compile_options(pcaprm_warnings INTERFACE -Wall -Wextra -Wpedantic)
 if(PCAPRM_SANITIZE)
+  # GCC 12 reports -Wmaybe-uninitialized false positives in std::optional / Eigen storage once the
+  # sanitizers instrument the code; the Release build stays clean with the warning on.
   target_compile_options(pcaprm_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
-                                                   -fno-sanitize-recover=undefined)
+                                                   -fno-sanitize-recover=undefined -Wno-maybe-uninitialized)
   target_link_options(pcaprm_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
