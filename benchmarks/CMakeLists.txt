@@ -42,3 +42,12 @@ if(ompl_FOUND OR OMPL_FOUND)
 else()
   message(STATUS "pcaprm benchmarks: OMPL not found, bench_ompl_peer skipped")
 endif()
+
+# Smoke runs in CTest (a few seconds): the benchmarks keep compiling *and* running.
+if(PCAPRM_BUILD_TESTS AND TARGET bench_table1 AND TARGET bench_micro)
+  add_test(NAME bench_table1_smoke
+           COMMAND bench_table1 --runs 2 --tasks t-object --samplers pca --max-samples 2000 --quiet)
+  set_tests_properties(bench_table1_smoke PROPERTIES PASS_REGULAR_EXPRESSION "t-object")
+  add_test(NAME bench_micro_smoke COMMAND bench_micro --benchmark_filter=Tx90Fk --benchmark_min_time=0.01)
+  set_tests_properties(bench_micro_smoke PROPERTIES PASS_REGULAR_EXPRESSION "BM_Tx90Fk")
+endif()
