@@ -57,39 +57,60 @@ private:
     std::optional<adaptive_pca_sampler<Dim>> sampler_;
 };
 
+// Where the baselines draw their first configuration:
+//  * goal_ball:        G_S, a fixed ball of radius delta_G (default delta_R) around the goal;
+//  * component_balls:  the authors' code: a ball of radius delta_I around the goal (goal_bias) or
+//                      a random node of its component, lifted like M_S (wide hand range).
+enum class baseline_region { goal_ball, component_balls };
+
+namespace detail {
+template <class Sampler, class Ctx, class Rng>
+std::optional<typename Ctx::configuration> baseline_draw(const Sampler& s, baseline_region where,
+                                                         Ctx& ctx, Rng& rng) {
+    if (where == baseline_region::component_balls)
+        return s.sample(ctx.component_region(rng), ctx.space(), ctx.checker(), rng);
+    return s.sample(ctx.goal_region(), ctx.space(), ctx.checker(), rng);
+}
+} // namespace detail
+
 template <int Dim = Eigen::Dynamic>
 class gaussian_sampling {
 public:
-    explicit gaussian_sampling(Eigen::Matrix<double, Dim, 1> sigma) : sampler_(std::move(sigma)) {}
+    explicit gaussian_sampling(Eigen::Matrix<double, Dim, 1> sigma,
+                               baseline_region where = baseline_region::goal_ball)
+        : sampler_(std::move(sigma)), where_(where) {}
     template <class Ctx>
     void reset(Ctx&) {}
     template <class Ctx, random_engine Rng>
     [[nodiscard]] std::optional<typename Ctx::configuration> sample(Ctx& ctx, Rng& rng) {
-        return sampler_.sample(ctx.goal_region(), ctx.space(), ctx.checker(), rng);
+        return detail::baseline_draw(sampler_, where_, ctx, rng);
     }
     template <class Ctx>
     void observe(Ctx&, const typename Ctx::configuration&, bool) {}
 
 private:
     gaussian_sampler<Dim> sampler_;
+    baseline_region where_;
 };
 
 template <int Dim = Eigen::Dynamic>
 class bridge_sampling {
 public:
-    explicit bridge_sampling(Eigen::Matrix<double, Dim, 1> sigma, int bridge_points = 1)
-        : sampler_(std::move(sigma), bridge_points) {}
+    explicit bridge_sampling(Eigen::Matrix<double, Dim, 1> sigma, int bridge_points = 1,
+                             baseline_region where = baseline_region::goal_ball)
+        : sampler_(std::move(sigma), bridge_points), where_(where) {}
     template <class Ctx>
     void reset(Ctx&) {}
     template <class Ctx, random_engine Rng>
     [[nodiscard]] std::optional<typename Ctx::configuration> sample(Ctx& ctx, Rng& rng) {
-        return sampler_.sample(ctx.goal_region(), ctx.space(), ctx.checker(), rng);
+        return detail::baseline_draw(sampler_, where_, ctx, rng);
     }
     template <class Ctx>
     void observe(Ctx&, const typename Ctx::configuration&, bool) {}
 
 private:
     bridge_sampler<Dim> sampler_;
+    baseline_region where_;
 };
 
 struct uniform_sampling {

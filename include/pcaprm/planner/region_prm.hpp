@@ -100,6 +100,14 @@ public:
         [[nodiscard]] auto growth_region(Rng& rng) {
             return p_->regions_.growth_region(random_goal_node(rng), delta_m_);
         }
+        // The authors' baseline region: radius delta_I around the goal (goal_bias) or a random
+        // node of its component, lifted like M_S.
+        template <random_engine Rng>
+        [[nodiscard]] auto component_region(Rng& rng) {
+            const configuration& c =
+                uniform01(rng) < parameters().goal_bias ? goal() : random_goal_node(rng);
+            return p_->regions_.growth_region(c, parameters().delta_i);
+        }
         // G_S: the baselines' region around the goal (radius delta_G, default delta_R).
         [[nodiscard]] auto goal_region() const {
             const double r =
