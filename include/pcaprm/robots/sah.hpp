@@ -7,6 +7,7 @@
 // TX90_6dof_RHand_thumb4PMD.cntr (control mapping), iocroblab/kautham, branch KauthamPublic,
 // commit 1b621d8a. The PMDs are those of Rosell et al., Autonomous Robots 2011.
 
+#include "modified_dh.hpp"
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -156,18 +157,7 @@ namespace detail {
     return t;
 }
 
-[[nodiscard]] inline Eigen::Isometry3d modified_dh(double alpha, double a, double theta,
-                                                   double d) noexcept {
-    const double ca = std::cos(alpha), sa = std::sin(alpha);
-    const double ct = std::cos(theta), st = std::sin(theta);
-    Eigen::Isometry3d t;
-    Eigen::Matrix4d& m = t.matrix();
-    m << ct, -st, 0.0, a,               //
-        st * ca, ct * ca, -sa, -sa * d, //
-        st * sa, ct * sa, ca, ca * d,   //
-        0.0, 0.0, 0.0, 1.0;
-    return t;
-}
+using robots::modified_dh; // robots/modified_dh.hpp
 
 } // namespace detail
 

@@ -6,6 +6,7 @@
 // commit 1b621d8a), joints Shoulder..Tcp; speeds from the ROS-Industrial TX90 description
 // (staubli_experimental / staubli_tx90_support, citing the Stäubli TX90 instruction manual).
 
+#include "modified_dh.hpp"
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -69,18 +70,7 @@ inline constexpr double c1 = 0.478, c2 = 0.425, c3 = 0.425, c4 = 0.100;
 
 namespace detail {
 
-[[nodiscard]] inline Eigen::Isometry3d modified_dh(double alpha, double a, double theta,
-                                                   double d) noexcept {
-    const double ca = std::cos(alpha), sa = std::sin(alpha);
-    const double ct = std::cos(theta), st = std::sin(theta);
-    Eigen::Isometry3d t;
-    Eigen::Matrix4d& m = t.matrix();
-    m << ct, -st, 0.0, a,               //
-        st * ca, ct * ca, -sa, -sa * d, //
-        st * sa, ct * sa, ca, ca * d,   //
-        0.0, 0.0, 0.0, 1.0;
-    return t;
-}
+using robots::modified_dh; // robots/modified_dh.hpp
 
 // Angle wrapped to (-pi, pi].
 [[nodiscard]] inline double wrap(double x) noexcept {
