@@ -63,54 +63,43 @@ private:
 //                      a random node of its component, lifted like M_S (wide hand range).
 enum class baseline_region { goal_ball, component_balls };
 
-namespace detail {
-template <class Sampler, class Ctx, class Rng>
-std::optional<typename Ctx::configuration> baseline_draw(const Sampler& s, baseline_region where,
-                                                         Ctx& ctx, Rng& rng) {
-    if (where == baseline_region::component_balls)
-        return s.sample(ctx.component_region(rng), ctx.space(), ctx.checker(), rng);
-    return s.sample(ctx.goal_region(), ctx.space(), ctx.checker(), rng);
-}
-} // namespace detail
-
-template <int Dim = Eigen::Dynamic>
-class gaussian_sampling {
+// A baseline in the V_S slot: a region sampler (Gaussian or bridge test) drawing its first
+// configuration in the baseline region. It keeps no state across draws.
+template <class Sampler>
+class baseline_sampling {
 public:
-    explicit gaussian_sampling(Eigen::Matrix<double, Dim, 1> sigma,
-                               baseline_region where = baseline_region::goal_ball)
-        : sampler_(std::move(sigma)), where_(where) {}
+    explicit baseline_sampling(Sampler sampler, baseline_region where = baseline_region::goal_ball)
+        : sampler_(std::move(sampler)), where_(where) {}
     template <class Ctx>
     void reset(Ctx&) {}
     template <class Ctx, random_engine Rng>
     [[nodiscard]] std::optional<typename Ctx::configuration> sample(Ctx& ctx, Rng& rng) {
-        return detail::baseline_draw(sampler_, where_, ctx, rng);
+        if (where_ == baseline_region::component_balls)
+            return sampler_.sample(ctx.component_region(rng), ctx.space(), ctx.checker(), rng);
+        return sampler_.sample(ctx.goal_region(), ctx.space(), ctx.checker(), rng);
     }
     template <class Ctx>
     void observe(Ctx&, const typename Ctx::configuration&, bool) {}
 
 private:
-    gaussian_sampler<Dim> sampler_;
+    Sampler sampler_;
     baseline_region where_;
 };
 
 template <int Dim = Eigen::Dynamic>
-class bridge_sampling {
-public:
+struct gaussian_sampling : baseline_sampling<gaussian_sampler<Dim>> {
+    explicit gaussian_sampling(Eigen::Matrix<double, Dim, 1> sigma,
+                               baseline_region where = baseline_region::goal_ball)
+        : baseline_sampling<gaussian_sampler<Dim>>(gaussian_sampler<Dim>(std::move(sigma)), where) {
+    }
+};
+
+template <int Dim = Eigen::Dynamic>
+struct bridge_sampling : baseline_sampling<bridge_sampler<Dim>> {
     explicit bridge_sampling(Eigen::Matrix<double, Dim, 1> sigma, int bridge_points = 1,
                              baseline_region where = baseline_region::goal_ball)
-        : sampler_(std::move(sigma), bridge_points), where_(where) {}
-    template <class Ctx>
-    void reset(Ctx&) {}
-    template <class Ctx, random_engine Rng>
-    [[nodiscard]] std::optional<typename Ctx::configuration> sample(Ctx& ctx, Rng& rng) {
-        return detail::baseline_draw(sampler_, where_, ctx, rng);
-    }
-    template <class Ctx>
-    void observe(Ctx&, const typename Ctx::configuration&, bool) {}
-
-private:
-    bridge_sampler<Dim> sampler_;
-    baseline_region where_;
+        : baseline_sampling<bridge_sampler<Dim>>(
+              bridge_sampler<Dim>(std::move(sigma), bridge_points), where) {}
 };
 
 struct uniform_sampling {
