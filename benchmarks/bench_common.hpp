@@ -7,7 +7,7 @@
 // on --seed and the run index, so the records are identical for every --threads and --shard.
 #include <nlohmann/json.hpp>
 
-#include <pcaprm/robots/hand_arm_regions.hpp>
+#include <pcaprm/robots/grasp_profiles.hpp>
 
 #include <algorithm>
 #include <atomic>
@@ -77,30 +77,11 @@ template <class Rng>
 [[nodiscard]] pcaprm::plan_result<configuration>
 plan_grasp_timed(const pcaprm::tasks::task& t, pcaprm::robots::sampler_kind kind, Rng& rng,
                  const pcaprm::robots::grasp_options& o, double& collision_s) {
-    using namespace pcaprm;
-    using namespace pcaprm::robots;
-    const auto space = box_space<tx90_sah::dimension>::unit_cube();
-    auto base = make_tx90_sah_checker(t, o.level);
+    auto base = pcaprm::robots::make_tx90_sah_checker(t, o.level);
     timed_checker<decltype(base)> checker{&base};
-    auto regions = make_hand_arm_regions(make_tx90_sah(t), t.goal, o.regions);
-    const auto run = [&](auto strategy) {
-        region_prm prm(space, checker, regions, std::move(strategy), o.prm);
-        auto r = prm.solve(t.init, t.goal, rng);
-        collision_s = checker.seconds;
-        return r;
-    };
-    switch (kind) {
-    case sampler_kind::gaussian:
-        return run(gaussian_sampling<tx90_sah::dimension>{o.sigma});
-    case sampler_kind::bridge:
-        return run(bridge_sampling<tx90_sah::dimension>{o.sigma, o.bridge_points});
-    case sampler_kind::uniform:
-        return run(uniform_sampling{});
-    case sampler_kind::pca:
-        break;
-    }
-    return run(
-        pca_sampling<tx90_sah::dimension>{pca_box_options{o.half_width_sigmas, o.min_half_width}});
+    auto r = pcaprm::robots::plan_grasp_with(checker, t, kind, rng, o);
+    collision_s = checker.seconds;
+    return r;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -108,20 +89,23 @@ plan_grasp_timed(const pcaprm::tasks::task& t, pcaprm::robots::sampler_kind kind
 
 struct job {
     std::size_t index = 0; // position in the full (unsharded) job list
-    std::string task, sampler;
+    std::string task, sampler, profile = "strict";
     std::size_t run = 0;
     std::uint64_t seed = 0;
+    // Effective values (the profile's, or an explicit override), recorded with every run.
     int k_vs = 10, k_ms = 1;
     std::size_t max_samples = 40000;
+    std::vector<std::string> settings; // key=value overrides on top of the profile (--set)
 };
 
 struct record {
     job j;
     bool solved = false;
+    bool verified = false; // solved and collision-free under the strict re-check
     std::string status;
-    std::size_t samples = 0, free_samples = 0, nodes = 0, edges = 0, motion_checks = 0,
-                motion_config_checks = 0, collision_checks = 0, pca_set_size = 0,
-                rejected_edges = 0, path_waypoints = 0;
+    std::size_t samples = 0, attempts = 0, free_samples = 0, nodes = 0, edges = 0,
+                motion_checks = 0, motion_config_checks = 0, collision_checks = 0, pca_set_size = 0,
+                rejected_edges = 0, path_waypoints = 0, verify_checks = 0;
     double time_s = 0.0, collision_time_s = 0.0, path_length = 0.0;
 };
 
@@ -129,14 +113,18 @@ inline nlohmann::json to_json(const record& r) {
     return {{"job", r.j.index},
             {"task", r.j.task},
             {"sampler", r.j.sampler},
+            {"profile", r.j.profile},
+            {"settings", r.j.settings},
             {"run", r.j.run},
             {"seed", r.j.seed},
             {"k_vs", r.j.k_vs},
             {"k_ms", r.j.k_ms},
             {"max_samples", r.j.max_samples},
             {"solved", r.solved},
+            {"verified", r.verified},
             {"status", r.status},
             {"samples", r.samples},
+            {"attempts", r.attempts},
             {"free_samples", r.free_samples},
             {"nodes", r.nodes},
             {"edges", r.edges},
@@ -147,6 +135,7 @@ inline nlohmann::json to_json(const record& r) {
             {"rejected_edges", r.rejected_edges},
             {"path_waypoints", r.path_waypoints},
             {"path_length", r.path_length},
+            {"verify_checks", r.verify_checks},
             {"time_s", r.time_s},
             {"collision_time_s", r.collision_time_s}};
 }
@@ -156,14 +145,18 @@ inline record from_json(const nlohmann::json& x) {
     r.j.index = x.at("job");
     r.j.task = x.at("task");
     r.j.sampler = x.at("sampler");
+    r.j.profile = x.at("profile");
+    r.j.settings = x.at("settings").get<std::vector<std::string>>();
     r.j.run = x.at("run");
     r.j.seed = x.at("seed");
     r.j.k_vs = x.at("k_vs");
     r.j.k_ms = x.at("k_ms");
     r.j.max_samples = x.at("max_samples");
     r.solved = x.at("solved");
+    r.verified = x.at("verified");
     r.status = x.at("status");
     r.samples = x.at("samples");
+    r.attempts = x.at("attempts");
     r.free_samples = x.at("free_samples");
     r.nodes = x.at("nodes");
     r.edges = x.at("edges");
@@ -174,21 +167,57 @@ inline record from_json(const nlohmann::json& x) {
     r.rejected_edges = x.at("rejected_edges");
     r.path_waypoints = x.at("path_waypoints");
     r.path_length = x.at("path_length");
+    r.verify_checks = x.at("verify_checks");
     r.time_s = x.at("time_s");
     r.collision_time_s = x.at("collision_time_s");
     return r;
 }
 
-// One planning run. `timed`: through plan_grasp_timed (collision time measured), else through
-// pcaprm::robots::plan_grasp itself (collision_time_s = 0), for cross-checking.
+// The options of a job: its profile for its task and sampler, then its --set overrides, then
+// the effective k_VS, k_MS and budget it records.
+[[nodiscard]] inline pcaprm::robots::grasp_options job_options(const job& j) {
+    using namespace pcaprm::robots;
+    const auto task = pcaprm::tasks::task_by_name(j.task);
+    const auto kind = sampler_kind_from_name(j.sampler);
+    const auto profile = grasp_profile_from_name(j.profile);
+    if (!task) throw std::invalid_argument("unknown task " + j.task);
+    if (!kind) throw std::invalid_argument("unknown sampler " + j.sampler);
+    if (!profile) throw std::invalid_argument("unknown profile " + j.profile);
+    grasp_options o = profile_options(*profile, *task, *kind);
+    for (const auto& s : j.settings)
+        apply_setting(s, o);
+    o.prm.validate();
+    return o;
+}
+
+// A job with its effective k_VS, k_MS and budget filled in from its options; explicit values
+// (>= 0 / > 0) override the profile.
+[[nodiscard]] inline job make_job(std::size_t index, std::string task, std::string sampler,
+                                  std::string profile, std::size_t run, std::uint64_t seed,
+                                  std::vector<std::string> settings, int k_vs = -1, int k_ms = -1,
+                                  std::size_t max_samples = 0) {
+    job j{index, std::move(task),    std::move(sampler), std::move(profile), run, seed, 0, 0,
+          0,     std::move(settings)};
+    const auto o = job_options(j);
+    j.k_vs = k_vs >= 0 ? k_vs : o.prm.k_vs;
+    j.k_ms = k_ms >= 0 ? k_ms : o.prm.k_ms;
+    j.max_samples = max_samples > 0 ? max_samples : o.prm.max_samples;
+    return j;
+}
+
+// One planning run, then the strict re-check of its path (every waypoint, every segment at
+// strict_verification_resolution, full self-collision), whatever the profile. `timed`: through
+// plan_grasp_timed (collision time measured), else through pcaprm::robots::plan_grasp itself
+// (collision_time_s = 0), for cross-checking.
 [[nodiscard]] inline record run_job(const job& j, bool timed) {
     using namespace pcaprm::robots;
     const auto task = *pcaprm::tasks::task_by_name(j.task);
     const auto kind = *sampler_kind_from_name(j.sampler);
-    grasp_options opt = grasp_options_for(task);
+    grasp_options opt = job_options(j);
     opt.prm.k_vs = j.k_vs;
     opt.prm.k_ms = j.k_ms;
     opt.prm.max_samples = j.max_samples;
+    opt.prm.validate();
     std::mt19937_64 rng(j.seed);
     record r;
     r.j = j;
@@ -200,6 +229,7 @@ inline record from_json(const nlohmann::json& x) {
     r.solved = p.solved();
     r.status = pcaprm::to_string(p.status);
     r.samples = p.samples;
+    r.attempts = p.attempts;
     r.free_samples = p.free_samples;
     r.nodes = p.nodes;
     r.edges = p.edges;
@@ -211,6 +241,12 @@ inline record from_json(const nlohmann::json& x) {
     r.path_waypoints = p.path.size();
     r.path_length = p.solved() ? path_length(p.path) : 0.0;
     r.time_s = p.time_s;
+    if (p.solved()) {
+        const auto v =
+            verify_path(task, self_collision::full, p.path, strict_verification_resolution);
+        r.verified = v.valid;
+        r.verify_checks = v.checks;
+    }
     return r;
 }
 
@@ -356,20 +392,25 @@ struct shard {
 
 inline void write_csv(const std::string& file, const std::vector<record>& rs) {
     std::ofstream f(file);
-    f << "job,task,sampler,run,seed,k_vs,k_ms,max_samples,solved,status,samples,free_samples,"
-         "nodes,edges,motion_checks,motion_config_checks,collision_checks,pca_set_size,"
-         "rejected_edges,path_waypoints,path_length,time_s,collision_time_s\n";
-    char buf[512];
+    f << "job,task,sampler,profile,settings,run,seed,k_vs,k_ms,max_samples,solved,verified,status,"
+         "samples,attempts,free_samples,nodes,edges,motion_checks,motion_config_checks,"
+         "collision_checks,pca_set_size,rejected_edges,path_waypoints,path_length,verify_checks,"
+         "time_s,collision_time_s\n";
+    char buf[640];
     for (const auto& r : rs) {
+        std::string settings;
+        for (const auto& x : r.j.settings)
+            settings += (settings.empty() ? "" : ";") + x;
         std::snprintf(buf, sizeof buf,
-                      "%zu,%s,%s,%zu,%llu,%d,%d,%zu,%d,%s,%zu,%zu,%zu,%zu,%zu,%zu,%zu,%zu,%zu,%zu,"
-                      "%.9g,%.9g,%.9g\n",
-                      r.j.index, r.j.task.c_str(), r.j.sampler.c_str(), r.j.run,
-                      static_cast<unsigned long long>(r.j.seed), r.j.k_vs, r.j.k_ms,
-                      r.j.max_samples, r.solved ? 1 : 0, r.status.c_str(), r.samples,
-                      r.free_samples, r.nodes, r.edges, r.motion_checks, r.motion_config_checks,
-                      r.collision_checks, r.pca_set_size, r.rejected_edges, r.path_waypoints,
-                      r.path_length, r.time_s, r.collision_time_s);
+                      "%zu,%s,%s,%s,%s,%zu,%llu,%d,%d,%zu,%d,%d,%s,%zu,%zu,%zu,%zu,%zu,%zu,%zu,%zu,"
+                      "%zu,%zu,%zu,%.9g,%zu,%.9g,%.9g\n",
+                      r.j.index, r.j.task.c_str(), r.j.sampler.c_str(), r.j.profile.c_str(),
+                      settings.c_str(), r.j.run, static_cast<unsigned long long>(r.j.seed),
+                      r.j.k_vs, r.j.k_ms, r.j.max_samples, r.solved ? 1 : 0, r.verified ? 1 : 0,
+                      r.status.c_str(), r.samples, r.attempts, r.free_samples, r.nodes, r.edges,
+                      r.motion_checks, r.motion_config_checks, r.collision_checks, r.pca_set_size,
+                      r.rejected_edges, r.path_waypoints, r.path_length, r.verify_checks, r.time_s,
+                      r.collision_time_s);
         f << buf;
     }
     if (!f) throw std::runtime_error("cannot write " + file);
@@ -399,7 +440,9 @@ inline std::vector<record> merge_json(const std::vector<std::string>& files,
         if (!f) throw std::runtime_error("cannot read " + files[i]);
         const nlohmann::json j = nlohmann::json::parse(f);
         nlohmann::json c = j.at("config");
-        c.erase("shard");
+        // What may differ between shards of one experiment: the shard, how it was run.
+        for (const char* k : {"shard", "threads", "wall_s"})
+            c.erase(k);
         if (i == 0)
             config = c;
         else if (c != config)

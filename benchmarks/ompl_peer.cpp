@@ -191,7 +191,8 @@ int main(int argc, char** argv) {
         for (std::size_t r = 0; r < runs; ++r)
             for (const auto& t : tasks)
                 for (const auto& n : names) {
-                    bench::job j{index++, t, n, r, bench::run_seed(seed, r), 10, 1, max_samples};
+                    bench::job j{index++, t, n,           "strict", r, bench::run_seed(seed, r),
+                                 10,      1, max_samples, {}};
                     bench::record rec;
                     if (n.rfind("pcaprm_", 0) == 0) {
                         bench::job jj = j;

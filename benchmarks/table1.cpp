@@ -2,7 +2,8 @@
 // with per-run seeds derived from --seed, then mean and median collision-checked samples, success
 // rate and mean time of the successful runs, next to the paper's numbers.
 //
-//   bench_table1 --runs 72 --threads 2 --json table1.json --csv table1.csv --ompl-log table1.log
+//   bench_table1 --runs 72 --profiles strict,paper,kautham-2013 --json table1.json --csv t.csv
+//   bench_table1 --set neighbours=40 --set baseline=authors_2013 ...   (one-off overrides)
 //   bench_table1 --shard 0/4 --json s0.json   ...   bench_table1 --merge s0.json s1.json ...
 //
 // Each run goes through bench::plan_grasp_timed (pcaprm::robots::plan_grasp with the collision
@@ -41,29 +42,34 @@ std::optional<paper_row> paper(const std::string& task, const std::string& sampl
 }
 
 struct summary {
-    std::size_t runs = 0, solved = 0;
-    double mean_samples = 0, median_samples = 0, p90_samples = 0, mean_time_solved = 0,
-           median_time = 0, median_time_solved = 0, collision_share = 0, mean_time = 0;
+    std::size_t runs = 0, solved = 0, verified = 0;
+    double mean_samples = 0, median_samples = 0, p90_samples = 0, mean_attempts = 0,
+           median_attempts = 0, mean_time_solved = 0, median_time = 0, median_time_solved = 0,
+           collision_share = 0, mean_time = 0;
 };
 
 summary summarize(const std::vector<const bench::record*>& rs) {
     summary s;
-    std::vector<double> samples, time_all, time_solved;
+    std::vector<double> samples, attempts, time_all, time_solved;
     double coll = 0, total = 0;
     for (const auto* r : rs) {
         ++s.runs;
         samples.push_back(static_cast<double>(r->samples));
+        attempts.push_back(static_cast<double>(r->attempts));
         time_all.push_back(r->time_s);
         if (r->solved) {
             ++s.solved;
             time_solved.push_back(r->time_s);
         }
+        if (r->verified) ++s.verified;
         coll += r->collision_time_s;
         total += r->time_s;
     }
     s.mean_samples = bench::mean(samples);
     s.median_samples = bench::median(samples);
     s.p90_samples = bench::quantile(samples, 0.9);
+    s.mean_attempts = bench::mean(attempts);
+    s.median_attempts = bench::median(attempts);
     s.mean_time = bench::mean(time_all);
     s.median_time = bench::median(time_all);
     s.mean_time_solved = bench::mean(time_solved);
@@ -72,63 +78,81 @@ summary summarize(const std::vector<const bench::record*>& rs) {
     return s;
 }
 
-void print_table(const std::vector<bench::record>& rs, const std::vector<std::string>& tasks,
-                 const std::vector<std::string>& samplers, const nlohmann::json& config) {
-    std::printf("Table 1 (Rosell et al. 2013): %d runs per cell, k_VS %d, k_MS %d, max %zu "
-                "collision-checked samples, --seed %llu\n",
-                config.value("runs", 0), config.value("k_vs", 0), config.value("k_ms", 0),
-                config.value("max_samples", std::size_t{0}),
+void print_table(const std::vector<bench::record>& rs, const std::vector<std::string>& profiles,
+                 const std::vector<std::string>& tasks, const std::vector<std::string>& samplers,
+                 const nlohmann::json& config) {
+    std::printf("Table 1 (Rosell et al. 2013): %d runs per cell, --seed %llu\n",
+                config.value("runs", 0),
                 static_cast<unsigned long long>(config.value("seed", std::uint64_t{0})));
-    std::printf("samples = collision-checked samples of the samplers; time = mean over solved "
-                "runs [s]; coll = share of planning time in collision checks\n");
-    for (const auto& task : tasks) {
-        std::map<std::string, summary> sum;
-        for (const auto& s : samplers) {
-            std::vector<const bench::record*> g;
-            for (const auto& r : rs)
-                if (r.j.task == task && r.j.sampler == s) g.push_back(&r);
-            if (!g.empty()) sum[s] = summarize(g);
-        }
-        std::printf("\n%s\n", task.c_str());
-        std::printf("%-9s | %9s %9s %9s %5s %9s %9s %9s %6s %6s | %9s %5s %8s %6s\n", "sampler",
-                    "mean smp", "med smp", "p90 smp", "succ", "time(ok)", "med t(ok)", "med t(all)",
-                    "coll", "PCA/x", "paper smp", "succ", "time", "PCA/x");
-        const auto pca = sum.find("pca");
-        const auto ppca = paper(task, "pca");
-        for (const auto& s : samplers) {
-            if (!sum.count(s)) continue;
-            const summary& m = sum[s];
-            char ratio[16] = "", pratio[16] = "", prow[64] = "";
-            if (pca != sum.end() && s != "pca")
-                std::snprintf(ratio, sizeof ratio, "%.3f",
-                              pca->second.mean_samples / m.mean_samples);
-            const auto p = paper(task, s);
-            if (p) {
-                std::snprintf(prow, sizeof prow, "%9.0f %4.0f%% %8.1f", p->mean_samples,
-                              100.0 * p->success, p->time_s);
-                if (ppca && s != "pca")
-                    std::snprintf(pratio, sizeof pratio, "%.3f",
-                                  ppca->mean_samples / p->mean_samples);
-            } else {
-                std::snprintf(prow, sizeof prow, "%9s %5s %8s", "-", "-", "-");
+    std::printf("smp = configurations collision-checked by the samplers (the caption's count); "
+                "att = sampler attempts (the authors' count);\nok = solved; free = solved and "
+                "collision-free under the strict re-check (0.0005 control units, full "
+                "self-collision);\ntime = mean over solved runs [s]; coll = share of planning "
+                "time in collision checks; PCA/x = ratio of mean samples (smp)\n");
+    for (const auto& profile : profiles)
+        for (const auto& task : tasks) {
+            std::map<std::string, summary> sum;
+            int kv = 0, km = 0;
+            std::size_t budget = 0;
+            for (const auto& s : samplers) {
+                std::vector<const bench::record*> g;
+                for (const auto& r : rs)
+                    if (r.j.profile == profile && r.j.task == task && r.j.sampler == s) {
+                        g.push_back(&r);
+                        if (s == samplers.front()) {
+                            kv = r.j.k_vs;
+                            km = r.j.k_ms;
+                            budget = r.j.max_samples;
+                        }
+                    }
+                if (!g.empty()) sum[s] = summarize(g);
             }
-            std::printf("%-9s | %9.0f %9.0f %9.0f %4.0f%% %9.4f %9.4f %9.4f %5.1f%% %6s | %s %6s\n",
-                        s.c_str(), m.mean_samples, m.median_samples, m.p90_samples,
-                        100.0 * static_cast<double>(m.solved) / static_cast<double>(m.runs),
-                        m.mean_time_solved, m.median_time_solved, m.median_time,
-                        100.0 * m.collision_share, ratio, prow, pratio);
+            if (sum.empty()) continue;
+            std::printf("\n%s, profile %s (%s: k_VS %d, k_MS %d, max %zu)\n", task.c_str(),
+                        profile.c_str(), samplers.front().c_str(), kv, km, budget);
+            std::printf("%-9s | %8s %8s %8s %8s %5s %5s %8s %8s %6s %6s | %8s %5s %7s %6s\n",
+                        "sampler", "mean smp", "med smp", "mean att", "med att", "ok", "free",
+                        "time(ok)", "med t", "coll", "PCA/x", "paper", "succ", "time", "PCA/x");
+            const auto pca = sum.find("pca");
+            const auto ppca = paper(task, "pca");
+            for (const auto& s : samplers) {
+                if (!sum.count(s)) continue;
+                const summary& m = sum[s];
+                char ratio[16] = "", pratio[16] = "", prow[64] = "";
+                if (pca != sum.end() && s != "pca")
+                    std::snprintf(ratio, sizeof ratio, "%.3f",
+                                  pca->second.mean_samples / m.mean_samples);
+                const auto p = paper(task, s);
+                if (p) {
+                    std::snprintf(prow, sizeof prow, "%8.0f %4.0f%% %7.1f", p->mean_samples,
+                                  100.0 * p->success, p->time_s);
+                    if (ppca && s != "pca")
+                        std::snprintf(pratio, sizeof pratio, "%.3f",
+                                      ppca->mean_samples / p->mean_samples);
+                } else {
+                    std::snprintf(prow, sizeof prow, "%8s %5s %7s", "-", "-", "-");
+                }
+                const double n = static_cast<double>(m.runs);
+                std::printf("%-9s | %8.0f %8.0f %8.0f %8.0f %4.0f%% %4.0f%% %8.4f %8.4f %5.1f%% "
+                            "%6s | %s %6s\n",
+                            s.c_str(), m.mean_samples, m.median_samples, m.mean_attempts,
+                            m.median_attempts, 100.0 * static_cast<double>(m.solved) / n,
+                            100.0 * static_cast<double>(m.verified) / n, m.mean_time_solved,
+                            m.median_time, 100.0 * m.collision_share, ratio, prow, pratio);
+            }
         }
-    }
 }
 
 } // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{"Table 1 of Rosell et al. (Autonomous Robots 2013) on the TX90 + SAH tasks"};
-    std::string tasks_arg = "t-object,yellow-can", samplers_arg = "pca,gaussian,bridge,uniform";
-    std::size_t runs = 72, max_samples = 40000;
+    std::string tasks_arg = "t-object,yellow-can", samplers_arg = "pca,gaussian,bridge",
+                profiles_arg = "strict";
+    std::size_t runs = 72, max_samples = 0;
     std::uint64_t seed = 1;
-    int k_vs = 10, k_ms = 1;
+    int k_vs = -1, k_ms = -1;
+    std::vector<std::string> settings;
     unsigned threads = std::max(1u, std::thread::hardware_concurrency());
     std::string shard_arg = "0/1", csv, json, ompl_log;
     std::vector<std::string> merge;
@@ -143,15 +167,18 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     app.add_option("--seed", seed, "Base seed; run i uses bench::run_seed(seed, i)")
         ->capture_default_str();
-    app.add_option("--k-vs", k_vs, "Draws from V_S per round")
-        ->check(CLI::NonNegativeNumber)
+    app.add_option("--profiles,--profile", profiles_arg,
+                   "Comma-separated parameter profiles (strict, paper, kautham-2013)")
         ->capture_default_str();
-    app.add_option("--k-ms", k_ms, "Draws from M_S per round")
-        ->check(CLI::NonNegativeNumber)
-        ->capture_default_str();
-    app.add_option("--max-samples", max_samples, "Collision-checked sample budget per run")
-        ->check(CLI::PositiveNumber)
-        ->capture_default_str();
+    app.add_option("--k-vs", k_vs, "Samples from V_S per round (default: the profile's)")
+        ->check(CLI::NonNegativeNumber);
+    app.add_option("--k-ms", k_ms, "Samples from M_S per round (default: the profile's)")
+        ->check(CLI::NonNegativeNumber);
+    app.add_option("--max-samples", max_samples, "Sample budget per run (default: the profile's)")
+        ->check(CLI::PositiveNumber);
+    app.add_option("--set", settings,
+                   "key=value on top of the profile (e.g. neighbours=20, baseline=authors_2013; "
+                   "keys: pcaprm::robots::apply_setting)");
     app.add_option("--threads", threads, "Worker threads")
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
@@ -185,20 +212,29 @@ int main(int argc, char** argv) {
             for (const auto& s : samplers)
                 if (!pcaprm::robots::sampler_kind_from_name(s))
                     throw std::invalid_argument("unknown sampler " + s);
-            if (k_vs + k_ms == 0) throw std::invalid_argument("--k-vs, --k-ms both 0");
+            const auto profiles = bench::split(profiles_arg);
+            for (const auto& p : profiles)
+                if (!pcaprm::robots::grasp_profile_from_name(p))
+                    throw std::invalid_argument("unknown profile " + p +
+                                                " (strict, paper, kautham-2013)");
+            if (k_vs == 0 && k_ms == 0) throw std::invalid_argument("--k-vs, --k-ms both 0");
             const auto sh = bench::parse_shard(shard_arg);
             // Job order: run-major, so every sampler progresses alike (machine drift, sharding).
             std::vector<bench::job> all;
             for (std::size_t r = 0; r < runs; ++r)
-                for (const auto& t : tasks)
-                    for (const auto& s : samplers)
-                        all.push_back({all.size(), t, s, r, bench::run_seed(seed, r), k_vs, k_ms,
-                                       max_samples});
+                for (const auto& p : profiles)
+                    for (const auto& t : tasks)
+                        for (const auto& s : samplers)
+                            all.push_back(bench::make_job(all.size(), t, s, p, r,
+                                                          bench::run_seed(seed, r), settings, k_vs,
+                                                          k_ms, max_samples));
             config = {{"experiment", "table1"},
+                      {"profiles", profiles},
                       {"tasks", tasks},
                       {"samplers", samplers},
                       {"runs", runs},
                       {"seed", seed},
+                      {"settings", settings},
                       {"k_vs", k_vs},
                       {"k_ms", k_ms},
                       {"max_samples", max_samples},
@@ -217,7 +253,8 @@ int main(int argc, char** argv) {
         }
         const auto tasks = config.at("tasks").get<std::vector<std::string>>();
         const auto samplers = config.at("samplers").get<std::vector<std::string>>();
-        print_table(records, tasks, samplers, config);
+        const auto profiles = config.at("profiles").get<std::vector<std::string>>();
+        print_table(records, profiles, tasks, samplers, config);
         if (!csv.empty()) bench::write_csv(csv, records);
         if (!json.empty()) {
             nlohmann::json c = config;
@@ -236,7 +273,10 @@ int main(int argc, char** argv) {
                 bench::write_ompl_log(
                     bench::per_task_file(ompl_log, t, tasks.size() > 1), "pcaprm_table1_" + t,
                     config.dump(), config.value("seed", std::uint64_t{1}), rt,
-                    [](const bench::record& r) { return "pcaprm_prm_" + r.j.sampler; }, total);
+                    [](const bench::record& r) {
+                        return "pcaprm_prm_" + r.j.sampler + "_" + r.j.profile;
+                    },
+                    total);
             }
         }
     } catch (const std::exception& e) {

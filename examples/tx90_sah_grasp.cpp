@@ -5,13 +5,15 @@
 //
 // Prints a summary, then as the last line one JSON object with the run's numbers (path_length and
 // path_waypoints of the final path, after --smooth; path_length_raw before it). Every returned
-// path is re-verified on a fresh checker at a 10x finer motion resolution. Exit code: 0 solved
-// (and verified), 1 not solved (or verification failed), 2 bad arguments.
+// path gets the strict re-check on a fresh checker (every waypoint, every segment at 0.0005
+// control units, full self-collision), whatever the profile: "verified" in the JSON line.
+// Exit code: 0 solved and verified, 1 not solved (or solved but not verified), 2 bad arguments.
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include <pcaprm/robots/hand_arm_regions.hpp>
+#include <pcaprm/robots/grasp_profiles.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
@@ -94,75 +96,87 @@ int main(int argc, char** argv) {
     using namespace pcaprm::robots;
     CLI::App app{"Plan a grasp for the TX90 + SAH hand with the adaptive PCA-based PRM "
                  "(Rosell et al. 2013) or a baseline sampler."};
-    std::string task_name = "t-object", sampler_name = "pca", level_name = "full", out_file;
+    std::string task_name = "t-object", sampler_name = "pca", level_name = "full", out_file,
+                profile_name = "strict";
     std::uint64_t seed = 1;
     int k_vs = 10, k_ms = 1, smooth = 0;
-    std::size_t max_samples = 40000, neighbors = 10;
+    std::size_t max_samples = 40000, neighbors = 20;
     double delta_r = 0.150, delta_i = 0.050, resolution = 0.005, half_width_sigmas = 3.0;
+    std::vector<std::string> settings;
     app.add_option("--task", task_name, "Task")
         ->check(CLI::IsMember({"t-object", "t-object-three-cans", "yellow-can"}))
         ->capture_default_str();
     app.add_option("--sampler", sampler_name, "Sampler in the V_S slot")
         ->check(CLI::IsMember({"pca", "gaussian", "bridge", "uniform"}))
         ->capture_default_str();
+    app.add_option("--profile", profile_name,
+                   "Parameter profile: strict (ours, best measured), paper (the text's values), "
+                   "kautham-2013 (the authors' files and local planner); flags override it")
+        ->check(CLI::IsMember({"strict", "paper", "kautham-2013"}))
+        ->capture_default_str();
     app.add_option("--seed", seed, "Seed of the std::mt19937_64 used for every draw")
         ->capture_default_str();
-    app.add_option("--k-vs", k_vs, "Draws from V_S (or G_S) per round")
-        ->check(CLI::NonNegativeNumber)
-        ->capture_default_str();
-    app.add_option("--k-ms", k_ms, "Draws from M_S per round")
-        ->check(CLI::NonNegativeNumber)
-        ->capture_default_str();
-    app.add_option("--max-samples", max_samples, "Collision-checked sample budget")
-        ->check(CLI::PositiveNumber)
-        ->capture_default_str();
-    app.add_option("--delta-r", delta_r, "R_S radius [m of wrist position]")
-        ->check(CLI::PositiveNumber)
-        ->capture_default_str();
-    app.add_option("--delta-i", delta_i, "I_S radius and M_S step [m]")
-        ->check(CLI::PositiveNumber)
-        ->capture_default_str();
-    app.add_option("--neighbors", neighbors, "Nearest neighbours tried per new node")
-        ->check(CLI::PositiveNumber)
-        ->capture_default_str();
-    app.add_option("--resolution", resolution, "Motion check resolution [control units]")
-        ->check(CLI::PositiveNumber)
-        ->capture_default_str();
-    app.add_option("--half-width-sigmas", half_width_sigmas,
-                   "PCA box half-width in standard deviations")
-        ->check(CLI::PositiveNumber)
-        ->capture_default_str();
-    app.add_option("--self-collision", level_name, "Self-collision pairs tested")
+    auto* o_kvs = app.add_option("--k-vs", k_vs, "Samples from V_S (or G_S) per round")
+                      ->check(CLI::NonNegativeNumber);
+    auto* o_kms =
+        app.add_option("--k-ms", k_ms, "Samples from M_S per round")->check(CLI::NonNegativeNumber);
+    auto* o_max =
+        app.add_option("--max-samples", max_samples, "Sample budget")->check(CLI::PositiveNumber);
+    auto* o_dr = app.add_option("--delta-r", delta_r, "R_S radius [m of wrist position]")
+                     ->check(CLI::PositiveNumber);
+    auto* o_di = app.add_option("--delta-i", delta_i, "I_S radius and M_S step [m]")
+                     ->check(CLI::PositiveNumber);
+    auto* o_nb = app.add_option("--neighbors", neighbors, "Nearest neighbours tried per new node")
+                     ->check(CLI::PositiveNumber);
+    auto* o_res = app.add_option("--resolution", resolution,
+                                 "Motion check step [control units, or rad for the "
+                                 "kautham-2013 joint metric]")
+                      ->check(CLI::PositiveNumber);
+    auto* o_hw = app.add_option("--half-width-sigmas", half_width_sigmas,
+                                "PCA box half-width in standard deviations")
+                     ->check(CLI::PositiveNumber);
+    app.add_option("--set", settings,
+                   "key=value on top of the profile (e.g. baseline=authors_2013, "
+                   "bridge_points=1; keys: pcaprm::robots::apply_setting)");
+    app.add_option("--self-collision", level_name, "Self-collision pairs tested while planning")
         ->check(CLI::IsMember({"full", "arm_only", "none"}))
         ->capture_default_str();
     app.add_option("--smooth", smooth, "Random shortcutting tries (0: none)")
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
     app.add_option("--out", out_file,
-                   "Write the path (controls, joints, flange) and scene as JSON");
+                   "Write the path (controls, joints, flange) and scene as JSON, if verified");
+    const auto task_of = [&] { return *pcaprm::tasks::task_by_name(task_name); };
+    grasp_options opt;
     try {
         app.parse(argc, argv);
-        if (k_vs + k_ms == 0) throw CLI::ValidationError("--k-vs, --k-ms", "must not both be 0");
+        const auto kind = *sampler_kind_from_name(sampler_name);
+        opt = profile_options(*grasp_profile_from_name(profile_name), task_of(), kind);
+        // Explicit flags override the profile.
+        if (o_kvs->count()) opt.prm.k_vs = k_vs;
+        if (o_kms->count()) opt.prm.k_ms = k_ms;
+        if (o_max->count()) opt.prm.max_samples = max_samples;
+        if (o_dr->count()) opt.prm.delta_r = delta_r;
+        if (o_di->count()) opt.prm.delta_i = delta_i;
+        if (o_nb->count()) opt.prm.roadmap.neighbors = neighbors;
+        if (o_res->count()) opt.prm.resolution = resolution;
+        if (o_hw->count()) opt.half_width_sigmas = half_width_sigmas;
+        for (const auto& x : settings)
+            apply_setting(x, opt);
+        opt.level = *self_collision_from_name(level_name);
+        opt.prm.validate();
     } catch (const CLI::CallForHelp& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
         (void)app.exit(e);
         return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return 2;
     }
 
-    const auto task = *pcaprm::tasks::task_by_name(task_name);
+    const auto task = task_of();
     const auto kind = *sampler_kind_from_name(sampler_name);
-    grasp_options opt = grasp_options_for(task);
-    opt.level = *self_collision_from_name(level_name);
-    opt.prm.delta_r = delta_r;
-    opt.prm.delta_i = delta_i;
-    opt.prm.k_vs = k_vs;
-    opt.prm.k_ms = k_ms;
-    opt.prm.max_samples = max_samples;
-    opt.prm.roadmap.neighbors = neighbors;
-    opt.prm.resolution = resolution;
-    opt.half_width_sigmas = half_width_sigmas;
-
     std::mt19937_64 rng(seed);
     pcaprm::plan_result<configuration> r;
     try {
@@ -172,14 +186,15 @@ int main(int argc, char** argv) {
         return 2;
     }
 
-    std::printf("task %s, sampler %s, seed %llu, self-collision %s\n", task_name.c_str(),
-                sampler_name.c_str(), static_cast<unsigned long long>(seed), level_name.c_str());
+    std::printf("task %s, sampler %s, profile %s, seed %llu, self-collision %s\n",
+                task_name.c_str(), sampler_name.c_str(), profile_name.c_str(),
+                static_cast<unsigned long long>(seed), level_name.c_str());
     std::printf("status: %s%s%s\n", pcaprm::to_string(r.status), r.message.empty() ? "" : ": ",
                 r.message.c_str());
-    std::printf("samples %zu (free %zu), roadmap %zu nodes / %zu edges, |S| %zu, "
-                "motion checks %zu, %.3f s\n",
-                r.samples, r.free_samples, r.nodes, r.edges, r.pca_set_size, r.motion_checks,
-                r.time_s);
+    std::printf("samples %zu checked / %zu attempts (free %zu), roadmap %zu nodes / %zu edges, "
+                "|S| %zu, motion checks %zu, %.3f s\n",
+                r.samples, r.attempts, r.free_samples, r.nodes, r.edges, r.pca_set_size,
+                r.motion_checks, r.time_s);
 
     path_type path = r.path;
     const double raw_length = path_length(path);
@@ -188,19 +203,27 @@ int main(int argc, char** argv) {
         const double raw = raw_length;
         std::printf("path: %zu waypoints, length %.4f (control space)\n", path.size(), raw);
         if (smooth > 0) {
-            const std::size_t applied = shortcut(path, task, opt.level, resolution, smooth, rng);
+            // Shortcuts are checked in control space, at the planning step or 0.005, the finer.
+            const double step =
+                opt.metric == edge_metric::controls ? std::min(opt.prm.resolution, 0.005) : 0.005;
+            const std::size_t applied = shortcut(path, task, opt.level, step, smooth, rng);
             std::printf("smoothing: %d tries, %zu shortcuts, %zu waypoints, length %.4f -> %.4f\n",
                         smooth, applied, path.size(), raw, path_length(path));
         }
-        const double fine = resolution / 10.0;
-        const auto v = verify_path(task, opt.level, path, fine);
+        // The strict re-check, whatever the profile and flags: full self-collision, every
+        // waypoint, every segment at strict_verification_resolution control units.
+        const auto v =
+            verify_path(task, self_collision::full, path, strict_verification_resolution);
         verified = v.valid;
         if (v.valid)
-            std::printf("verification at resolution %.6g: collision-free (%zu checks)\n", fine,
-                        v.checks);
+            std::printf("strict verification at %.6g control units, full self-collision: "
+                        "collision-free (%zu checks)\n",
+                        strict_verification_resolution, v.checks);
         else
-            std::printf("verification at resolution %.6g: FAILED at %s %zu\n", fine,
-                        v.invalid_waypoint ? "waypoint" : "segment", v.first_invalid);
+            std::printf("strict verification at %.6g control units, full self-collision: "
+                        "FAILED at %s %zu (solved, not verified; no --out file written)\n",
+                        strict_verification_resolution, v.invalid_waypoint ? "waypoint" : "segment",
+                        v.first_invalid);
         if (v.valid && !out_file.empty()) {
             std::ofstream f(out_file);
             f << path_json(task, path, sampler_name, seed, to_string(opt.level)).dump(1) << "\n";
@@ -215,18 +238,21 @@ int main(int argc, char** argv) {
     nlohmann::json j;
     j["task"] = task_name;
     j["sampler"] = sampler_name;
+    j["profile"] = profile_name;
     j["seed"] = seed;
     j["solved"] = r.solved();
+    j["verified"] = verified; // the strict re-check
     j["status"] = pcaprm::to_string(r.status);
-    j["samples"] = r.samples;
+    j["samples"] = r.samples;   // configurations checked by the samplers (the caption)
+    j["attempts"] = r.attempts; // sampler attempts (the authors' count)
     j["free_samples"] = r.free_samples;
     j["nodes"] = r.nodes;
     j["edges"] = r.edges;
+    j["collision_checks"] = r.collision_checks;
     j["time_s"] = r.time_s;
     j["path_length"] = r.solved() ? path_length(path) : 0.0;
     j["path_waypoints"] = path.size();
     j["path_length_raw"] = r.solved() ? raw_length : 0.0; // before --smooth
-    j["verified"] = verified;
     j["self_collision"] = level_name;
     std::cout << j.dump() << std::endl;
     return r.solved() && verified ? 0 : 1;

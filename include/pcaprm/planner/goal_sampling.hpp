@@ -58,26 +58,51 @@ private:
 };
 
 // Where the baselines draw their first configuration:
-//  * goal_ball:        G_S, a fixed ball of radius delta_G (default delta_R) around the goal;
-//  * component_balls:  the authors' code: a ball of radius delta_I around the goal (goal_bias) or
-//                      a random node of its component, lifted like M_S (wide hand range).
-enum class baseline_region { goal_ball, component_balls };
+//  * component_ball (default): G_S(delta_I) of the paper's eq. 7, B(pos(c_cg), delta_I) with c_cg
+//        a random node of ConnComp(c_goal), sampled "as done from M_S" (hand over its range);
+//  * authors_2013: the authors' code: centre the goal (goal_bias) or a random component node,
+//        radius delta_I times a uniform draw, lifted like M_S;
+//  * fixed_goal_ball: NOT the paper's: a fixed ball of radius delta_G (default delta_R) around
+//        the goal, lifted like I_S (hand near the goal's posture). Kept for comparison: it is what
+//        pcaprm used before eq. 7 was followed, and solves far less (docs/paper.md).
+enum class baseline_region { component_ball, authors_2013, fixed_goal_ball };
+
+[[nodiscard]] constexpr const char* to_string(baseline_region r) noexcept {
+    switch (r) {
+    case baseline_region::component_ball:
+        return "component_ball";
+    case baseline_region::authors_2013:
+        return "authors_2013";
+    case baseline_region::fixed_goal_ball:
+        return "fixed_goal_ball";
+    }
+    return "unknown";
+}
 
 // A baseline in the V_S slot: a region sampler (Gaussian or bridge test) drawing its first
 // configuration in the baseline region. It keeps no state across draws.
 template <class Sampler>
 class baseline_sampling {
 public:
-    explicit baseline_sampling(Sampler sampler, baseline_region where = baseline_region::goal_ball)
+    explicit baseline_sampling(Sampler sampler,
+                               baseline_region where = baseline_region::component_ball)
         : sampler_(std::move(sampler)), where_(where) {}
     template <class Ctx>
     void reset(Ctx&) {}
     template <class Ctx, random_engine Rng>
     [[nodiscard]] std::optional<typename Ctx::configuration> sample(Ctx& ctx, Rng& rng) {
-        if (where_ == baseline_region::component_balls)
+        switch (where_) {
+        case baseline_region::component_ball:
             return sampler_.sample(ctx.component_region(rng), ctx.space(), ctx.checker(), rng);
+        case baseline_region::authors_2013:
+            return sampler_.sample(ctx.authors_component_region(rng), ctx.space(), ctx.checker(),
+                                   rng);
+        case baseline_region::fixed_goal_ball:
+            break;
+        }
         return sampler_.sample(ctx.goal_region(), ctx.space(), ctx.checker(), rng);
     }
+    [[nodiscard]] baseline_region region() const noexcept { return where_; }
     template <class Ctx>
     void observe(Ctx&, const typename Ctx::configuration&, bool) {}
 
@@ -89,7 +114,7 @@ private:
 template <int Dim = Eigen::Dynamic>
 struct gaussian_sampling : baseline_sampling<gaussian_sampler<Dim>> {
     explicit gaussian_sampling(Eigen::Matrix<double, Dim, 1> sigma,
-                               baseline_region where = baseline_region::goal_ball)
+                               baseline_region where = baseline_region::component_ball)
         : baseline_sampling<gaussian_sampler<Dim>>(gaussian_sampler<Dim>(std::move(sigma)), where) {
     }
 };
@@ -97,7 +122,7 @@ struct gaussian_sampling : baseline_sampling<gaussian_sampler<Dim>> {
 template <int Dim = Eigen::Dynamic>
 struct bridge_sampling : baseline_sampling<bridge_sampler<Dim>> {
     explicit bridge_sampling(Eigen::Matrix<double, Dim, 1> sigma, int bridge_points = 1,
-                             baseline_region where = baseline_region::goal_ball)
+                             baseline_region where = baseline_region::component_ball)
         : baseline_sampling<bridge_sampler<Dim>>(
               bridge_sampler<Dim>(std::move(sigma), bridge_points), where) {}
 };

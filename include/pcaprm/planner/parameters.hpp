@@ -2,13 +2,25 @@
 // Parameters of the region-based PRM (Algorithms 2 and 3). Radii are in projected units (metres of
 // wrist position for the hand-arm, configuration units for a point robot). Defaults: the paper's
 // Table 1 (delta_R 150 mm, delta_I 50 mm, k_VS 10, k_MS 1, 40,000 samples).
+#include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
+#include <string>
+#include <utility>
 
 #include "../error.hpp"
 #include "../roadmap/roadmap.hpp"
+#include "../validity/motion_validator.hpp"
 
 namespace pcaprm {
+
+// What max_samples (MaxTrials) counts:
+//  * checks:   configurations collision-checked by the samplers (the paper's Table 1 caption);
+//  * attempts: sampler attempts that checked anything (the authors' code: one per Gaussian pair,
+//              one per bridge test, one per PCA / uniform draw).
+// Both are reported in every result (plan_result::samples, plan_result::attempts).
+enum class sample_counting { checks, attempts };
 
 enum class delta_m_restart {
     query_distance, // paper: restart when delta_M > dist(pos(c_ini), pos(c_goal))
@@ -21,10 +33,12 @@ struct region_prm_parameters {
     double delta_g = 0.0;   // G_S radius for the baselines; 0 means delta_r
     int k_vs = 10;          // samples from V_S (or the baseline's G_S sampler) per round
     int k_ms = 1;           // samples from M_S per round
-    // false (default): k_VS and k_MS count draws. true: they count *free* samples, as the
-    // authors' code does, with at most draws_per_free * k draws per round. Measured on t-object
-    // (pca, seeds 1-20): draws 19/20 solved, free samples 15/20 (M_S's free rate is low).
-    bool count_free = false;
+    // false (default): k_VS and k_MS count draws. true: they count *free* samples, with at most
+    // draws_per_free * k draws per round. The authors' code counts free samples for k_MS, and
+    // for k_VS with the PCA sampler (draws with Gaussian / bridge). Measured on t-object (pca,
+    // seeds 1-20): draws 19/20 solved, free samples 15/20 (M_S's free rate is low).
+    bool count_free_vs = false;
+    bool count_free_ms = false;
     std::size_t draws_per_free = 50;
     // Authors' code: each round also samples around points interpolated between pos(c_ini) and
     // pos(c_goal) (t = 0, 1/2, 1 for 3), radius delta_M; this is what connects the start.
@@ -37,7 +51,12 @@ struct region_prm_parameters {
     double goal_bias = 0.2; // I_S centred at the goal with this probability, else at a random
                             // node of the goal's component (authors' code: 20% / 80%)
     delta_m_restart restart = delta_m_restart::query_distance;
-    double resolution = 0.01; // motion-check resolution, in the space's metric
+    double resolution = 0.01; // motion-check step, in the edge metric's units
+    // How an edge is cut into checked points (motion_validator.hpp): `resolution` (points at most
+    // `resolution` apart) or Kautham's `power_of_two` (2^ceil(log2(d/step + 2)) points).
+    motion_subdivision subdivision = motion_subdivision::resolution;
+    std::uint64_t max_checks_per_motion = default_max_checks_per_motion;
+    sample_counting budget = sample_counting::checks;
     // A found path is re-checked at resolution / verify_factor before it is returned; edges that
     // fail are removed and the search goes on (1 disables the extra check).
     double verify_factor = 10.0;
@@ -47,18 +66,26 @@ struct region_prm_parameters {
     void validate() const {
         detail::require_positive(delta_r, "delta_R");
         detail::require_positive(delta_i, "delta_I");
-        if (delta_g < 0.0)
+        if (!(delta_g >= 0.0))
             throw error(errc::non_positive_radius, "delta_G must be >= 0 (0: delta_R)");
         detail::require_positive(resolution, "motion resolution");
+        for (const auto& [x, name] :
+             {std::pair{delta_r, "delta_R"}, std::pair{delta_i, "delta_I"},
+              std::pair{delta_g, "delta_G"}, std::pair{resolution, "motion resolution"},
+              std::pair{verify_factor, "verify_factor"}})
+            if (!std::isfinite(x))
+                throw error(errc::not_finite, std::string(name) + " must be finite");
+        if (max_checks_per_motion == 0)
+            throw error(errc::invalid_parameter, "max_checks_per_motion must be >= 1");
         if (!(verify_factor >= 1.0))
             throw error(errc::invalid_parameter, "verify_factor must be >= 1");
-        if (k_vs < 0 || k_ms < 0 || k_vs + k_ms == 0)
+        if (k_vs < 0 || k_ms < 0 || (k_vs == 0 && k_ms == 0))
             throw error(errc::invalid_parameter, "k_VS and k_MS must be >= 0 and not both 0");
         if (!(connect_query_probability >= 0.0 && connect_query_probability <= 1.0))
             throw error(errc::invalid_parameter, "connect_query_probability must be in [0, 1]");
         if (interpolated_samples < 0)
             throw error(errc::invalid_parameter, "interpolated_samples must be >= 0");
-        if (count_free && draws_per_free == 0)
+        if ((count_free_vs || count_free_ms) && draws_per_free == 0)
             throw error(errc::invalid_parameter, "draws_per_free must be >= 1");
         if (max_samples == 0) throw error(errc::invalid_parameter, "max_samples must be >= 1");
         if (!(goal_bias >= 0.0 && goal_bias <= 1.0))

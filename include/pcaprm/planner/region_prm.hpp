@@ -35,7 +35,7 @@
 namespace pcaprm {
 
 template <configuration_space Space, class Checker, class Regions, class Strategy,
-          class Index = nanoflann_index<configuration_t<Space>>>
+          class Index = nanoflann_index<configuration_t<Space>>, class EdgeMetric = space_distance>
 requires state_validity_checker<Checker, configuration_t<Space>> &&
     region_family<Regions, configuration_t<Space>> && neighbor_index<Index, configuration_t<Space>>
 class region_prm {
@@ -43,10 +43,12 @@ public:
     using configuration = configuration_t<Space>;
     using result_type = plan_result<configuration>;
 
+    // edge_metric: the distance an edge is cut into checked points by (the space's metric by
+    // default; the hand-arm's Kautham emulation measures joint radians).
     region_prm(const Space& space, Checker& checker, Regions regions, Strategy strategy,
-               region_prm_parameters params = {})
+               region_prm_parameters params = {}, EdgeMetric edge_metric = {})
         : space_(&space), checker_(&checker), regions_(std::move(regions)),
-          strategy_(std::move(strategy)), params_(params) {
+          strategy_(std::move(strategy)), params_(params), metric_(std::move(edge_metric)) {
         params_.validate();
     }
 
@@ -76,8 +78,10 @@ public:
 
         explicit context(region_prm& p)
             : p_(&p), counted_(*p.checker_, samples_),
-              motion_(*p.space_, *p.checker_, p.params_.resolution),
-              fine_(*p.space_, *p.checker_, p.params_.resolution / p.params_.verify_factor),
+              motion_(*p.space_, *p.checker_, p.params_.resolution, p.params_.subdivision,
+                      p.metric_, p.params_.max_checks_per_motion),
+              fine_(*p.space_, *p.checker_, p.params_.resolution / p.params_.verify_factor,
+                    motion_subdivision::resolution, p.metric_, p.params_.max_checks_per_motion),
               roadmap_(*p.space_, p.params_.roadmap), delta_m_(p.params_.delta_i) {}
 
         [[nodiscard]] const Space& space() const noexcept { return *p_->space_; }
@@ -100,15 +104,24 @@ public:
         [[nodiscard]] auto growth_region(Rng& rng) {
             return p_->regions_.growth_region(random_goal_node(rng), delta_m_);
         }
-        // The authors' baseline region: radius delta_I around the goal (goal_bias) or a random
-        // node of its component, lifted like M_S.
+        // G_S(delta_I) of eq. 7: radius delta_I around c_cg, a random node of ConnComp(c_goal)
+        // (the goal is one of them), sampled as M_S is (the hand over its whole range).
         template <random_engine Rng>
         [[nodiscard]] auto component_region(Rng& rng) {
+            return p_->regions_.growth_region(random_goal_node(rng), parameters().delta_i);
+        }
+        // The authors' code (prmPCAhandarmplanner.cpp, 2013) for G_S: centre the goal with
+        // probability goal_bias, else a random node of its component; radius delta_I times a
+        // uniform draw in (0, 1]; lifted like M_S.
+        template <random_engine Rng>
+        [[nodiscard]] auto authors_component_region(Rng& rng) {
             const configuration& c =
                 uniform01(rng) < parameters().goal_bias ? goal() : random_goal_node(rng);
-            return p_->regions_.growth_region(c, parameters().delta_i);
+            const double u = 1.0 - uniform01(rng); // (0, 1]: a ball needs a positive radius
+            return p_->regions_.growth_region(c, parameters().delta_i * u);
         }
-        // G_S: the baselines' region around the goal (radius delta_G, default delta_R).
+        // Not the paper's G_S: a fixed ball of radius delta_G (default delta_R) around the goal,
+        // lifted like I_S (hand near the goal's posture).
         [[nodiscard]] auto goal_region() const {
             const double r =
                 parameters().delta_g > 0.0 ? parameters().delta_g : parameters().delta_r;
@@ -151,20 +164,21 @@ public:
 
             std::size_t dry = 0;
             // Returns true when the search must stop (solved, budget, stall).
+            // An attempt that checked anything is one sample in the authors' count.
             auto attempt = [&](auto&& draw) {
                 const std::size_t before = samples_;
-                if (auto q = draw()) {
-                    if (sample_and_solve(*q, r, rng)) return true;
-                }
+                auto q = draw();
+                if (samples_ != before) ++attempts_;
+                if (q && sample_and_solve(*q, r, rng)) return true;
                 dry = samples_ == before ? dry + 1 : 0;
-                return samples_ >= prm.max_samples || dry >= prm.max_dry_attempts;
+                return budget_used() >= prm.max_samples || dry >= prm.max_dry_attempts;
             };
             const auto stop_now = [&] {
-                return solved_ || samples_ >= prm.max_samples || dry >= prm.max_dry_attempts;
+                return solved_ || budget_used() >= prm.max_samples || dry >= prm.max_dry_attempts;
             };
             // k samples from draw: k free ones (at most draws_per_free * k attempts) or k draws.
-            const auto fill = [&](int k, auto&& draw) {
-                if (!prm.count_free) {
+            const auto fill = [&](int k, bool count_free, auto&& draw) {
+                if (!count_free) {
                     for (int i = 0; i < k && !stop_now(); ++i)
                         if (attempt(draw)) return true;
                     return stop_now();
@@ -190,8 +204,10 @@ public:
                     });
                 }
                 if (stop_now()) break;
-                if (fill(prm.k_vs, [&] { return p_->strategy_.sample(*this, rng); })) break;
-                if (fill(prm.k_ms, [&] {
+                if (fill(prm.k_vs, prm.count_free_vs,
+                         [&] { return p_->strategy_.sample(*this, rng); }))
+                    break;
+                if (fill(prm.k_ms, prm.count_free_ms, [&] {
                         return uniform_sampler{}.sample(growth_region(rng), space(), counted_, rng);
                     }))
                     break;
@@ -209,11 +225,16 @@ public:
                               end_checks);
             return finish(r, plan_status::budget_exhausted,
                           "no path within " + std::to_string(prm.max_samples) +
-                              " collision-checked samples",
+                              (prm.budget == sample_counting::attempts
+                                   ? " sampler attempts"
+                                   : " collision-checked samples"),
                           end_checks);
         }
 
     private:
+        [[nodiscard]] std::size_t budget_used() const noexcept {
+            return parameters().budget == sample_counting::attempts ? attempts_ : samples_;
+        }
         // Algorithm 3.
         template <random_engine Rng>
         bool sample_and_solve(const configuration& q, result_type& r, Rng& rng) {
@@ -262,6 +283,7 @@ public:
             r.status = s;
             r.message = std::move(msg);
             r.samples = samples_;
+            r.attempts = attempts_;
             r.free_samples = free_;
             r.nodes = roadmap_.num_vertices();
             r.edges = roadmap_.num_edges();
@@ -275,10 +297,10 @@ public:
         }
 
         region_prm* p_;
-        std::size_t samples_ = 0, free_ = 0;
+        std::size_t samples_ = 0, attempts_ = 0, free_ = 0;
         counted_checker<Checker> counted_;
-        discrete_motion_validator<Space, Checker> motion_;
-        discrete_motion_validator<Space, Checker> fine_; // final-path verification
+        discrete_motion_validator<Space, Checker, EdgeMetric> motion_;
+        discrete_motion_validator<Space, Checker, EdgeMetric> fine_; // final-path verification
         std::size_t rejected_edges_ = 0;
         roadmap<Space, Index> roadmap_;
         vertex init_{}, goal_{};
@@ -300,6 +322,7 @@ private:
     Regions regions_;
     Strategy strategy_;
     region_prm_parameters params_;
+    EdgeMetric metric_;
 };
 
 } // namespace pcaprm

@@ -35,7 +35,8 @@ template <class Q>
 struct plan_result {
     plan_status status = plan_status::budget_exhausted;
     std::vector<Q> path;          // start ... goal, straight segments between waypoints
-    std::size_t samples = 0;      // configurations collision-checked by the samplers
+    std::size_t samples = 0;      // configurations collision-checked by the samplers (caption)
+    std::size_t attempts = 0;     // sampler attempts that checked anything (authors' count)
     std::size_t free_samples = 0; // of those, free ones added to the roadmap
     std::size_t nodes = 0;        // roadmap vertices (free samples + start + goal)
     std::size_t edges = 0;

@@ -5,7 +5,7 @@
 //
 // pos(c) is the flange ("wrist") position in metres. Every region is a projected ball of wrist
 // positions; a sampled wrist position p is mapped back to a configuration by a lift:
-//  * initial lift (I_S, and G_S for the Gaussian / bridge baselines):
+//  * initial lift (I_S, and the baselines' fixed_goal_ball, which is not the paper's G_S):
 //      - position: p;
 //      - orientation: the centre configuration's flange orientation, perturbed in Kuffner's
 //        3-parameter quaternion coordinates (s, u1, u2) in [0,1]^3 (Kuffner, ICRA 2004; the
@@ -23,7 +23,8 @@
 //        joints 4, 6 nearest the centre's;
 //      - hand: the centre's hand controls + U(-h, +h) each (h = 0.5, the authors' value), clamped
 //        to [0, 1].
-//  * growth lift (M_S): the same with d = 0.05 and hand controls uniform in [0, 1].
+//  * growth lift (M_S, and G_S of eq. 7 for the Gaussian / bridge baselines): the same with
+//    d = 0.05 and hand controls uniform in [0, 1].
 // An unreachable pose (IK failure or joint limits) gives std::nullopt; the planner counts it as a
 // draw without a check.
 #include <Eigen/Core>
@@ -33,6 +34,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <numbers>
 #include <optional>
 #include <random>
@@ -113,6 +115,10 @@ struct hand_arm_lift {
     double orientation_perturbation = 0.02; // d on each Kuffner coordinate
     hand_sampling hand = hand_sampling::around_centre;
     double hand_half_range = 0.5; // h, for around_centre
+    // The authors' code redraws a self-colliding hand posture up to this many times before the
+    // configuration is returned (and counted); 0: never (pcaprm's default). Needs hand_self.
+    int self_collision_redraws = 0;
+    std::shared_ptr<tx90_sah_checker> hand_self; // shared by the copies of one query's lifts
 
     template <random_engine Rng>
     [[nodiscard]] std::optional<tx90_sah::configuration>
@@ -122,12 +128,16 @@ struct hand_arm_lift {
             perturb_orientation(model.flange_pose(centre).linear(), orientation_perturbation, rng);
         pose.translation() = p;
         tx90_sah::configuration reference = centre;
-        for (Eigen::Index i = tx90_sah::arm_dimension; i < tx90_sah::dimension; ++i) {
-            reference(i) =
-                hand == hand_sampling::uniform
-                    ? uniform01(rng)
-                    : std::clamp(centre(i) + uniform(rng, -hand_half_range, hand_half_range), 0.0,
-                                 1.0);
+        for (int redraw = 0;; ++redraw) {
+            for (Eigen::Index i = tx90_sah::arm_dimension; i < tx90_sah::dimension; ++i) {
+                reference(i) =
+                    hand == hand_sampling::uniform
+                        ? uniform01(rng)
+                        : std::clamp(centre(i) + uniform(rng, -hand_half_range, hand_half_range),
+                                     0.0, 1.0);
+            }
+            if (redraw >= self_collision_redraws || !hand_self || hand_self->is_valid(reference))
+                break;
         }
         return model.with_flange_pose(pose, branch, reference);
     }
@@ -137,6 +147,7 @@ struct hand_arm_region_options {
     double initial_orientation_perturbation = 0.02; // I_S, G_S (authors: 0.02)
     double growth_orientation_perturbation = 0.05;  // M_S (authors: 0.05)
     double initial_hand_half_range = 0.5;           // I_S, G_S hand: centre +- this (authors: 0.5)
+    int self_collision_redraws = 0; // authors' code: 10 (hand_arm_lift::self_collision_redraws)
 };
 
 using hand_arm_regions =
@@ -147,22 +158,40 @@ using hand_arm_regions =
                                                             const tx90_sah::configuration& goal,
                                                             const hand_arm_region_options& o = {}) {
     const tx90::branch br = model.branch_of(goal);
-    hand_arm_lift initial{model, br, o.initial_orientation_perturbation,
-                          hand_sampling::around_centre, o.initial_hand_half_range};
-    hand_arm_lift growth{model, br, o.growth_orientation_perturbation, hand_sampling::uniform,
-                         o.initial_hand_half_range};
+    std::shared_ptr<tx90_sah_checker> self;
+    if (o.self_collision_redraws > 0)
+        self = std::make_shared<tx90_sah_checker>(make_tx90_sah_hand_self_checker(model));
+    hand_arm_lift initial{model,
+                          br,
+                          o.initial_orientation_perturbation,
+                          hand_sampling::around_centre,
+                          o.initial_hand_half_range,
+                          o.self_collision_redraws,
+                          self};
+    hand_arm_lift growth{model,
+                         br,
+                         o.growth_orientation_perturbation,
+                         hand_sampling::uniform,
+                         o.initial_hand_half_range,
+                         o.self_collision_redraws,
+                         self};
     return hand_arm_regions(flange_projection{model}, initial, growth);
 }
 
 static_assert(region_family<hand_arm_regions, tx90_sah::configuration>);
 
-// Gaussian / bridge-test sigma of the authors: 0.005 on the 6 arm controls, 0.1 on the 5 hand
-// controls.
-[[nodiscard]] inline tx90_sah::configuration default_baseline_sigma() {
+// A per-coordinate sigma: `arm` on the 6 arm controls, `hand` on the 5 hand controls.
+[[nodiscard]] inline tx90_sah::configuration baseline_sigma(double arm, double hand) {
     tx90_sah::configuration s;
-    s.head<tx90_sah::arm_dimension>().setConstant(0.005);
-    s.tail<tx90_sah::hand_dimension>().setConstant(0.1);
+    s.head<tx90_sah::arm_dimension>().setConstant(arm);
+    s.tail<tx90_sah::hand_dimension>().setConstant(hand);
     return s;
+}
+
+// Gaussian sigma of the authors (prmPCAhandarmplanner.cpp, 2013): 0.005 on the arm controls,
+// 0.1 on the hand controls.
+[[nodiscard]] inline tx90_sah::configuration default_baseline_sigma() {
+    return baseline_sigma(0.005, 0.1);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -211,20 +240,53 @@ enum class sampler_kind { pca, gaussian, bridge, uniform };
     return std::nullopt;
 }
 
+// The distance an edge is cut into checked points by (region_prm's EdgeMetric):
+//  * controls:      Euclidean distance in the 11-D control space (pcaprm's planner);
+//  * joint_radians: Euclidean distance over the 23 joint values in radians (6 arm + 17 hand,
+//                   Med and Dist counted separately), as Kautham's linear local planner measures
+//                   it (libplanner/linearlocplan.cpp, 2013).
+// A runtime choice with one branch per edge (not per check): edges cost tens of checks.
+enum class edge_metric { controls, joint_radians };
+
+[[nodiscard]] constexpr const char* to_string(edge_metric m) noexcept {
+    return m == edge_metric::controls ? "controls" : "joint_radians";
+}
+
+// Joint-space distance of two configurations [rad].
+[[nodiscard]] inline double joint_distance(const tx90_sah::configuration& a,
+                                           const tx90_sah::configuration& b) noexcept {
+    const double arm = (tx90_sah::arm_joints(a) - tx90_sah::arm_joints(b)).squaredNorm();
+    const double hand = (tx90_sah::hand_joints(a) - tx90_sah::hand_joints(b)).squaredNorm();
+    return std::sqrt(arm + hand);
+}
+
+struct tx90_sah_edge_metric {
+    edge_metric kind = edge_metric::controls;
+    template <class Space>
+    [[nodiscard]] double operator()(const Space& s, const tx90_sah::configuration& a,
+                                    const tx90_sah::configuration& b) const {
+        return kind == edge_metric::controls ? s.distance(a, b) : joint_distance(a, b);
+    }
+};
+
+// The strict re-check every reported path gets, whatever the profile: every waypoint and every
+// segment at 0.0005 control units, full self-collision, on a fresh checker.
+inline constexpr double strict_verification_resolution = 0.0005;
+
 struct grasp_options {
     region_prm_parameters prm = default_prm();
     double half_width_sigmas = 3.0; // PCA box half-width (authors' code: 3)
     double min_half_width = 1e-3;
-    // Self-collision level. Default `full` (every pair of tx90_sah_self_pairs). The 2013 Kautham
-    // planner most likely tested the hand against the scene only (tx90_sah_geometry.hpp), i.e.
-    // `arm_only` or `none` here; we measured all three on t-object, PCA sampler, seeds 1..30,
-    // 40,000 samples: full 29/30 solved, arm_only 19/30, none 19/30 (every path re-verified at
-    // resolution / 10). `full` is the only level that meets the 9-of-10 acceptance and it is the
-    // physically stricter one (a path valid under `full` is valid under the others), so it is the
-    // default; pass arm_only to reproduce the (presumed) original collision model.
+    // Self-collision level. Default `full` (every pair of tx90_sah_self_pairs), as the authors'
+    // Kautham planner does (Robot::collisionCheck calls autocollision() on every check).
+    // Measured on t-object, PCA sampler, seeds 1..30, 40,000 samples: full 29/30 solved,
+    // arm_only 19/30, none 19/30 (every path re-verified at resolution / 10).
     self_collision level = self_collision::full;
     hand_arm_region_options regions{};
-    tx90_sah::configuration sigma = default_baseline_sigma();
+    edge_metric metric = edge_metric::controls;
+    baseline_region baseline = baseline_region::component_ball; // eq. 7
+    tx90_sah::configuration gaussian_sigma = default_baseline_sigma();
+    tx90_sah::configuration bridge_sigma = default_baseline_sigma();
     int bridge_points = 1;
 
     // The paper's Table 1 values, motion resolution 0.005 control units.
@@ -248,22 +310,28 @@ struct grasp_options {
     return o;
 }
 
-// Plans the task's query with the given sampler in the V_S slot, drawing from rng only.
-template <random_engine Rng>
+// Plans the task's query with the given sampler in the V_S slot, checking with `checker` (a
+// tx90_sah checker of the task, or a wrapper around one: a timer, a counter) and drawing from
+// rng only.
+template <class Checker, random_engine Rng>
 [[nodiscard]] plan_result<tx90_sah::configuration>
-plan_grasp(const tasks::task& t, sampler_kind kind, Rng& rng, const grasp_options& o) {
+plan_grasp_with(Checker& checker, const tasks::task& t, sampler_kind kind, Rng& rng,
+                const grasp_options& o) {
     const auto space = box_space<tx90_sah::dimension>::unit_cube();
-    auto checker = make_tx90_sah_checker(t, o.level);
     auto regions = make_hand_arm_regions(make_tx90_sah(t), t.goal, o.regions);
+    const tx90_sah_edge_metric metric{o.metric};
     const auto run = [&](auto strategy) {
-        region_prm prm(space, checker, regions, std::move(strategy), o.prm);
+        region_prm<box_space<tx90_sah::dimension>, Checker, hand_arm_regions, decltype(strategy),
+                   nanoflann_index<tx90_sah::configuration>, tx90_sah_edge_metric>
+            prm(space, checker, regions, std::move(strategy), o.prm, metric);
         return prm.solve(t.init, t.goal, rng);
     };
     switch (kind) {
     case sampler_kind::gaussian:
-        return run(gaussian_sampling<tx90_sah::dimension>{o.sigma});
+        return run(gaussian_sampling<tx90_sah::dimension>{o.gaussian_sigma, o.baseline});
     case sampler_kind::bridge:
-        return run(bridge_sampling<tx90_sah::dimension>{o.sigma, o.bridge_points});
+        return run(
+            bridge_sampling<tx90_sah::dimension>{o.bridge_sigma, o.bridge_points, o.baseline});
     case sampler_kind::uniform:
         return run(uniform_sampling{});
     case sampler_kind::pca:
@@ -271,6 +339,14 @@ plan_grasp(const tasks::task& t, sampler_kind kind, Rng& rng, const grasp_option
     }
     return run(
         pca_sampling<tx90_sah::dimension>{pca_box_options{o.half_width_sigmas, o.min_half_width}});
+}
+
+// Plans the task's query with the given sampler in the V_S slot, drawing from rng only.
+template <random_engine Rng>
+[[nodiscard]] plan_result<tx90_sah::configuration>
+plan_grasp(const tasks::task& t, sampler_kind kind, Rng& rng, const grasp_options& o) {
+    auto checker = make_tx90_sah_checker(t, o.level);
+    return plan_grasp_with(checker, t, kind, rng, o);
 }
 
 // Same, with a std::mt19937_64 seeded with `seed`.

@@ -193,8 +193,10 @@ inline constexpr std::array<std::array<std::string_view, 3>, 4> phalanx_names{{
 //  none: robot vs scene only.
 // Why the choice: with `full`, about half of the hand's control box [0, 1]^5 self-collides (mostly
 // thumb vs index: the PMD mean posture itself puts the thumb tip ~5 mm into the index's proximal
-// phalanx), while the paper's planner (Kautham, 2013) most likely tested the hand against the
-// scene only. The reference queries are free under every level.
+// phalanx). The authors' planner checks self-collision on every check too: Kautham's
+// Robot::collisionCheck calls autocollision() first, testing every link pair j >= i + 2 except
+// the palm (robot.cpp, 2013), so finger-finger contacts count there as well: `full` is the
+// faithful level. The reference queries are free under every level.
 enum class self_collision { full, arm_only, none };
 
 // Self-collision pairs: links that are not neighbours in the chain and can meet.
@@ -206,26 +208,33 @@ enum class self_collision { full, arm_only, none };
 // Not paired: a link with its neighbours, base modules and proximal phalanges with the palm (they
 // are mounted in it), the thumb module with the palm and the wrist (>= 11 mm apart by
 // construction).
+// The hand's own pairs (the part of `full` that arm_only leaves out): fingers vs fingers and
+// middle / distal phalanges vs the palm. Independent of the arm's pose.
+[[nodiscard]] inline std::vector<collision::link_pair> tx90_sah_hand_self_pairs() {
+    using namespace tx90_sah_links;
+    std::vector<collision::link_pair> out;
+    // Fingers first: they are where self-collisions happen.
+    for (std::size_t p = 1; p <= 3; ++p)
+        for (std::size_t f = 1; f <= 3; ++f)
+            for (std::size_t q = 1; q <= 3; ++q)
+                out.push_back({finger_link(0, p), finger_link(f, q)});
+    for (std::size_t f = 1; f <= 3; ++f)
+        for (std::size_t g = f + 1; g <= 3; ++g)
+            for (std::size_t p = 1; p <= 3; ++p)
+                for (std::size_t q = 1; q <= 3; ++q)
+                    out.push_back({finger_link(f, p), finger_link(g, q)});
+    for (std::size_t f = 0; f <= 3; ++f)
+        for (std::size_t p = 2; p <= 3; ++p)
+            out.push_back({finger_link(f, p), palm});
+    return out;
+}
+
 [[nodiscard]] inline std::vector<collision::link_pair>
 tx90_sah_self_pairs(self_collision level = self_collision::full) {
     using namespace tx90_sah_links;
     std::vector<collision::link_pair> out;
     if (level == self_collision::none) return out;
-    if (level == self_collision::full) {
-        // Fingers first: they are where self-collisions happen.
-        for (std::size_t p = 1; p <= 3; ++p)
-            for (std::size_t f = 1; f <= 3; ++f)
-                for (std::size_t q = 1; q <= 3; ++q)
-                    out.push_back({finger_link(0, p), finger_link(f, q)});
-        for (std::size_t f = 1; f <= 3; ++f)
-            for (std::size_t g = f + 1; g <= 3; ++g)
-                for (std::size_t p = 1; p <= 3; ++p)
-                    for (std::size_t q = 1; q <= 3; ++q)
-                        out.push_back({finger_link(f, p), finger_link(g, q)});
-        for (std::size_t f = 0; f <= 3; ++f)
-            for (std::size_t p = 2; p <= 3; ++p)
-                out.push_back({finger_link(f, p), palm});
-    }
+    if (level == self_collision::full) out = tx90_sah_hand_self_pairs();
     for (std::size_t l = thumb_module; l < tx90_sah::link_count; ++l)
         for (std::size_t arm : {forearm, wrist, elbow, upper_arm, shoulder})
             if (l != thumb_module || arm != wrist) out.push_back({l, arm});
@@ -264,6 +273,12 @@ make_tx90_sah_checker(const tasks::task& t, self_collision level = self_collisio
         {tx90_sah_links::shoulder, scene.size() - 1}};
     return tx90_sah_checker(make_tx90_sah(t), tx90_sah_shapes(), std::move(scene),
                             tx90_sah_self_pairs(level), ex);
+}
+
+// A checker of the hand's own pairs only (no scene, no arm pairs): whether a hand posture
+// collides with itself, whatever the arm does.
+[[nodiscard]] inline tx90_sah_checker make_tx90_sah_hand_self_checker(const tx90_sah& model) {
+    return tx90_sah_checker(model, tx90_sah_shapes(), {}, tx90_sah_hand_self_pairs(), {});
 }
 
 } // namespace pcaprm::robots

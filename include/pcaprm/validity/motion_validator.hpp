@@ -10,6 +10,8 @@
 #include <concepts>
 #include <cstddef>
 #include <cstdint>
+#include <string>
+#include <utility>
 
 #include "../error.hpp"
 #include "../space/configuration_space.hpp"
@@ -30,6 +32,8 @@ concept motion_validator = requires(M& m, const Q& a, const Q& b) {
 template <class F>
 bool for_each_bisection_index(std::uint64_t n, F&& f) {
     if (n < 2) return true;
+    if (n > (std::uint64_t{1} << 40)) // j * n below must not overflow
+        throw error(errc::invalid_parameter, "for_each_bisection_index: n above 2^40");
     const std::uint64_t top = std::bit_ceil(n);
     const auto grid = [&](std::uint64_t j) { return j * n / top; };
     for (std::uint64_t step = top / 2; step >= 1; step /= 2) {
@@ -42,22 +46,67 @@ bool for_each_bisection_index(std::uint64_t n, F&& f) {
     return true;
 }
 
-template <configuration_space Space, state_validity_checker<configuration_t<Space>> Checker>
+// How a segment of length d (in the validator's metric) is cut into checked points:
+//  * resolution:   ceil(d / step) equal parts, so checked points are at most `step` apart (ours);
+//  * power_of_two: Kautham's linear local planner (libsplanner/linearlocplan.cpp, c226b33d):
+//                  N = 2^ceil(log2(floor(d / step) + 2)) points r = k / N, k = 0 .. N-1 (the
+//                  start, which is a roadmap node, and N - 1 interior points; the end is never
+//                  checked there, and is a node here): N equal parts, at most step/2 apart for
+//                  long edges... and as few as 1 interior point for an edge shorter than step.
+enum class motion_subdivision : std::uint8_t { resolution, power_of_two };
+
+// The distance the validator cuts a segment by: the space's own metric by default.
+struct space_distance {
+    template <configuration_space Space>
+    [[nodiscard]] double operator()(const Space& s, const configuration_t<Space>& a,
+                                    const configuration_t<Space>& b) const {
+        return s.distance(a, b);
+    }
+};
+
+// Number of equal parts a segment of length d is cut into. Throws (invalid_parameter) when it
+// would exceed max_parts: a resolution that fine is a mistake, not a request to run for ever.
+[[nodiscard]] inline std::uint64_t motion_parts(double d, double step, motion_subdivision mode,
+                                                std::uint64_t max_parts) {
+    if (!std::isfinite(d) || d < 0.0)
+        throw error(errc::not_finite, "motion check: segment length is not a finite number");
+    const double x = mode == motion_subdivision::resolution
+                         ? std::ceil(d / step)
+                         : std::exp2(std::ceil(std::log2(std::floor(d / step) + 2.0)));
+    if (!(x <= static_cast<double>(max_parts)))
+        throw error(errc::invalid_parameter,
+                    "motion check: a segment of length " + std::to_string(d) + " at step " +
+                        std::to_string(step) + " needs more than " + std::to_string(max_parts) +
+                        " checks (max_checks_per_motion); use a coarser resolution");
+    return static_cast<std::uint64_t>(x);
+}
+
+inline constexpr std::uint64_t default_max_checks_per_motion = std::uint64_t{1} << 24;
+
+template <configuration_space Space, state_validity_checker<configuration_t<Space>> Checker,
+          class Metric = space_distance>
 class discrete_motion_validator {
 public:
     using configuration = configuration_t<Space>;
 
-    // resolution: the largest distance (in the space's metric) between checked points.
-    discrete_motion_validator(const Space& space, Checker& checker, double resolution)
-        : space_(&space), checker_(&checker), resolution_(resolution) {
+    // resolution: the step between checked points, in the metric's units (see motion_subdivision).
+    discrete_motion_validator(const Space& space, Checker& checker, double resolution,
+                              motion_subdivision mode = motion_subdivision::resolution,
+                              Metric metric = {},
+                              std::uint64_t max_checks = default_max_checks_per_motion)
+        : space_(&space), checker_(&checker), resolution_(resolution), mode_(mode),
+          metric_(std::move(metric)), max_checks_(max_checks) {
         detail::require_positive(resolution, "motion check resolution");
+        if (!std::isfinite(resolution))
+            throw error(errc::not_finite, "motion check resolution must be finite");
+        if (max_checks_ == 0)
+            throw error(errc::invalid_parameter, "max_checks_per_motion must be >= 1");
     }
 
     // The endpoints are assumed valid (both are roadmap nodes); only interior points are checked.
     [[nodiscard]] bool is_valid(const configuration& a, const configuration& b) {
         ++motions_;
-        const double d = space_->distance(a, b);
-        const auto n = static_cast<std::uint64_t>(std::ceil(d / resolution_));
+        const auto n = motion_parts(metric_(*space_, a, b), resolution_, mode_, max_checks_);
         const double inv = n > 0 ? 1.0 / static_cast<double>(n) : 0.0;
         return for_each_bisection_index(n, [&](std::uint64_t i) {
             ++checks_;
@@ -67,6 +116,7 @@ public:
     }
 
     [[nodiscard]] double resolution() const noexcept { return resolution_; }
+    [[nodiscard]] motion_subdivision subdivision() const noexcept { return mode_; }
     [[nodiscard]] std::size_t motions() const noexcept { return motions_; }
     // Configurations checked while validating motions.
     [[nodiscard]] std::size_t checks() const noexcept { return checks_; }
@@ -75,6 +125,9 @@ private:
     const Space* space_;
     Checker* checker_;
     double resolution_;
+    motion_subdivision mode_;
+    Metric metric_;
+    std::uint64_t max_checks_;
     std::size_t motions_ = 0, checks_ = 0;
     configuration scratch_;
 };
