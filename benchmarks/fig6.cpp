@@ -38,34 +38,44 @@ void print_grid(const std::vector<bench::record>& rs, const nlohmann::json& conf
     const auto tasks = config.at("tasks").get<std::vector<std::string>>();
     const auto grid = config.at("grid").get<std::vector<int>>();
     const auto sampler = config.at("sampler").get<std::string>();
+    const auto profile = config.value("profile", std::string("strict"));
     for (const auto& task : tasks) {
-        std::map<std::pair<int, int>, std::pair<int, int>> cell; // (k_ms, k_vs) -> solved, runs
+        struct counts {
+            int solved = 0, verified = 0, runs = 0;
+        };
+        std::map<std::pair<int, int>, counts> cell; // (k_ms, k_vs)
         std::size_t budget = 0;
         for (const auto& r : rs) {
             if (r.j.task != task) continue;
             auto& c = cell[{r.j.k_ms, r.j.k_vs}];
-            c.first += r.solved ? 1 : 0;
-            ++c.second;
+            c.solved += r.solved ? 1 : 0;
+            c.verified += r.verified ? 1 : 0;
+            ++c.runs;
             budget = r.j.max_samples;
         }
-        std::printf("\n%s, sampler %s, max %zu samples: success rate [%%], rows k_MS, columns "
-                    "k_VS\n",
-                    task.c_str(), sampler.c_str(), budget);
-        std::printf("k_MS\\k_VS");
-        for (int kv : grid)
-            std::printf(" %4d", kv);
-        std::printf("\n");
-        for (int km : grid) {
-            std::printf("%9d", km);
-            for (int kv : grid) {
-                const auto it = cell.find({km, kv});
-                if (it == cell.end() || it->second.second == 0)
-                    std::printf(" %4s", "-");
-                else
-                    std::printf(" %4.0f",
-                                100.0 * it->second.first / static_cast<double>(it->second.second));
-            }
+        for (const bool strict : {false, true}) {
+            std::printf("\n%s, sampler %s, profile %s, max %zu samples: %s [%%], rows k_MS, "
+                        "columns k_VS\n",
+                        task.c_str(), sampler.c_str(), profile.c_str(), budget,
+                        strict ? "solved and collision-free under the strict re-check"
+                               : "success rate");
+            std::printf("k_MS\\k_VS");
+            for (int kv : grid)
+                std::printf(" %4d", kv);
             std::printf("\n");
+            for (int km : grid) {
+                std::printf("%9d", km);
+                for (int kv : grid) {
+                    const auto it = cell.find({km, kv});
+                    if (it == cell.end() || it->second.runs == 0)
+                        std::printf(" %4s", "-");
+                    else
+                        std::printf(" %4.0f",
+                                    100.0 * (strict ? it->second.verified : it->second.solved) /
+                                        static_cast<double>(it->second.runs));
+                }
+                std::printf("\n");
+            }
         }
     }
 }
@@ -74,7 +84,9 @@ void print_grid(const std::vector<bench::record>& rs, const nlohmann::json& conf
 
 int main(int argc, char** argv) {
     CLI::App app{"Fig. 6 of Rosell et al. (Autonomous Robots 2013): success over k_MS x k_VS"};
-    std::string tasks_arg = "t-object,yellow-can", sampler = "pca", grid_arg = "1-20";
+    std::string tasks_arg = "t-object,yellow-can", sampler = "pca", grid_arg = "1-20",
+                profile = "strict";
+    std::vector<std::string> settings;
     std::size_t runs = 29, max_t = 2000, max_can = 10000;
     std::uint64_t seed = 1;
     unsigned threads = std::max(1u, std::thread::hardware_concurrency());
@@ -85,6 +97,10 @@ int main(int argc, char** argv) {
     app.add_option("--sampler", sampler, "Sampler in the V_S slot")
         ->check(CLI::IsMember({"pca", "gaussian", "bridge", "uniform"}))
         ->capture_default_str();
+    app.add_option("--profile", profile, "Parameter profile (strict, paper, kautham-2013)")
+        ->check(CLI::IsMember({"strict", "paper", "kautham-2013"}))
+        ->capture_default_str();
+    app.add_option("--set", settings, "key=value on top of the profile (see bench_table1)");
     app.add_option("--grid", grid_arg, "k values for both axes: list and ranges, e.g. 1,5,10-12")
         ->capture_default_str();
     app.add_option("--runs", runs, "Runs per cell")
@@ -133,11 +149,14 @@ int main(int argc, char** argv) {
                 for (const auto& t : tasks)
                     for (int km : grid)
                         for (int kv : grid)
-                            all.push_back({all.size(), t, sampler, r, bench::run_seed(seed, r), kv,
-                                           km, t == "yellow-can" ? max_can : max_t});
+                            all.push_back(bench::make_job(all.size(), t, sampler, profile, r,
+                                                          bench::run_seed(seed, r), settings, kv,
+                                                          km, t == "yellow-can" ? max_can : max_t));
             config = {{"experiment", "fig6"},
                       {"tasks", tasks},
                       {"sampler", sampler},
+                      {"profile", profile},
+                      {"settings", settings},
                       {"grid", grid},
                       {"runs", runs},
                       {"seed", seed},

@@ -10,10 +10,10 @@ endfunction()
 
 pcaprm_add_test(test_core SOURCES test_concepts.cpp test_pca.cpp test_regions.cpp test_neighbors.cpp
                 LIBS pcaprm::core)
-pcaprm_add_test(test_planner SOURCES test_prm.cpp test_narrow_passage.cpp test_errors.cpp
+pcaprm_add_test(test_planner SOURCES test_prm.cpp test_narrow_passage.cpp test_errors.cpp test_baselines.cpp
                 LIBS pcaprm::core)
 if(PCAPRM_WITH_FCL)
-  foreach(t robot collision hand_arm)
+  foreach(t robot collision hand_arm profiles)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.cpp)
       pcaprm_add_test(test_${t} SOURCES test_${t}.cpp LIBS pcaprm::pcaprm)
     endif()

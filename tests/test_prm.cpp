@@ -102,9 +102,10 @@ TEST_CASE("every path returned re-verifies at 10x finer resolution, for every sa
     check(gaussian_sampling<D>{Q::Constant(0.03)});
     check(bridge_sampling<D>{Q::Constant(0.03)});
     check(uniform_sampling{});
-    // The authors' baseline region (balls around the goal's component, radius delta_I).
-    check(gaussian_sampling<D>{Q::Constant(0.03), baseline_region::component_balls});
-    check(bridge_sampling<D>{Q::Constant(0.03), 1, baseline_region::component_balls});
+    // The fixed goal ball (not the paper's G_S) and the authors' variant of eq. 7.
+    check(gaussian_sampling<D>{Q::Constant(0.03), baseline_region::authors_2013});
+    check(bridge_sampling<D>{Q::Constant(0.03), 1, baseline_region::authors_2013});
+    check(gaussian_sampling<D>{Q::Constant(0.03), baseline_region::fixed_goal_ball});
     CHECK(solved >= 5); // at least the PCA runs
 }
 

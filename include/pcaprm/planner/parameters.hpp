@@ -15,6 +15,9 @@
 
 namespace pcaprm {
 
+// Where a sample came from (bits, for connect_query_sources).
+enum class sample_source : unsigned { line = 1, vs = 2, ms = 4 };
+
 // What max_samples (MaxTrials) counts:
 //  * checks:   configurations collision-checked by the samplers (the paper's Table 1 caption);
 //  * attempts: sampler attempts that checked anything (the authors' code: one per Gaussian pair,
@@ -47,6 +50,9 @@ struct region_prm_parameters {
     // Kautham's PRM: with this probability a new node also tries a direct edge to the start and
     // to the goal (P(connect to Ini-Goal), 0.1 there); 0 disables.
     double connect_query_probability = 0.1;
+    // Which new nodes make those attempts (bits of sample_source; default all). The authors'
+    // code forces init and goal among the neighbours of PCA and init-goal-line samples only.
+    unsigned connect_query_sources = 7;
     std::size_t max_samples = 40000; // MaxTrials: collision-checked samples
     double goal_bias = 0.2; // I_S centred at the goal with this probability, else at a random
                             // node of the goal's component (authors' code: 20% / 80%)
@@ -83,6 +89,8 @@ struct region_prm_parameters {
             throw error(errc::invalid_parameter, "k_VS and k_MS must be >= 0 and not both 0");
         if (!(connect_query_probability >= 0.0 && connect_query_probability <= 1.0))
             throw error(errc::invalid_parameter, "connect_query_probability must be in [0, 1]");
+        if (connect_query_sources > 7)
+            throw error(errc::invalid_parameter, "connect_query_sources must be in [0, 7]");
         if (interpolated_samples < 0)
             throw error(errc::invalid_parameter, "interpolated_samples must be >= 0");
         if ((count_free_vs || count_free_ms) && draws_per_free == 0)

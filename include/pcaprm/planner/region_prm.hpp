@@ -91,6 +91,8 @@ public:
         }
         [[nodiscard]] roadmap<Space, Index>& graph() noexcept { return roadmap_; }
         [[nodiscard]] const configuration& goal() const noexcept { return roadmap_[goal_]; }
+        [[nodiscard]] vertex goal_vertex() const noexcept { return goal_; }
+        [[nodiscard]] vertex init_vertex() const noexcept { return init_; }
 
         // I_S: radius delta_I around the goal (goal_bias) or a random node of its component.
         template <random_engine Rng>
@@ -165,11 +167,11 @@ public:
             std::size_t dry = 0;
             // Returns true when the search must stop (solved, budget, stall).
             // An attempt that checked anything is one sample in the authors' count.
-            auto attempt = [&](auto&& draw) {
+            auto attempt = [&](sample_source from, auto&& draw) {
                 const std::size_t before = samples_;
                 auto q = draw();
                 if (samples_ != before) ++attempts_;
-                if (q && sample_and_solve(*q, r, rng)) return true;
+                if (q && sample_and_solve(*q, from, r, rng)) return true;
                 dry = samples_ == before ? dry + 1 : 0;
                 return budget_used() >= prm.max_samples || dry >= prm.max_dry_attempts;
             };
@@ -177,17 +179,17 @@ public:
                 return solved_ || budget_used() >= prm.max_samples || dry >= prm.max_dry_attempts;
             };
             // k samples from draw: k free ones (at most draws_per_free * k attempts) or k draws.
-            const auto fill = [&](int k, bool count_free, auto&& draw) {
+            const auto fill = [&](int k, bool count_free, sample_source from, auto&& draw) {
                 if (!count_free) {
                     for (int i = 0; i < k && !stop_now(); ++i)
-                        if (attempt(draw)) return true;
+                        if (attempt(from, draw)) return true;
                     return stop_now();
                 }
                 const std::size_t cap = static_cast<std::size_t>(k) * prm.draws_per_free;
                 int got = 0;
                 for (std::size_t a = 0; got < k && a < cap && !stop_now(); ++a) {
                     const std::size_t before = free_;
-                    if (attempt(draw)) return true;
+                    if (attempt(from, draw)) return true;
                     got += free_ > before;
                 }
                 return stop_now();
@@ -198,16 +200,16 @@ public:
                 for (int i = 0; i < n_interp && !stop_now(); ++i) {
                     const double t = n_interp == 1 ? 0.5 : double(i) / double(n_interp - 1);
                     const configuration centre = space().interpolate(init, goal, t);
-                    attempt([&] {
+                    attempt(sample_source::line, [&] {
                         return uniform_sampler{}.sample(
                             p_->regions_.initial_region(centre, delta_m_), space(), counted_, rng);
                     });
                 }
                 if (stop_now()) break;
-                if (fill(prm.k_vs, prm.count_free_vs,
+                if (fill(prm.k_vs, prm.count_free_vs, sample_source::vs,
                          [&] { return p_->strategy_.sample(*this, rng); }))
                     break;
-                if (fill(prm.k_ms, prm.count_free_ms, [&] {
+                if (fill(prm.k_ms, prm.count_free_ms, sample_source::ms, [&] {
                         return uniform_sampler{}.sample(growth_region(rng), space(), counted_, rng);
                     }))
                     break;
@@ -237,10 +239,12 @@ public:
         }
         // Algorithm 3.
         template <random_engine Rng>
-        bool sample_and_solve(const configuration& q, result_type& r, Rng& rng) {
+        bool sample_and_solve(const configuration& q, sample_source from, result_type& r,
+                              Rng& rng) {
             ++free_;
             const vertex v = roadmap_.add(q, motion_);
-            if (parameters().connect_query_probability > 0.0 &&
+            if ((parameters().connect_query_sources & static_cast<unsigned>(from)) != 0 &&
+                parameters().connect_query_probability > 0.0 &&
                 uniform01(rng) < parameters().connect_query_probability) {
                 roadmap_.connect(init_, v, motion_);
                 roadmap_.connect(goal_, v, motion_);

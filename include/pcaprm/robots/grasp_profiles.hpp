@@ -68,6 +68,7 @@ struct profile_values {
     std::optional<int> self_collision_redraws{};
     std::optional<int> interpolated_samples{};
     std::optional<double> connect_query_probability{};
+    std::optional<unsigned> connect_query_sources{};
     std::optional<delta_m_restart> restart{};
     std::optional<double> resolution{};
     std::optional<double> verify_factor{};
@@ -93,7 +94,7 @@ struct profile_row {
 // Sources: the paper's Section 5 and Table 1 caption (paper); the authors' 2013 demo files and
 // prmPCAhandarmplanner.cpp / linearlocplan.cpp of Kautham commit c226b33d (kautham-2013);
 // measurements of docs/benchmarks.md (strict).
-inline const std::array<profile_row, 11> grasp_profile_table{{
+inline const std::array<profile_row, 12> grasp_profile_table{{
     // strict: the best measured settings; baselines in G_S(delta_I) of eq. 7.
     {grasp_profile::strict,
      "",
@@ -120,6 +121,14 @@ inline const std::array<profile_row, 11> grasp_profile_table{{
       .bridge_sigma_arm = 0.005,
       .bridge_sigma_hand = 0.1,
       .bridge_points = 10}},
+    // strict on yellow-can: the init-goal line samples and direct init/goal attempts cost more
+    // than they give there, 40 neighbours help (docs/benchmarks.md, "strict settings"):
+    // 20 runs, bench_table1 seeds: default rows 15/20 solved (median 18,403 samples), without
+    // line samples and attempts 19/20 (8,934), with 40 neighbours 19/20 (7,517).
+    {grasp_profile::strict,
+     "yellow-can",
+     sampler_family::any,
+     {.neighbours = 40, .interpolated_samples = 0, .connect_query_probability = 0.0}},
     // paper: the text's values, strict checking.
     {grasp_profile::paper,
      "",
@@ -147,9 +156,8 @@ inline const std::array<profile_row, 11> grasp_profile_table{{
       .bridge_sigma_hand = 0.1,
       .bridge_points = 1}},
     // kautham-2013: what every 2013 file and the code share (prmPCAhandarmplanner.cpp,
-    // linearlocplan.cpp at c226b33d). k_MS counts free samples; PCA and init-goal-line samples
-    // always try init and goal (ours: every new node, probability 1); self-colliding hand
-    // postures are redrawn up to 10 times before any check is counted.
+    // linearlocplan.cpp at c226b33d). k_MS counts free samples; self-colliding hand postures are
+    // redrawn up to 10 times before any check is counted.
     {grasp_profile::kautham_2013,
      "",
      sampler_family::any,
@@ -175,8 +183,16 @@ inline const std::array<profile_row, 11> grasp_profile_table{{
       .bridge_points = 10}},
     // k_VS counts free samples with the PCA sampler (up to 500 candidates each), draws with the
     // Gaussian and bridge samplers.
-    {grasp_profile::kautham_2013, "", sampler_family::pca, {.count_free_vs = true}},
-    {grasp_profile::kautham_2013, "", sampler_family::baseline, {.count_free_vs = false}},
+    // init and goal are forced among the neighbours of PCA and init-goal-line samples (bits of
+    // sample_source: line 1, vs 2), not of M_S or Gaussian / bridge samples.
+    {grasp_profile::kautham_2013,
+     "",
+     sampler_family::pca,
+     {.count_free_vs = true, .connect_query_sources = 3}},
+    {grasp_profile::kautham_2013,
+     "",
+     sampler_family::baseline,
+     {.count_free_vs = false, .connect_query_sources = 1}},
     // TX90_RHand_PCA_Shelf_T_twoCans.xml / _threeCans.xml: delta_R 150, delta_I 50, 20 neighbours.
     {grasp_profile::kautham_2013,
      "t-object",
@@ -230,6 +246,7 @@ inline void apply(const profile_values& v, grasp_options& o) {
     apply_if(v.self_collision_redraws, o.regions.self_collision_redraws);
     apply_if(v.interpolated_samples, o.prm.interpolated_samples);
     apply_if(v.connect_query_probability, o.prm.connect_query_probability);
+    apply_if(v.connect_query_sources, o.prm.connect_query_sources);
     apply_if(v.restart, o.prm.restart);
     apply_if(v.resolution, o.prm.resolution);
     apply_if(v.verify_factor, o.prm.verify_factor);

@@ -49,10 +49,9 @@ bool for_each_bisection_index(std::uint64_t n, F&& f) {
 // How a segment of length d (in the validator's metric) is cut into checked points:
 //  * resolution:   ceil(d / step) equal parts, so checked points are at most `step` apart (ours);
 //  * power_of_two: Kautham's linear local planner (libsplanner/linearlocplan.cpp, c226b33d):
-//                  N = 2^ceil(log2(floor(d / step) + 2)) points r = k / N, k = 0 .. N-1 (the
-//                  start, which is a roadmap node, and N - 1 interior points; the end is never
-//                  checked there, and is a node here): N equal parts, at most step/2 apart for
-//                  long edges... and as few as 1 interior point for an edge shorter than step.
+//                  N = 2^ceil(log2(floor(d / step) + 2)) parts; Kautham checks the points k / N,
+//                  k = 0 .. N-1 (the start, a roadmap node here, and the N - 1 interior points;
+//                  never the end). Spacing d / N: between step / 2 and step for long edges.
 enum class motion_subdivision : std::uint8_t { resolution, power_of_two };
 
 // The distance the validator cuts a segment by: the space's own metric by default.
