@@ -502,6 +502,8 @@ inline void write_ompl_log(const std::string& file, const std::string& experimen
                                   "solution length REAL",
                                   "solution segments INTEGER",
                                   "collision checked samples INTEGER",
+                                  "sampler attempts INTEGER",
+                                  "strictly verified BOOLEAN",
                                   "free samples INTEGER",
                                   "collision checks INTEGER",
                                   "motion checks INTEGER",
@@ -520,14 +522,14 @@ inline void write_ompl_log(const std::string& file, const std::string& experimen
         for (const record* r : groups[n]) {
             char buf[512];
             std::snprintf(buf, sizeof buf,
-                          "%.9g; %d; %zu; %zu; %s; %s; %zu; %zu; %zu; %zu; %zu; %.9g; %zu; %zu; "
-                          "%d; %d; \n",
+                          "%.9g; %d; %zu; %zu; %s; %s; %zu; %zu; %d; %zu; %zu; %zu; %zu; %.9g; "
+                          "%zu; %zu; %d; %d; \n",
                           r->time_s, r->solved ? 1 : 0, r->nodes, r->edges,
                           r->solved ? std::to_string(r->path_length).c_str() : "",
                           r->solved ? std::to_string(r->path_waypoints - 1).c_str() : "",
-                          r->samples, r->free_samples, r->collision_checks, r->motion_checks,
-                          r->motion_config_checks, r->collision_time_s, r->pca_set_size, r->j.run,
-                          r->j.k_vs, r->j.k_ms);
+                          r->samples, r->attempts, r->verified ? 1 : 0, r->free_samples,
+                          r->collision_checks, r->motion_checks, r->motion_config_checks,
+                          r->collision_time_s, r->pca_set_size, r->j.run, r->j.k_vs, r->j.k_ms);
             f << buf;
         }
         f << ".\n";

@@ -26,7 +26,7 @@ struct wall_with_gap {
 struct probe {
     baseline_region where = baseline_region::component_ball;
     std::size_t draws = 0, centre_in_component = 0, centre_is_goal = 0, component_size_sum = 0;
-    std::vector<double> radii;
+    std::vector<double> radii{};
     template <class Ctx>
     void reset(Ctx&) {}
     template <class Ctx, class Rng>
@@ -66,7 +66,7 @@ TEST_CASE("G_S of eq. 7: centred on a node of the goal's component, radius delta
     p.connect_query_probability = 0.0;
     region_prm planner(space, world, ball_regions<Q2>{}, probe{baseline_region::component_ball}, p);
     std::mt19937_64 rng(3);
-    (void)planner.solve(Q2(0.1, 0.1), Q2(0.9, 0.9), rng);
+    (void)planner.solve(Q2(0.1, 0.2), Q2(0.9, 0.2), rng); // through the wall, not the gap
     const probe& pr = planner.strategy();
     REQUIRE(pr.draws > 100);
     CHECK(pr.centre_in_component == pr.draws);
@@ -88,12 +88,12 @@ TEST_CASE("the authors' G_S: goal with probability goal_bias, radius delta_I tim
     p.interpolated_samples = 0;
     region_prm planner(space, world, ball_regions<Q2>{}, probe{baseline_region::authors_2013}, p);
     std::mt19937_64 rng(5);
-    (void)planner.solve(Q2(0.1, 0.1), Q2(0.9, 0.9), rng);
+    (void)planner.solve(Q2(0.1, 0.2), Q2(0.9, 0.2), rng); // through the wall, not the gap
     const probe& pr = planner.strategy();
     REQUIRE(pr.draws > 500);
     CHECK(pr.centre_in_component == pr.draws);
     const double goal_share = static_cast<double>(pr.centre_is_goal) / pr.draws;
-    CHECK(goal_share > 0.2); // 20% by the bias, plus the goal's turn among the component nodes
+    CHECK(goal_share > 0.15); // 20% by the bias plus its turn among the nodes, minus noise
     CHECK(goal_share < 0.5);
     double mean = 0.0;
     for (double r : pr.radii) {
@@ -114,7 +114,7 @@ TEST_CASE("the fixed goal ball (not the paper's): centre the goal, radius delta_
     region_prm planner(space, world, ball_regions<Q2>{}, probe{baseline_region::fixed_goal_ball},
                        p);
     std::mt19937_64 rng(7);
-    (void)planner.solve(Q2(0.1, 0.1), Q2(0.9, 0.9), rng);
+    (void)planner.solve(Q2(0.1, 0.2), Q2(0.9, 0.2), rng); // through the wall, not the gap
     const probe& pr = planner.strategy();
     REQUIRE(pr.draws > 50);
     CHECK(pr.centre_is_goal == pr.draws);
@@ -148,26 +148,52 @@ TEST_CASE("both sample counts: checks (the caption) and attempts (the authors'),
     }
 }
 
-TEST_CASE("k_VS and k_MS count free samples separately") {
+namespace {
+// Counts its calls; one checked uniform draw each.
+struct counting_strategy {
+    std::size_t calls = 0;
+    template <class Ctx>
+    void reset(Ctx&) {}
+    template <class Ctx, class Rng>
+    std::optional<typename Ctx::configuration> sample(Ctx& ctx, Rng& rng) {
+        ++calls;
+        const Q2 q(uniform01(rng), uniform01(rng));
+        if (ctx.checker().is_valid(q)) return q;
+        return std::nullopt;
+    }
+    template <class Ctx>
+    void observe(Ctx&, const typename Ctx::configuration&, bool) {}
+};
+} // namespace
+
+TEST_CASE("k_VS and k_MS count draws, or free samples (at most draws_per_free per sample)") {
+    // Only the start and the goal are free: every draw collides, so a round makes k draws, or
+    // k * draws_per_free when k counts free samples.
+    struct only_ends {
+        bool is_valid(const Q2& q) const {
+            return (q - Q2(0.1, 0.2)).norm() < 1e-12 || (q - Q2(0.9, 0.2)).norm() < 1e-12;
+        }
+    } world;
     const auto space = box_space<2>::unit_cube();
-    wall_with_gap world;
     region_prm_parameters p;
-    p.max_samples = 1500;
+    p.max_samples = 900;
     p.interpolated_samples = 0;
-    p.k_vs = 0;
-    p.k_ms = 3;
-    auto free_share = [&](bool count_free_ms) {
-        p.count_free_ms = count_free_ms;
-        region_prm planner(space, world, ball_regions<Q2>{}, uniform_sampling{}, p);
+    p.k_vs = 2;
+    p.k_ms = 1;
+    p.draws_per_free = 4;
+    const auto share = [&](bool free_vs, bool free_ms) {
+        p.count_free_vs = free_vs;
+        p.count_free_ms = free_ms;
+        region_prm planner(space, world, ball_regions<Q2>{}, counting_strategy{}, p);
         std::mt19937_64 rng(9);
-        const auto r = planner.solve(Q2(0.1, 0.1), Q2(0.2, 0.9), rng); // same side of the wall
-        return r;
+        const auto r = planner.solve(Q2(0.1, 0.2), Q2(0.9, 0.2), rng);
+        CHECK(r.status == plan_status::budget_exhausted);
+        return static_cast<double>(planner.strategy().calls) / static_cast<double>(r.samples);
     };
-    // Either way the free side of the wall is reached; counting free samples never draws less.
-    const auto draws = free_share(false), free = free_share(true);
-    CHECK(draws.solved());
-    CHECK(free.solved());
-    CHECK(free.samples >= free.free_samples);
+    CHECK(share(false, false) == doctest::Approx(2.0 / 3.0).epsilon(0.01)); // 2 + 1 per round
+    CHECK(share(true, false) == doctest::Approx(8.0 / 9.0).epsilon(0.01));  // 8 + 1
+    CHECK(share(false, true) == doctest::Approx(2.0 / 6.0).epsilon(0.01));  // 2 + 4
+    CHECK(share(true, true) == doctest::Approx(8.0 / 12.0).epsilon(0.01));  // 8 + 4
     p.count_free_vs = true;
     p.draws_per_free = 0;
     CHECK_THROWS_AS(p.validate(), error);

@@ -44,8 +44,10 @@ tally run(const scenarios::oblique_slot<D>& world, Strategy strategy) {
     return t;
 }
 
+// ratio: PCA's median samples at least this many times fewer than the uniform and bridge
+// baselines' (and gauss_ratio times fewer than the Gaussian's); 0: not asserted.
 template <int D>
-void compare(int narrow_dims, int min_solved, bool expect_ratio) {
+void compare(int narrow_dims, int min_solved, double ratio, double gauss_ratio) {
     using Q = Eigen::Matrix<double, D, 1>;
     typename scenarios::oblique_slot<D>::options o;
     o.narrow_dims = narrow_dims; // width 0.03, length 0.15: defaults
@@ -61,24 +63,27 @@ void compare(int narrow_dims, int min_solved, bool expect_ratio) {
         D, narrow_dims, pca.solved, gauss.solved, bridge.solved, uni.solved, pca.median_samples,
         gauss.median_samples, bridge.median_samples, uni.median_samples);
     CHECK(pca.solved >= min_solved);
-    if (!expect_ratio) return;
-    CHECK(3.0 * pca.median_samples <= gauss.median_samples);
-    CHECK(3.0 * pca.median_samples <= bridge.median_samples);
-    CHECK(3.0 * pca.median_samples <= uni.median_samples);
+    if (ratio <= 0.0) return;
+    CHECK(gauss_ratio * pca.median_samples <= gauss.median_samples);
+    CHECK(ratio * pca.median_samples <= bridge.median_samples);
+    CHECK(ratio * pca.median_samples <= uni.median_samples);
 }
 } // namespace
 
-TEST_CASE(
-    "narrow oblique slot, 6-D: PCA solves >= 95% with >= 3x fewer samples than every baseline") {
-    compare<6>(5, 48, true);
+// The Gaussian baseline draws in G_S of eq. 7 (balls of radius delta_I around the goal's
+// component): in 6-D that finds the slot far more often than the old fixed goal ball did, so its
+// ratio is asserted at 2x there (measured 2.3x; docs/narrow_passage.md).
+TEST_CASE("narrow oblique slot, 6-D: PCA solves >= 95% with >= 3x fewer samples than bridge and "
+          "uniform, >= 2x fewer than Gaussian in eq. 7's G_S") {
+    compare<6>(5, 48, 3.0, 2.0);
 }
 TEST_CASE(
     "narrow oblique slot, 11-D: PCA solves >= 95% with >= 3x fewer samples than every baseline") {
-    compare<11>(5, 48, true);
+    compare<11>(5, 48, 3.0, 3.0);
 }
 // In 2-D a corridor is found cheaply by every local sampler (the M_S ball around the goal hits it
 // often), so the 3x ratio does not hold there and is not asserted; see
 // docs/narrow_passage.md for the measured numbers.
 TEST_CASE("narrow oblique corridor, 2-D: PCA solves >= 95%") {
-    compare<2>(1, 48, false);
+    compare<2>(1, 48, 0.0, 0.0);
 }

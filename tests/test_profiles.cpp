@@ -43,6 +43,15 @@ TEST_CASE("profiles: names round-trip, the table holds the sources' values") {
     CHECK(s.baseline == pcaprm::baseline_region::component_ball);
     CHECK(s.prm.budget == pcaprm::sample_counting::checks);
     CHECK(s.prm.subdivision == pcaprm::motion_subdivision::resolution);
+    // strict on yellow-can: no line samples or direct attempts, 40 neighbours, M_S hands near
+    // the centre's; on t-object the general rows (20 neighbours, line samples).
+    CHECK(s.prm.interpolated_samples == 0);
+    CHECK(s.prm.roadmap.neighbors == 40);
+    CHECK(s.regions.growth_hand_half_range == 0.5);
+    const auto st = profile_options(grasp_profile::strict, t, sampler_kind::pca);
+    CHECK(st.prm.interpolated_samples == 3);
+    CHECK(st.prm.roadmap.neighbors == 20);
+    CHECK(st.regions.growth_hand_half_range == 0.0);
     // kautham-2013: per-task file values (TX90_RHand_PCA_TableSevenCans.xml: delta_R 250,
     // delta_I 30, 10 neighbours; the t-object PCA files: 20 neighbours; Gaussian files: 40, the
     // t-object one with step 0.2), their local planner and counting.
@@ -80,6 +89,12 @@ TEST_CASE("settings override a profile; bad settings name the key and the value"
     apply_setting("baseline=fixed_goal_ball", o);
     apply_setting("metric=joint_radians", o);
     apply_setting("half_width_sigmas=4.5", o);
+    apply_setting("connect_query_sources=3", o);
+    apply_setting("growth_hand_half_range=0.25", o);
+    CHECK(o.prm.connect_query_sources == 3);
+    CHECK(o.regions.growth_hand_half_range == 0.25);
+    CHECK_THROWS_AS(apply_setting("connect_query_sources=8", o), pcaprm::error);
+    CHECK_THROWS_AS(apply_setting("growth_hand_half_range=-1", o), pcaprm::error);
     CHECK(o.prm.roadmap.neighbors == 33);
     CHECK(o.baseline == pcaprm::baseline_region::fixed_goal_ball);
     CHECK(o.metric == edge_metric::joint_radians);

@@ -66,6 +66,7 @@ struct profile_values {
     std::optional<bool> count_free_ms{};
     std::optional<std::size_t> draws_per_free{};
     std::optional<int> self_collision_redraws{};
+    std::optional<double> growth_hand_half_range{};
     std::optional<int> interpolated_samples{};
     std::optional<double> connect_query_probability{};
     std::optional<unsigned> connect_query_sources{};
@@ -121,14 +122,18 @@ inline const std::array<profile_row, 12> grasp_profile_table{{
       .bridge_sigma_arm = 0.005,
       .bridge_sigma_hand = 0.1,
       .bridge_points = 10}},
-    // strict on yellow-can: the init-goal line samples and direct init/goal attempts cost more
-    // than they give there, 40 neighbours help (docs/benchmarks.md, "strict settings"):
-    // 20 runs, bench_table1 seeds: default rows 15/20 solved (median 18,403 samples), without
-    // line samples and attempts 19/20 (8,934), with 40 neighbours 19/20 (7,517).
+    // strict on yellow-can (docs/benchmarks.md, "Strict settings"; 72 runs each): the
+    // init-goal line samples and direct init/goal attempts cost more than they give there,
+    // 40 neighbours help, and M_S hands near the centre's posture connect to the goal's pocket:
+    // the general rows solved 15/20 (median 18,403 samples); without line samples and attempts
+    // and with 40 neighbours 68/72 (9,823); plus M_S hands +-0.5: 69/72 (7,786).
     {grasp_profile::strict,
      "yellow-can",
      sampler_family::any,
-     {.neighbours = 40, .interpolated_samples = 0, .connect_query_probability = 0.0}},
+     {.neighbours = 40,
+      .growth_hand_half_range = 0.5,
+      .interpolated_samples = 0,
+      .connect_query_probability = 0.0}},
     // paper: the text's values, strict checking.
     {grasp_profile::paper,
      "",
@@ -244,6 +249,7 @@ inline void apply(const profile_values& v, grasp_options& o) {
     apply_if(v.count_free_ms, o.prm.count_free_ms);
     apply_if(v.draws_per_free, o.prm.draws_per_free);
     apply_if(v.self_collision_redraws, o.regions.self_collision_redraws);
+    apply_if(v.growth_hand_half_range, o.regions.growth_hand_half_range);
     apply_if(v.interpolated_samples, o.prm.interpolated_samples);
     apply_if(v.connect_query_probability, o.prm.connect_query_probability);
     apply_if(v.connect_query_sources, o.prm.connect_query_sources);
@@ -351,6 +357,8 @@ inline void apply_setting(std::string_view setting, grasp_options& o) {
         v.interpolated_samples = static_cast<int>(integer(0, 1000));
     else if (key == "connect_query_probability")
         v.connect_query_probability = number();
+    else if (key == "connect_query_sources")
+        v.connect_query_sources = static_cast<unsigned>(integer(0, 7));
     else if (key == "restart") {
         if (val == "query_distance")
             v.restart = delta_m_restart::query_distance;
@@ -402,7 +410,11 @@ inline void apply_setting(std::string_view setting, grasp_options& o) {
         v.bridge_sigma_hand = number();
     else if (key == "bridge_points")
         v.bridge_points = static_cast<int>(integer(1, 1000));
-    else if (key == "half_width_sigmas") {
+    else if (key == "growth_hand_half_range") {
+        v.growth_hand_half_range = number();
+        if (*v.growth_hand_half_range < 0.0 || *v.growth_hand_half_range > 1.0)
+            throw bad("a number in [0, 1]");
+    } else if (key == "half_width_sigmas") {
         o.half_width_sigmas = number();
         pcaprm::detail::require_positive(o.half_width_sigmas, "setting half_width_sigmas");
         return;

@@ -118,7 +118,7 @@ struct hand_arm_lift {
     // The authors' code redraws a self-colliding hand posture up to this many times before the
     // configuration is returned (and counted); 0: never (pcaprm's default). Needs hand_self.
     int self_collision_redraws = 0;
-    std::shared_ptr<tx90_sah_checker> hand_self; // shared by the copies of one query's lifts
+    std::shared_ptr<tx90_sah_checker> hand_self{}; // shared by the copies of one query's lifts
 
     template <random_engine Rng>
     [[nodiscard]] std::optional<tx90_sah::configuration>
@@ -146,7 +146,10 @@ struct hand_arm_lift {
 struct hand_arm_region_options {
     double initial_orientation_perturbation = 0.02; // I_S, G_S (authors: 0.02)
     double growth_orientation_perturbation = 0.05;  // M_S (authors: 0.05)
-    double initial_hand_half_range = 0.5;           // I_S, G_S hand: centre +- this (authors: 0.5)
+    // M_S hand: 0 (the paper's and the authors': uniform over [0, 1]), or the centre's hand
+    // controls +- this, clamped (keeps M_S postures connectable to a narrow goal pocket).
+    double growth_hand_half_range = 0.0;
+    double initial_hand_half_range = 0.5; // I_S, G_S hand: centre +- this (authors: 0.5)
     int self_collision_redraws = 0; // authors' code: 10 (hand_arm_lift::self_collision_redraws)
 };
 
@@ -168,13 +171,14 @@ using hand_arm_regions =
                           o.initial_hand_half_range,
                           o.self_collision_redraws,
                           self};
-    hand_arm_lift growth{model,
-                         br,
-                         o.growth_orientation_perturbation,
-                         hand_sampling::uniform,
-                         o.initial_hand_half_range,
-                         o.self_collision_redraws,
-                         self};
+    hand_arm_lift growth{
+        model,
+        br,
+        o.growth_orientation_perturbation,
+        o.growth_hand_half_range > 0.0 ? hand_sampling::around_centre : hand_sampling::uniform,
+        o.growth_hand_half_range > 0.0 ? o.growth_hand_half_range : o.initial_hand_half_range,
+        o.self_collision_redraws,
+        self};
     return hand_arm_regions(flange_projection{model}, initial, growth);
 }
 
