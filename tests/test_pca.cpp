@@ -116,3 +116,34 @@ TEST_CASE("principal_subspace projects and reconstructs; explained variance") {
     const Eigen::Matrix<double, 5, 1> off = pts[0] + 0.5 * pc.axes.col(4);
     CHECK((sub.reconstruct(sub.project(off)) - pts[0]).norm() < 1e-9); // off-plane part dropped
 }
+
+TEST_CASE("forgetting covariance: equal to Welford up to the window, then follows new samples") {
+    std::mt19937_64 rng(12);
+    std::normal_distribution<double> n01;
+    incremental_covariance<3> plain(3), forget(3, 20);
+    std::vector<Eigen::Vector3d> xs;
+    for (int i = 0; i < 20; ++i) {
+        const Eigen::Vector3d x(n01(rng), 2.0 * n01(rng), 0.5 * n01(rng));
+        xs.push_back(x);
+        plain.add(x);
+        forget.add(x);
+    }
+    CHECK((plain.mean() - forget.mean()).norm() < 1e-12);
+    CHECK((plain.covariance() - forget.covariance()).norm() < 1e-12);
+    // 200 samples from a shifted, rotated distribution: the forgetting estimate moves there,
+    // the plain one stays a mixture.
+    for (int i = 0; i < 200; ++i) {
+        const Eigen::Vector3d x(10.0 + 0.5 * n01(rng), n01(rng), 3.0 * n01(rng));
+        plain.add(x);
+        forget.add(x);
+    }
+    CHECK(std::abs(forget.mean().x() - 10.0) < 0.5);
+    CHECK(std::abs(plain.mean().x() - 10.0 * 200.0 / 220.0) < 0.5);
+    const Eigen::Matrix3d c = forget.covariance();
+    CHECK(c(2, 2) > 3.0); // the new spread along z (variance 9, up to the window's noise)
+    CHECK(c(0, 0) < 1.5); // the old mixture's spread along x (variance ~9) is forgotten
+    CHECK(plain.covariance()(0, 0) > 5.0);
+    CHECK(forget.window() == 20);
+    CHECK(forget.count() == 220);
+    CHECK_THROWS_AS(incremental_covariance<3>(3, 1), error);
+}

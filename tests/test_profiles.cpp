@@ -48,6 +48,10 @@ TEST_CASE("profiles: names round-trip, the table holds the sources' values") {
     CHECK(s.prm.interpolated_samples == 0);
     CHECK(s.prm.roadmap.neighbors == 40);
     CHECK(s.regions.growth_hand_half_range == 0.5);
+    CHECK(profile_options(grasp_profile::strict, yc, sampler_kind::pca).pca_window == 30);
+    CHECK(profile_options(grasp_profile::strict, t, sampler_kind::pca).pca_window == 100);
+    CHECK(profile_options(grasp_profile::paper, yc, sampler_kind::pca).pca_window == 0);
+    CHECK(profile_options(grasp_profile::kautham_2013, yc, sampler_kind::pca).pca_window == 0);
     const auto st = profile_options(grasp_profile::strict, t, sampler_kind::pca);
     CHECK(st.prm.interpolated_samples == 3);
     CHECK(st.prm.roadmap.neighbors == 20);

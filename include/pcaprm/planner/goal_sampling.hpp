@@ -31,12 +31,15 @@ concept goal_sampling_strategy = requires(S& s, Ctx& ctx, Rng& rng,
 template <int Dim = Eigen::Dynamic>
 class pca_sampling {
 public:
-    explicit pca_sampling(pca_box_options box = {}, std::size_t min_samples = 0)
-        : box_(box), min_samples_(min_samples) {}
+    // window: 0 (the paper: every member of S weighs the same) or the effective size of a
+    // forgetting S, so that V_S follows the most recent free samples.
+    explicit pca_sampling(pca_box_options box = {}, std::size_t min_samples = 0,
+                          std::size_t window = 0)
+        : box_(box), min_samples_(min_samples), window_(window) {}
 
     template <class Ctx>
     void reset(Ctx& ctx) {
-        sampler_.emplace(ctx.space().dim(), box_, min_samples_);
+        sampler_.emplace(ctx.space().dim(), box_, min_samples_, window_);
     }
     template <class Ctx, random_engine Rng>
     [[nodiscard]] std::optional<typename Ctx::configuration> sample(Ctx& ctx, Rng& rng) {
@@ -54,6 +57,7 @@ public:
 private:
     pca_box_options box_;
     std::size_t min_samples_;
+    std::size_t window_;
     std::optional<adaptive_pca_sampler<Dim>> sampler_;
 };
 

@@ -67,6 +67,7 @@ struct profile_values {
     std::optional<std::size_t> draws_per_free{};
     std::optional<int> self_collision_redraws{};
     std::optional<double> growth_hand_half_range{};
+    std::optional<std::size_t> pca_window{};
     std::optional<int> interpolated_samples{};
     std::optional<double> connect_query_probability{};
     std::optional<unsigned> connect_query_sources{};
@@ -96,7 +97,8 @@ struct profile_row {
 // prmPCAhandarmplanner.cpp / linearlocplan.cpp of Kautham commit c226b33d (kautham-2013);
 // measurements of docs/benchmarks.md (strict).
 inline const std::array<profile_row, 12> grasp_profile_table{{
-    // strict: the best measured settings; baselines in G_S(delta_I) of eq. 7.
+    // strict: the best measured settings; baselines in G_S(delta_I) of eq. 7; S forgets
+    // (effective size 100: on t-object S rarely grows past it, 72/72 either way).
     {grasp_profile::strict,
      "",
      sampler_family::any,
@@ -108,6 +110,7 @@ inline const std::array<profile_row, 12> grasp_profile_table{{
       .max_samples = 40000,
       .count_free_vs = false,
       .count_free_ms = false,
+      .pca_window = 100,
       .interpolated_samples = 3,
       .connect_query_probability = 0.1,
       .restart = delta_m_restart::query_distance,
@@ -126,12 +129,16 @@ inline const std::array<profile_row, 12> grasp_profile_table{{
     // init-goal line samples and direct init/goal attempts cost more than they give there,
     // 40 neighbours help, and M_S hands near the centre's posture connect to the goal's pocket:
     // the general rows solved 15/20 (median 18,403 samples); without line samples and attempts
-    // and with 40 neighbours 68/72 (9,823); plus M_S hands +-0.5: 69/72 (7,786).
+    // and with 40 neighbours 68/72 (9,823); plus M_S hands +-0.5: 69/72 (7,786); plus a
+    // forgetting S of effective size 30: 72/72 (5,604; 15: 72/72, 4,853; 100: 72/72, 7,109).
+    // Why forgetting works: in the failing runs V_S stays on the goal's pocket, whose old
+    // samples dominate an unweighted S (docs/benchmarks.md).
     {grasp_profile::strict,
      "yellow-can",
      sampler_family::any,
      {.neighbours = 40,
       .growth_hand_half_range = 0.5,
+      .pca_window = 30,
       .interpolated_samples = 0,
       .connect_query_probability = 0.0}},
     // paper: the text's values, strict checking.
@@ -250,6 +257,7 @@ inline void apply(const profile_values& v, grasp_options& o) {
     apply_if(v.draws_per_free, o.prm.draws_per_free);
     apply_if(v.self_collision_redraws, o.regions.self_collision_redraws);
     apply_if(v.growth_hand_half_range, o.regions.growth_hand_half_range);
+    apply_if(v.pca_window, o.pca_window);
     apply_if(v.interpolated_samples, o.prm.interpolated_samples);
     apply_if(v.connect_query_probability, o.prm.connect_query_probability);
     apply_if(v.connect_query_sources, o.prm.connect_query_sources);
@@ -414,6 +422,10 @@ inline void apply_setting(std::string_view setting, grasp_options& o) {
         v.growth_hand_half_range = number();
         if (*v.growth_hand_half_range < 0.0 || *v.growth_hand_half_range > 1.0)
             throw bad("a number in [0, 1]");
+    } else if (key == "pca_window") {
+        const auto w = integer(0, 1000000);
+        if (w == 1) throw bad("0 (no forgetting) or >= 2");
+        v.pca_window = static_cast<std::size_t>(w);
     } else if (key == "half_width_sigmas") {
         o.half_width_sigmas = number();
         pcaprm::detail::require_positive(o.half_width_sigmas, "setting half_width_sigmas");

@@ -281,6 +281,7 @@ struct grasp_options {
     region_prm_parameters prm = default_prm();
     double half_width_sigmas = 3.0; // PCA box half-width (authors' code: 3)
     double min_half_width = 1e-3;
+    std::size_t pca_window = 0; // forgetting S (incremental_covariance); 0: the paper's S
     // Self-collision level. Default `full` (every pair of tx90_sah_self_pairs), as the authors'
     // Kautham planner does (Robot::collisionCheck calls autocollision() on every check).
     // Measured on t-object, PCA sampler, seeds 1..30, 40,000 samples: full 29/30 solved,
@@ -341,8 +342,8 @@ plan_grasp_with(Checker& checker, const tasks::task& t, sampler_kind kind, Rng& 
     case sampler_kind::pca:
         break;
     }
-    return run(
-        pca_sampling<tx90_sah::dimension>{pca_box_options{o.half_width_sigmas, o.min_half_width}});
+    return run(pca_sampling<tx90_sah::dimension>{
+        pca_box_options{o.half_width_sigmas, o.min_half_width}, 0, o.pca_window});
 }
 
 // Plans the task's query with the given sampler in the V_S slot, drawing from rng only.

@@ -30,9 +30,11 @@ public:
     using vector = Eigen::Matrix<double, Dim, 1>;
 
     // min_samples: |S| before V_S is used; 0 means d (the least PCA accepts).
+    // window: 0 (the paper) or the effective size of a forgetting S (incremental_covariance).
     explicit adaptive_pca_sampler(std::size_t dim = Dim == Eigen::Dynamic ? 0 : Dim,
-                                  pca_box_options options = {}, std::size_t min_samples = 0)
-        : set_(dim), options_(options), min_samples_(min_samples == 0 ? dim : min_samples) {
+                                  pca_box_options options = {}, std::size_t min_samples = 0,
+                                  std::size_t window = 0)
+        : set_(dim, window), options_(options), min_samples_(min_samples == 0 ? dim : min_samples) {
         detail::require_positive(options_.half_width_sigmas, "PCA box half_width_sigmas");
         detail::require_positive(options_.min_half_width, "PCA box min_half_width");
         if (min_samples_ < dim)
