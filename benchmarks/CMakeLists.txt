@@ -46,8 +46,24 @@ endif()
 # Smoke runs in CTest (a few seconds): the benchmarks keep compiling *and* running.
 if(PCAPRM_BUILD_TESTS AND TARGET bench_table1 AND TARGET bench_micro)
   add_test(NAME bench_table1_smoke
-           COMMAND bench_table1 --runs 2 --tasks t-object --samplers pca --max-samples 2000 --quiet)
-  set_tests_properties(bench_table1_smoke PROPERTIES PASS_REGULAR_EXPRESSION "t-object")
+           COMMAND bench_table1 --runs 2 --tasks t-object --samplers pca --max-samples 2000
+                   --profiles strict,kautham-2013 --quiet)
+  set_tests_properties(bench_table1_smoke PROPERTIES
+    PASS_REGULAR_EXPRESSION "t-object, profile strict.*t-object, profile kautham-2013")
   add_test(NAME bench_micro_smoke COMMAND bench_micro --benchmark_filter=Tx90Fk --benchmark_min_time=0.01)
   set_tests_properties(bench_micro_smoke PROPERTIES PASS_REGULAR_EXPRESSION "BM_Tx90Fk")
+endif()
+
+# The demo's JSON line names the profile and the strict re-check's verdict in every profile.
+if(PCAPRM_BUILD_TESTS AND TARGET tx90_sah_grasp)
+  add_test(NAME demo_strict_verified COMMAND tx90_sah_grasp --task t-object --seed 1)
+  set_tests_properties(demo_strict_verified PROPERTIES
+    PASS_REGULAR_EXPRESSION "\"profile\":\"strict\".*\"solved\":true.*\"verified\":true")
+  # Seed 1 of kautham-2013 on t-object: solved through an edge that the strict re-check rejects.
+  add_test(NAME demo_kautham_solved_not_verified
+           COMMAND tx90_sah_grasp --task t-object --profile kautham-2013 --seed 1)
+  set_tests_properties(demo_kautham_solved_not_verified PROPERTIES
+    PASS_REGULAR_EXPRESSION "\"profile\":\"kautham-2013\".*\"solved\":true.*\"verified\":false")
+  add_test(NAME demo_bad_setting COMMAND tx90_sah_grasp --set colour=red)
+  set_tests_properties(demo_bad_setting PROPERTIES PASS_REGULAR_EXPRESSION "unknown setting 'colour'")
 endif()

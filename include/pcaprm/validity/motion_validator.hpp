@@ -10,6 +10,7 @@
 #include <concepts>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <string>
 #include <utility>
 
@@ -72,11 +73,14 @@ struct space_distance {
     const double x = mode == motion_subdivision::resolution
                          ? std::ceil(d / step)
                          : std::exp2(std::ceil(std::log2(std::floor(d / step) + 2.0)));
-    if (!(x <= static_cast<double>(max_parts)))
-        throw error(errc::invalid_parameter,
-                    "motion check: a segment of length " + std::to_string(d) + " at step " +
-                        std::to_string(step) + " needs more than " + std::to_string(max_parts) +
-                        " checks (max_checks_per_motion); use a coarser resolution");
+    if (!(x <= static_cast<double>(max_parts))) {
+        char buf[192];
+        std::snprintf(buf, sizeof buf,
+                      "motion check: a segment of length %g at step %g needs more than %llu "
+                      "checks (max_checks_per_motion); use a coarser resolution",
+                      d, step, static_cast<unsigned long long>(max_parts));
+        throw error(errc::invalid_parameter, buf);
+    }
     return static_cast<std::uint64_t>(x);
 }
 
