@@ -87,3 +87,6 @@ endif()
 if(PCAPRM_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
+if(PCAPRM_BUILD_TESTS)
+  include(tests/cmake/cli_tests.cmake) # needs the programs' targets
+endif()

@@ -7,6 +7,8 @@
 // on --seed and the run index, so the records are identical for every --threads and --shard.
 #include <nlohmann/json.hpp>
 
+#include <pcaprm/apps/atomic_file.hpp>
+#include <pcaprm/apps/cli.hpp>
 #include <pcaprm/robots/grasp_profiles.hpp>
 
 #include <algorithm>
@@ -260,9 +262,13 @@ struct shard {
 [[nodiscard]] inline shard parse_shard(const std::string& s) {
     const auto slash = s.find('/');
     if (slash == std::string::npos) throw std::invalid_argument("--shard must be i/N");
+    const std::string i = s.substr(0, slash), n = s.substr(slash + 1);
+    for (const auto& part : {i, n})
+        if (const auto e = pcaprm::apps::check_count(part, 0, 1'000'000); !e.empty())
+            throw std::invalid_argument("--shard " + s + ": " + e);
     shard sh;
-    sh.index = std::stoul(s.substr(0, slash));
-    sh.count = std::stoul(s.substr(slash + 1));
+    sh.index = std::stoul(i);
+    sh.count = std::stoul(n);
     if (sh.count == 0 || sh.index >= sh.count)
         throw std::invalid_argument("--shard i/N needs 0 <= i < N");
     return sh;
@@ -390,8 +396,14 @@ struct shard {
     return buf;
 }
 
+// Every output folder is checked before the runs start, not found missing after them.
+inline void check_outputs(std::initializer_list<std::string> files) {
+    for (const auto& f : files)
+        if (!f.empty()) pcaprm::apps::check_output_file(f);
+}
+
 inline void write_csv(const std::string& file, const std::vector<record>& rs) {
-    std::ofstream f(file);
+    std::ostringstream f; // written atomically below
     f << "job,task,sampler,profile,settings,run,seed,k_vs,k_ms,max_samples,solved,verified,status,"
          "samples,attempts,free_samples,nodes,edges,motion_checks,motion_config_checks,"
          "collision_checks,pca_set_size,rejected_edges,path_waypoints,path_length,verify_checks,"
@@ -413,7 +425,7 @@ inline void write_csv(const std::string& file, const std::vector<record>& rs) {
                       r.collision_time_s);
         f << buf;
     }
-    if (!f) throw std::runtime_error("cannot write " + file);
+    pcaprm::apps::write_file_atomically(file, f.str());
 }
 
 inline void write_json(const std::string& file, const nlohmann::json& config,
@@ -425,9 +437,9 @@ inline void write_json(const std::string& file, const nlohmann::json& config,
     j["runs"] = nlohmann::json::array();
     for (const auto& r : rs)
         j["runs"].push_back(to_json(r));
-    std::ofstream f(file);
+    std::ostringstream f; // written atomically below
     f << j.dump(1) << "\n";
-    if (!f) throw std::runtime_error("cannot write " + file);
+    pcaprm::apps::write_file_atomically(file, f.str());
 }
 
 // Reads shard outputs; checks that their configs agree (up to the shard) and returns the union
@@ -481,7 +493,7 @@ inline void write_ompl_log(const std::string& file, const std::string& experimen
     std::size_t max_runs = 0;
     for (const auto& [n, g] : groups)
         max_runs = std::max(max_runs, g.size());
-    std::ofstream f(file);
+    std::ostringstream f; // written atomically below
     f << "OMPL version 1.5.2\n";
     f << "Experiment " << experiment << "\n";
     f << "Running on " << hostname() << "\n";
@@ -534,7 +546,7 @@ inline void write_ompl_log(const std::string& file, const std::string& experimen
         }
         f << ".\n";
     }
-    if (!f) throw std::runtime_error("cannot write " + file);
+    pcaprm::apps::write_file_atomically(file, f.str());
 }
 
 // "out.log" -> "out.<task>.log" when several tasks share one --ompl-log argument.

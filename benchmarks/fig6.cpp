@@ -17,20 +17,26 @@
 
 namespace {
 
+// "1,5,10-12" -> {1, 5, 10, 11, 12}; every value in [1, 20], ranges ascending.
 std::vector<int> parse_grid(const std::string& s) {
+    const auto value = [&](const std::string& x) {
+        if (const auto e = pcaprm::apps::check_count(x, 1, 20); !e.empty())
+            throw std::invalid_argument("--grid " + s + ": " + e);
+        return std::stoi(x);
+    };
     std::vector<int> g;
     for (const auto& x : bench::split(s)) {
         const auto dash = x.find('-');
-        if (dash != std::string::npos && dash > 0) {
-            const int a = std::stoi(x.substr(0, dash)), b = std::stoi(x.substr(dash + 1));
-            for (int i = a; i <= b; ++i)
-                g.push_back(i);
-        } else {
-            g.push_back(std::stoi(x));
+        if (dash == std::string::npos) {
+            g.push_back(value(x));
+            continue;
         }
+        const int a = value(x.substr(0, dash)), b = value(x.substr(dash + 1));
+        if (a > b) throw std::invalid_argument("--grid " + s + ": range " + x + " is descending");
+        for (int i = a; i <= b; ++i)
+            g.push_back(i);
     }
-    for (int v : g)
-        if (v < 1 || v > 20) throw std::invalid_argument("--grid values must be in [1, 20]");
+    if (g.empty()) throw std::invalid_argument("--grid is empty");
     return g;
 }
 
@@ -104,18 +110,19 @@ int main(int argc, char** argv) {
     app.add_option("--grid", grid_arg, "k values for both axes: list and ranges, e.g. 1,5,10-12")
         ->capture_default_str();
     app.add_option("--runs", runs, "Runs per cell")
-        ->check(CLI::PositiveNumber)
+        ->check(pcaprm::apps::count_in(1, 1'000'000))
         ->capture_default_str();
     app.add_option("--seed", seed, "Base seed; run i uses bench::run_seed(seed, i)")
+        ->check(pcaprm::apps::count_in(0))
         ->capture_default_str();
     app.add_option("--max-samples-t-object", max_t, "Budget for t-object tasks")
-        ->check(CLI::PositiveNumber)
+        ->check(pcaprm::apps::count_in(1, pcaprm::apps::max_of<std::size_t>()))
         ->capture_default_str();
     app.add_option("--max-samples-yellow-can", max_can, "Budget for yellow-can")
-        ->check(CLI::PositiveNumber)
+        ->check(pcaprm::apps::count_in(1, pcaprm::apps::max_of<std::size_t>()))
         ->capture_default_str();
     app.add_option("--threads", threads, "Worker threads")
-        ->check(CLI::PositiveNumber)
+        ->check(pcaprm::apps::count_in(1, 1024))
         ->capture_default_str();
     app.add_option("--shard", shard_arg, "Run only jobs j with j % N == i")->capture_default_str();
     app.add_option("--csv", csv, "Per-run records as CSV");
@@ -127,11 +134,15 @@ int main(int argc, char** argv) {
     app.add_flag("--quiet", quiet, "No progress line");
     try {
         app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
+    } catch (const CLI::CallForHelp& e) {
         return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        (void)app.exit(e);
+        return 2; // bad arguments, as every program here
     }
 
     try {
+        bench::check_outputs({csv, json, ompl_log});
         nlohmann::json config;
         std::vector<bench::record> records;
         double wall = 0.0;

@@ -155,25 +155,38 @@ int main(int argc, char** argv) {
     app.add_option("--ours", ours_arg, "Our samplers (pcaprm region PRM)")->capture_default_str();
     app.add_option("--ompl", omplp_arg, "OMPL planners (names without ompl_, or all)")
         ->capture_default_str();
-    app.add_option("--runs", runs, "Runs per task and planner")->capture_default_str();
-    app.add_option("--seed", seed, "Base seed")->capture_default_str();
-    app.add_option("--time", time_budget, "Time budget per run [s]")->capture_default_str();
-    app.add_option("--max-samples", max_samples, "Our sample budget")->capture_default_str();
+    app.add_option("--runs", runs, "Runs per task and planner")
+        ->check(pcaprm::apps::count_in(1, 1'000'000))
+        ->capture_default_str();
+    app.add_option("--seed", seed, "Base seed")
+        ->check(pcaprm::apps::count_in(0))
+        ->capture_default_str();
+    app.add_option("--time", time_budget, "Time budget per run [s]")
+        ->check(pcaprm::apps::positive_number())
+        ->capture_default_str();
+    app.add_option("--max-samples", max_samples, "Our sample budget")
+        ->check(pcaprm::apps::count_in(1, pcaprm::apps::max_of<std::size_t>()))
+        ->capture_default_str();
     app.add_option("--resolution", resolution, "Motion resolution [control units]")
+        ->check(pcaprm::apps::positive_number())
         ->capture_default_str();
     app.add_option("--json", json, "Per-run records as JSON");
     app.add_option("--csv", csv, "Per-run records as CSV");
     app.add_option("--ompl-log", ompl_log, "OMPL benchmark log (FILE.<task>.log if several)");
     try {
         app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
+    } catch (const CLI::CallForHelp& e) {
         return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        (void)app.exit(e);
+        return 2; // bad arguments, as every program here
     }
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     // OMPL seeds its generators once per process (setSeed after the first RNG is ignored), so
     // OMPL runs are reproducible as a sequence for a given --seed, not one by one.
     ompl::RNG::setSeed(static_cast<std::uint32_t>(bench::splitmix64(seed) & 0xffffffffu) | 1u);
     try {
+        bench::check_outputs({csv, json, ompl_log});
         const auto tasks = bench::split(tasks_arg), ours = bench::split(ours_arg);
         std::vector<ompl_planner> theirs;
         for (auto& p : ompl_planners())

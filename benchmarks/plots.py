@@ -14,6 +14,7 @@ writes
 import argparse
 import json
 import os
+import tempfile
 from collections import defaultdict
 
 import matplotlib
@@ -29,6 +30,24 @@ PAPER = {  # Table 1 of Rosell et al. 2013: mean samples, success rate, mean tim
     ("yellow-can", "gaussian"): (20778, 0.85, 1264.0),
     ("yellow-can", "bridge"): (21595, 0.76, 1245.5),
 }
+
+
+def save_atomically(fig, path):
+    """Write the figure to a temporary file in the target folder, then rename it over the
+    target: an interrupted or failed run never leaves a half-written PNG (docs/errors.md)."""
+    folder = os.path.dirname(os.path.abspath(path))
+    fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(path) + ".", suffix=".tmp",
+                               dir=folder)
+    try:
+        with os.fdopen(fd, "wb") as f:
+            fig.savefig(f, format="png", dpi=110)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        os.unlink(tmp)
+        raise
+    plt.close(fig)
 
 
 def load(path):
@@ -72,7 +91,7 @@ def table1_plots(data, out):
                      fontsize=9)
         ax.legend(fontsize=7, loc="upper right")
     fig.tight_layout()
-    fig.savefig(os.path.join(out, "table1_success.png"), dpi=110)
+    save_atomically(fig, os.path.join(out, "table1_success.png"))
     plt.close(fig)
 
     for key, label, fname in (("samples", "collision-checked samples", "table1_samples.png"),
@@ -98,7 +117,7 @@ def table1_plots(data, out):
             ax.set_title(task + " (all runs; failures end at the budget)", fontsize=9)
             ax.yaxis.grid(True, ls="-", color="lightgrey", alpha=0.5)
         fig.tight_layout()
-        fig.savefig(os.path.join(out, fname), dpi=110)
+        save_atomically(fig, os.path.join(out, fname))
         plt.close(fig)
 
 
@@ -137,7 +156,7 @@ def fig6_plots(data, out):
             fig.colorbar(im, ax=ax, label="rate [%]")
             fig.tight_layout()
             suffix = "" if which == 0 else "_free"
-            fig.savefig(os.path.join(out, f"fig6_{task}_{profile}{suffix}.png"), dpi=110)
+            save_atomically(fig, os.path.join(out, f"fig6_{task}_{profile}{suffix}.png"))
             plt.close(fig)
 
 

@@ -163,24 +163,25 @@ int main(int argc, char** argv) {
                    "uniform)")
         ->capture_default_str();
     app.add_option("--runs", runs, "Runs per task and sampler")
-        ->check(CLI::PositiveNumber)
+        ->check(pcaprm::apps::count_in(1, 1'000'000))
         ->capture_default_str();
     app.add_option("--seed", seed, "Base seed; run i uses bench::run_seed(seed, i)")
+        ->check(pcaprm::apps::count_in(0))
         ->capture_default_str();
     app.add_option("--profiles,--profile", profiles_arg,
                    "Comma-separated parameter profiles (strict, paper, kautham-2013)")
         ->capture_default_str();
     app.add_option("--k-vs", k_vs, "Samples from V_S per round (default: the profile's)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(pcaprm::apps::count_in(0, pcaprm::region_prm_parameters::max_k));
     app.add_option("--k-ms", k_ms, "Samples from M_S per round (default: the profile's)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(pcaprm::apps::count_in(0, pcaprm::region_prm_parameters::max_k));
     app.add_option("--max-samples", max_samples, "Sample budget per run (default: the profile's)")
-        ->check(CLI::PositiveNumber);
+        ->check(pcaprm::apps::count_in(1, pcaprm::apps::max_of<std::size_t>()));
     app.add_option("--set", settings,
                    "key=value on top of the profile (e.g. neighbours=20, baseline=authors_2013; "
                    "keys: pcaprm::robots::apply_setting)");
     app.add_option("--threads", threads, "Worker threads")
-        ->check(CLI::PositiveNumber)
+        ->check(pcaprm::apps::count_in(1, 1024))
         ->capture_default_str();
     app.add_option("--shard", shard_arg, "Run only jobs j with j % N == i")->capture_default_str();
     app.add_option("--csv", csv, "Per-run records as CSV");
@@ -194,11 +195,15 @@ int main(int argc, char** argv) {
     app.add_flag("--quiet", quiet, "No progress line");
     try {
         app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
+    } catch (const CLI::CallForHelp& e) {
         return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        (void)app.exit(e);
+        return 2; // bad arguments, as every program here
     }
 
     try {
+        bench::check_outputs({csv, json, ompl_log});
         nlohmann::json config;
         std::vector<bench::record> records;
         double wall = 0.0;

@@ -11,12 +11,13 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <pcaprm/apps/atomic_file.hpp>
+#include <pcaprm/apps/cli.hpp>
 #include <pcaprm/robots/grasp_profiles.hpp>
 
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <random>
 #include <string>
@@ -27,6 +28,9 @@ namespace {
 using pcaprm::robots::tx90_sah;
 using configuration = tx90_sah::configuration;
 using path_type = std::vector<configuration>;
+
+// Each try costs up to one motion check: above this, --smooth is a typo, not a request.
+constexpr std::uint64_t max_smooth_tries = 1'000'000;
 
 // Random shortcutting: `tries` times pick two waypoints i < j - 1 and replace the waypoints
 // between them by the straight segment if it is collision-free at `resolution`.
@@ -114,27 +118,30 @@ int main(int argc, char** argv) {
                    "kautham-2013 (the authors' files and local planner); flags override it")
         ->check(CLI::IsMember({"strict", "paper", "kautham-2013"}))
         ->capture_default_str();
+    using pcaprm::apps::count_in;
+    using pcaprm::apps::max_of;
     app.add_option("--seed", seed, "Seed of the std::mt19937_64 used for every draw")
+        ->check(count_in(0))
         ->capture_default_str();
     auto* o_kvs = app.add_option("--k-vs", k_vs, "Samples from V_S (or G_S) per round")
-                      ->check(CLI::NonNegativeNumber);
-    auto* o_kms =
-        app.add_option("--k-ms", k_ms, "Samples from M_S per round")->check(CLI::NonNegativeNumber);
-    auto* o_max =
-        app.add_option("--max-samples", max_samples, "Sample budget")->check(CLI::PositiveNumber);
+                      ->check(count_in(0, pcaprm::region_prm_parameters::max_k));
+    auto* o_kms = app.add_option("--k-ms", k_ms, "Samples from M_S per round")
+                      ->check(count_in(0, pcaprm::region_prm_parameters::max_k));
+    auto* o_max = app.add_option("--max-samples", max_samples, "Sample budget")
+                      ->check(count_in(1, max_of<std::size_t>()));
     auto* o_dr = app.add_option("--delta-r", delta_r, "R_S radius [m of wrist position]")
-                     ->check(CLI::PositiveNumber);
+                     ->check(pcaprm::apps::positive_number());
     auto* o_di = app.add_option("--delta-i", delta_i, "I_S radius and M_S step [m]")
-                     ->check(CLI::PositiveNumber);
+                     ->check(pcaprm::apps::positive_number());
     auto* o_nb = app.add_option("--neighbors", neighbors, "Nearest neighbours tried per new node")
-                     ->check(CLI::PositiveNumber);
+                     ->check(count_in(1, 100'000));
     auto* o_res = app.add_option("--resolution", resolution,
                                  "Motion check step [control units, or rad for the "
                                  "kautham-2013 joint metric]")
-                      ->check(CLI::PositiveNumber);
+                      ->check(pcaprm::apps::positive_number());
     auto* o_hw = app.add_option("--half-width-sigmas", half_width_sigmas,
                                 "PCA box half-width in standard deviations")
-                     ->check(CLI::PositiveNumber);
+                     ->check(pcaprm::apps::positive_number());
     app.add_option("--set", settings,
                    "key=value on top of the profile (e.g. baseline=authors_2013, "
                    "bridge_points=1; keys: pcaprm::robots::apply_setting)");
@@ -142,7 +149,7 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"full", "arm_only", "none"}))
         ->capture_default_str();
     app.add_option("--smooth", smooth, "Random shortcutting tries (0: none)")
-        ->check(CLI::NonNegativeNumber)
+        ->check(count_in(0, max_smooth_tries))
         ->capture_default_str();
     app.add_option("--out", out_file,
                    "Write the path (controls, joints, flange) and scene as JSON, if verified");
@@ -165,6 +172,8 @@ int main(int argc, char** argv) {
             apply_setting(x, opt);
         opt.level = *self_collision_from_name(level_name);
         opt.prm.validate();
+        // A missing or unwritable folder is found now, not after planning.
+        if (!out_file.empty()) pcaprm::apps::check_output_file(out_file);
     } catch (const CLI::CallForHelp& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
@@ -225,10 +234,12 @@ int main(int argc, char** argv) {
                         strict_verification_resolution, v.invalid_waypoint ? "waypoint" : "segment",
                         v.first_invalid);
         if (v.valid && !out_file.empty()) {
-            std::ofstream f(out_file);
-            f << path_json(task, path, sampler_name, seed, to_string(opt.level)).dump(1) << "\n";
-            if (!f) {
-                std::cerr << "error: cannot write " << out_file << "\n";
+            try {
+                pcaprm::apps::write_file_atomically(
+                    out_file,
+                    path_json(task, path, sampler_name, seed, to_string(opt.level)).dump(1) + "\n");
+            } catch (const std::exception& e) {
+                std::cerr << "error: " << e.what() << "\n";
                 return 2;
             }
             std::printf("path written to %s\n", out_file.c_str());

@@ -8,8 +8,9 @@ function(pcaprm_add_test name)
   add_test(NAME ${name} COMMAND ${name})
 endfunction()
 
+find_package(CLI11 REQUIRED)
 pcaprm_add_test(test_core SOURCES test_concepts.cpp test_pca.cpp test_regions.cpp test_neighbors.cpp
-                LIBS pcaprm::core)
+                test_apps.cpp LIBS pcaprm::core CLI11::CLI11)
 pcaprm_add_test(test_planner SOURCES test_prm.cpp test_narrow_passage.cpp test_errors.cpp test_baselines.cpp
                 LIBS pcaprm::core)
 if(PCAPRM_WITH_FCL)

@@ -156,3 +156,59 @@ TEST_CASE("a lift that always fails stops with sampling_stalled instead of hangi
     CHECK(r.samples == 0);
     CHECK(r.message.find("lifts failing") != std::string::npos);
 }
+
+TEST_CASE("infinite or NaN numbers are refused by name, not taken as 'positive'") {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    region_prm_parameters p;
+    p.resolution = inf; // would check no interior point of any edge
+    expect_error([&] { p.validate(); }, errc::not_finite, "motion resolution must be a finite");
+    p = {};
+    p.delta_g = std::nan("");
+    expect_error([&] { p.validate(); }, errc::non_positive_radius, "delta_G");
+    p = {};
+    p.delta_r = inf;
+    expect_error([&] { p.validate(); }, errc::not_finite, "delta_R");
+    p = {};
+    p.verify_factor = inf;
+    expect_error([&] { p.validate(); }, errc::not_finite, "verify_factor");
+    p = {};
+    p.goal_bias = std::nan("");
+    expect_error([&] { p.validate(); }, errc::not_finite, "goal_bias");
+    expect_error([] { projected_ball<Q2>(Q2(0.5, 0.5), inf); }, errc::not_finite, "ball radius");
+    const auto space = box_space<2>::unit_cube();
+    disc_obstacle w;
+    expect_error([&] { discrete_motion_validator(space, w, inf); }, errc::not_finite,
+                 "motion check resolution");
+}
+
+TEST_CASE("counts that set the work per round have an upper bound") {
+    region_prm_parameters p;
+    p.k_vs = region_prm_parameters::max_k + 1;
+    expect_error([&] { p.validate(); }, errc::invalid_parameter, "k_VS must be in [0, 1000000]");
+    p = {};
+    p.draws_per_free = std::numeric_limits<std::size_t>::max(); // a wrapped -1
+    expect_error([&] { p.validate(); }, errc::invalid_parameter, "draws_per_free");
+    p = {};
+    p.interpolated_samples = 5000;
+    expect_error([&] { p.validate(); }, errc::invalid_parameter, "interpolated_samples");
+}
+
+TEST_CASE("library checks run before Eigen's assertions and before overflow") {
+    expect_error([] { incremental_covariance<3>(4); }, errc::dimension_mismatch,
+                 "incremental_covariance(4) for dimension 3");
+    // 0-D draws used to loop for ever.
+    std::mt19937_64 rng(1);
+    Eigen::VectorXd empty(0);
+    expect_error([&] { fill_uniform_in_unit_ball(empty, rng); }, errc::dimension_mismatch, "0-D");
+    // Finite samples whose sums overflow: an error, not a mean of -inf.
+    std::vector<Q2> huge{Q2(-1e308, 1e308), Q2(-1e308, 1e308), Q2(1e308, -1e308)};
+    expect_error([&] { (void)pca(huge); }, errc::not_finite, "overflowed");
+    incremental_covariance<2> acc;
+    for (const auto& q : huge)
+        acc.add(q);
+    expect_error([&] { (void)pca(acc); }, errc::not_finite, "overflowed");
+    expect_error([] { box_region<2>(Q2(-1e308, 0), Q2(1e308, 1)); }, errc::not_finite, "too wide");
+    expect_error([] { box_space<2>(Q2(-1e308, 0), Q2(1e308, 1)); }, errc::not_finite, "too wide");
+    expect_error([] { pca_box<2>(Q2::Zero(), Eigen::Matrix2d::Identity(), Q2(1e308, 1)); },
+                 errc::not_finite, "not finite");
+}

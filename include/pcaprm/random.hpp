@@ -9,6 +9,8 @@
 
 #include <Eigen/Core>
 
+#include "error.hpp"
+
 namespace pcaprm {
 
 template <class G>
@@ -37,6 +39,8 @@ void fill_standard_normal(Eigen::MatrixBase<Vec>& v, Rng& rng) {
 // Uniform point in the unit ball of v.size() dimensions: Gaussian direction, radius u^(1/k).
 template <class Vec, random_engine Rng>
 void fill_uniform_in_unit_ball(Eigen::MatrixBase<Vec>& v, Rng& rng) {
+    // A 0-D ball has no direction to draw: refuse it instead of looping for ever.
+    if (v.size() == 0) throw error(errc::dimension_mismatch, "uniform draw in a 0-D ball");
     double n2 = 0.0;
     do {
         fill_standard_normal(v, rng);

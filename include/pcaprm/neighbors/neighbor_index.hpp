@@ -3,9 +3,14 @@
 // indices (0, 1, 2, ...), which are also the roadmap's vertex descriptors. Results are sorted by
 // increasing distance. nanoflann_index is the default; brute_force_index is the reference in
 // tests and the choice for non-Euclidean metrics.
+#include <algorithm>
+#include <cmath>
 #include <concepts>
 #include <cstddef>
+#include <string>
 #include <vector>
+
+#include "../error.hpp"
 
 namespace pcaprm {
 
@@ -15,6 +20,10 @@ struct neighbor {
     friend bool operator==(const neighbor&, const neighbor&) = default;
 };
 
+// The contract both indices keep (tests/test_neighbors.cpp checks them against each other):
+//  * add and every query refuse a point of the wrong dimension or with NaN / Inf (pcaprm::error);
+//  * within_radius is inclusive (distance <= r); r < 0 or NaN is an error, r = +inf means all;
+//  * results are sorted by (distance, id).
 template <class N, class Q>
 concept neighbor_index = requires(N& n, const N& cn, const Q& q, std::size_t k, double r,
                                   std::vector<neighbor>& out) {
@@ -24,4 +33,22 @@ concept neighbor_index = requires(N& n, const N& cn, const Q& q, std::size_t k, 
     cn.within_radius(q, r, out); // all with distance <= r
 };
 
+namespace detail {
+template <class Q>
+void require_query(const Q& q, std::size_t dim, const char* what) {
+    require_dimension(q, static_cast<long>(dim), what);
+    require_finite(q, what);
+}
+inline void require_radius(double r) {
+    if (std::isnan(r) || r < 0.0)
+        throw error(errc::non_positive_radius,
+                    "within_radius needs r >= 0, got " +
+                        (std::isnan(r) ? std::string("NaN") : std::to_string(r)));
+}
+inline void sort_neighbors(std::vector<neighbor>& out) {
+    std::sort(out.begin(), out.end(), [](const neighbor& a, const neighbor& b) {
+        return a.distance < b.distance || (a.distance == b.distance && a.id < b.id);
+    });
+}
+} // namespace detail
 } // namespace pcaprm

@@ -24,17 +24,9 @@ public:
 
     explicit incremental_covariance(std::size_t dim = Dim == Eigen::Dynamic ? 0 : Dim,
                                     std::size_t window = 0)
-        : window_(window), mean_(vector::Zero(static_cast<Eigen::Index>(dim))),
+        : window_(window), mean_(vector::Zero(checked_dim(dim, window))),
           m2_(matrix::Zero(static_cast<Eigen::Index>(dim), static_cast<Eigen::Index>(dim))),
-          delta_(static_cast<Eigen::Index>(dim)) {
-        if (dim == 0) throw error(errc::invalid_parameter, "incremental_covariance of dimension 0");
-        if (Dim != Eigen::Dynamic && static_cast<int>(dim) != Dim)
-            throw error(errc::dimension_mismatch, "incremental_covariance(" + std::to_string(dim) +
-                                                      ") for dimension " + std::to_string(Dim));
-        if (window_ == 1)
-            throw error(errc::invalid_parameter,
-                        "incremental_covariance forgetting window must be 0 (none) or >= 2");
-    }
+          delta_(static_cast<Eigen::Index>(dim)) {}
 
     // Welford update: mean += d/n; M2 += d (x - mean_new)^T. With forgetting, past the window:
     // mean += d/w; M2 = (1 - 1/w)(M2 + d d^T), M2 = w * (biased covariance). Allocation-free.
@@ -75,6 +67,21 @@ public:
     }
 
 private:
+    // Runs before any member is sized, so a wrong dimension is our error, not an Eigen assertion.
+    static Eigen::Index checked_dim(std::size_t dim, std::size_t window) {
+        if (dim == 0) throw error(errc::invalid_parameter, "incremental_covariance of dimension 0");
+        if (Dim != Eigen::Dynamic && dim != static_cast<std::size_t>(Dim))
+            throw error(errc::dimension_mismatch, "incremental_covariance(" + std::to_string(dim) +
+                                                      ") for dimension " + std::to_string(Dim));
+        if (dim > 100'000)
+            throw error(errc::invalid_parameter, "incremental_covariance of dimension " +
+                                                     std::to_string(dim) + " (above 100000)");
+        if (window == 1)
+            throw error(errc::invalid_parameter,
+                        "incremental_covariance forgetting window must be 0 (none) or >= 2");
+        return static_cast<Eigen::Index>(dim);
+    }
+
     std::size_t window_ = 0;
     std::size_t n_ = 0;
     vector mean_;

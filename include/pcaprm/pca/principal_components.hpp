@@ -33,6 +33,10 @@ template <int Dim>
 [[nodiscard]] principal_components<Dim> decompose(const Eigen::Matrix<double, Dim, 1>& mean,
                                                   const Eigen::Matrix<double, Dim, Dim>& cov,
                                                   std::size_t n) {
+    // Finite samples can still overflow the sums (|x| near 1e154 and above): say so.
+    if (!mean.allFinite() || !cov.allFinite())
+        throw error(errc::not_finite, "PCA: the sample mean or covariance overflowed (" +
+                                          std::to_string(n) + " samples; values too large)");
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, Dim, Dim>> solver(cov);
     if (solver.info() != Eigen::Success)
         throw error(errc::not_finite, "eigen-decomposition of the sample covariance failed");
@@ -69,6 +73,7 @@ template <int Dim>
 pca(const std::vector<Eigen::Matrix<double, Dim, 1>>& samples) {
     if (samples.empty()) throw error(errc::too_few_samples, "PCA of an empty sample set");
     const auto d = samples.front().size();
+    if (d == 0) throw error(errc::dimension_mismatch, "PCA of 0-D samples");
     detail::require_enough_samples(samples.size(), static_cast<std::size_t>(d));
     Eigen::Matrix<double, Dim, 1> mean = Eigen::Matrix<double, Dim, 1>::Zero(d);
     for (const auto& s : samples) {

@@ -69,37 +69,48 @@ struct region_prm_parameters {
     roadmap_parameters roadmap{};
     std::size_t max_dry_attempts = 10000; // consecutive attempts with no check: report a stall
 
+    // Upper bounds on the counts that set the work per round; above them a value is a typo (or
+    // a wrapped negative), not a request. Documented in docs/errors.md.
+    static constexpr int max_k = 1'000'000;
+    static constexpr std::size_t max_draws_per_free = 1'000'000;
+    static constexpr int max_interpolated_samples = 1'000;
+
     void validate() const {
+        // Every real parameter is finite (require_positive refuses NaN and Inf by name).
         detail::require_positive(delta_r, "delta_R");
         detail::require_positive(delta_i, "delta_I");
+        if (std::isinf(delta_g)) throw error(errc::not_finite, "delta_G must be finite");
         if (!(delta_g >= 0.0))
             throw error(errc::non_positive_radius, "delta_G must be >= 0 (0: delta_R)");
         detail::require_positive(resolution, "motion resolution");
-        for (const auto& [x, name] :
-             {std::pair{delta_r, "delta_R"}, std::pair{delta_i, "delta_I"},
-              std::pair{delta_g, "delta_G"}, std::pair{resolution, "motion resolution"},
-              std::pair{verify_factor, "verify_factor"}})
-            if (!std::isfinite(x))
-                throw error(errc::not_finite, std::string(name) + " must be finite");
-        if (max_checks_per_motion == 0)
-            throw error(errc::invalid_parameter, "max_checks_per_motion must be >= 1");
+        detail::require_positive(verify_factor, "verify_factor");
         if (!(verify_factor >= 1.0))
             throw error(errc::invalid_parameter, "verify_factor must be >= 1");
+        if (!std::isfinite(connect_query_probability) || !std::isfinite(goal_bias))
+            throw error(errc::not_finite, "connect_query_probability and goal_bias must be finite");
+        if (max_checks_per_motion == 0)
+            throw error(errc::invalid_parameter, "max_checks_per_motion must be >= 1");
         if (k_vs < 0 || k_ms < 0 || (k_vs == 0 && k_ms == 0))
             throw error(errc::invalid_parameter, "k_VS and k_MS must be >= 0 and not both 0");
+        detail::require_count_in(k_vs, 0, max_k, "k_VS");
+        detail::require_count_in(k_ms, 0, max_k, "k_MS");
         if (!(connect_query_probability >= 0.0 && connect_query_probability <= 1.0))
             throw error(errc::invalid_parameter, "connect_query_probability must be in [0, 1]");
         if (connect_query_sources > 7)
             throw error(errc::invalid_parameter, "connect_query_sources must be in [0, 7]");
-        if (interpolated_samples < 0)
-            throw error(errc::invalid_parameter, "interpolated_samples must be >= 0");
+        detail::require_count_in(interpolated_samples, 0, max_interpolated_samples,
+                                 "interpolated_samples");
         if ((count_free_vs || count_free_ms) && draws_per_free == 0)
             throw error(errc::invalid_parameter, "draws_per_free must be >= 1");
+        detail::require_count_in(draws_per_free, std::size_t{0}, max_draws_per_free,
+                                 "draws_per_free");
         if (max_samples == 0) throw error(errc::invalid_parameter, "max_samples must be >= 1");
         if (!(goal_bias >= 0.0 && goal_bias <= 1.0))
             throw error(errc::invalid_parameter, "goal_bias must be in [0, 1]");
         if (roadmap.neighbors == 0)
             throw error(errc::invalid_parameter, "k neighbours must be >= 1");
+        if (!(roadmap.max_edge_length > 0.0))
+            throw error(errc::non_positive_radius, "roadmap max_edge_length must be > 0 (or inf)");
         if (max_dry_attempts == 0)
             throw error(errc::invalid_parameter, "max_dry_attempts must be >= 1");
     }

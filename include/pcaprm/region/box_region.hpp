@@ -22,6 +22,8 @@ public:
         detail::require_finite(upper_, "box_region upper corner");
         if (!(upper_.array() >= lower_.array()).all())
             throw error(errc::invalid_parameter, "box_region needs lower <= upper");
+        if (!(upper_ - lower_).allFinite()) // U(lower, upper) needs a finite width
+            throw error(errc::not_finite, "box_region is too wide (upper - lower overflows)");
     }
 
     [[nodiscard]] bool contains(const configuration& q) const noexcept {

@@ -45,6 +45,10 @@ public:
         detail::require_finite(axes_.reshaped(), "pca_box axes");
         if (!(half_widths_.array() > 0.0).all())
             throw error(errc::non_positive_radius, "pca_box half-widths must all be > 0");
+        // u_j ~ U(-h_j, h_j) needs 2 h_j finite; the corners must be finite numbers too.
+        if (!(2.0 * half_widths_).allFinite() || !(centre_ + axes_ * half_widths_).allFinite() ||
+            !(centre_ - axes_ * half_widths_).allFinite())
+            throw error(errc::not_finite, "pca_box half-widths too large (the box is not finite)");
     }
 
     pca_box(const principal_components<Dim>& pc, const pca_box_options& opt = {})

@@ -56,7 +56,8 @@ public:
                       boost::get(&roadmap_vertex<configuration>::parent, graph_)) {
         if (params_.neighbors == 0)
             throw error(errc::invalid_parameter, "roadmap needs k >= 1 neighbours");
-        detail::require_positive(params_.max_edge_length, "roadmap max_edge_length");
+        if (!(params_.max_edge_length > 0.0)) // +inf (the default) means no threshold
+            throw error(errc::non_positive_radius, "roadmap max_edge_length must be > 0 (or inf)");
     }
     roadmap(const roadmap&) = delete; // the disjoint-sets maps point into graph_
     roadmap& operator=(const roadmap&) = delete;

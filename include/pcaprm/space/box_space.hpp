@@ -25,6 +25,8 @@ public:
         if (lower_.size() == 0) throw error(errc::invalid_parameter, "box_space of dimension 0");
         detail::require_finite(lower_, "box_space lower bound");
         detail::require_finite(upper_, "box_space upper bound");
+        if (!(upper_ - lower_).allFinite())
+            throw error(errc::not_finite, "box_space is too wide (upper - lower overflows)");
         if (!(upper_.array() > lower_.array()).all())
             throw error(errc::invalid_parameter,
                         "box_space needs lower < upper in every coordinate");
