@@ -60,7 +60,10 @@ if(PCAPRM_SANITIZE)
   # GCC 12 reports -Wmaybe-uninitialized false positives in std::optional / Eigen storage once the
   # sanitizers instrument the code; the Release build stays clean with the warning on.
   target_compile_options(pcaprm_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
-                                                   -fno-sanitize-recover=undefined -Wno-maybe-uninitialized)
+                                                   -fno-sanitize-recover=undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(pcaprm_warnings INTERFACE -Wno-maybe-uninitialized)
+  endif()
   target_link_options(pcaprm_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 

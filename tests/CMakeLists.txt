@@ -11,8 +11,9 @@ endfunction()
 find_package(CLI11 REQUIRED)
 pcaprm_add_test(test_core SOURCES test_concepts.cpp test_pca.cpp test_regions.cpp test_neighbors.cpp
                 test_apps.cpp LIBS pcaprm::core CLI11::CLI11)
-pcaprm_add_test(test_planner SOURCES test_prm.cpp test_narrow_passage.cpp test_errors.cpp test_baselines.cpp
-                LIBS pcaprm::core)
+pcaprm_add_test(test_planner SOURCES test_prm.cpp test_errors.cpp test_baselines.cpp LIBS pcaprm::core)
+# The statistical narrow-passage tests (tens of seconds): not part of the sanitizer run.
+pcaprm_add_test(test_narrow_passage SOURCES test_narrow_passage.cpp LIBS pcaprm::core)
 if(PCAPRM_WITH_FCL)
   foreach(t robot collision hand_arm profiles)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.cpp)

@@ -143,7 +143,7 @@ TEST_CASE("both indices refuse a wrong dimension, NaN and a negative radius") {
     bf.add(X::Zero(3));
     std::vector<neighbor> out;
     const X nan_point = X::Constant(3, std::nan(""));
-    for (const auto& [name, f] : std::vector<std::pair<std::string, std::function<void()>>>{
+    for (const auto& c : std::vector<std::pair<std::string, std::function<void()>>>{
              {"kd k_nearest 2-D", [&] { kd.k_nearest(X::Zero(2), 1, out); }},
              {"bf k_nearest 2-D", [&] { bf.k_nearest(X::Zero(2), 1, out); }},
              {"kd within_radius 4-D", [&] { kd.within_radius(X::Zero(4), 1.0, out); }},
@@ -156,8 +156,9 @@ TEST_CASE("both indices refuse a wrong dimension, NaN and a negative radius") {
              {"bf r < 0", [&] { bf.within_radius(X::Zero(3), -1.0, out); }},
              {"kd r NaN", [&] { kd.within_radius(X::Zero(3), std::nan(""), out); }},
          }) {
+        const std::string& name = c.first;
         CAPTURE(name);
-        CHECK_THROWS_AS(f(), pcaprm::error);
+        CHECK_THROWS_AS(c.second(), pcaprm::error);
     }
     CHECK(kd.size() == 1);
     CHECK(bf.size() == 1);
