@@ -11,7 +11,8 @@ endfunction()
 find_package(CLI11 REQUIRED)
 pcaprm_add_test(test_core SOURCES test_concepts.cpp test_pca.cpp test_regions.cpp test_neighbors.cpp
                 test_apps.cpp LIBS pcaprm::core CLI11::CLI11)
-pcaprm_add_test(test_planner SOURCES test_prm.cpp test_errors.cpp test_baselines.cpp LIBS pcaprm::core)
+pcaprm_add_test(test_planner SOURCES test_prm.cpp test_errors.cpp test_baselines.cpp test_composition.cpp
+                LIBS pcaprm::core)
 # The statistical narrow-passage tests (tens of seconds): not part of the sanitizer run.
 pcaprm_add_test(test_narrow_passage SOURCES test_narrow_passage.cpp LIBS pcaprm::core)
 if(PCAPRM_WITH_FCL)

@@ -154,11 +154,16 @@ TEST_CASE("checks() counts is_valid calls only; copies count on their own") {
 TEST_CASE("checker rejects bad construction input") {
     using C = collision::fcl_checker<planar_2r>;
     const auto s = collision::primitive::sphere(0.1, Eigen::Vector3d::Zero());
-    CHECK_THROWS_AS(C(planar_2r{}, {{2, s}}, {}, {}), std::invalid_argument);
-    CHECK_THROWS_AS(C(planar_2r{}, {{0, s}}, {}, {{1, 1}}), std::invalid_argument);
-    CHECK_THROWS_AS(C(planar_2r{}, {{0, s}}, {s}, {}, {{0, 1}}), std::invalid_argument);
-    CHECK_THROWS_AS(C(planar_2r{}, {{0, collision::primitive::sphere(-1.0, {0, 0, 0})}}, {}, {}),
-                    std::invalid_argument);
+    // pcaprm::error like the rest of the library (it derives from std::invalid_argument).
+    CHECK_THROWS_WITH_AS(C(planar_2r{}, {{2, s}}, {}, {}), doctest::Contains("link out of range"),
+                         pcaprm::error);
+    CHECK_THROWS_WITH_AS(C(planar_2r{}, {{0, s}}, {}, {{1, 1}}),
+                         doctest::Contains("bad self-collision link pair (1, 1)"), pcaprm::error);
+    CHECK_THROWS_WITH_AS(C(planar_2r{}, {{0, s}}, {s}, {}, {{0, 1}}),
+                         doctest::Contains("obstacle exclusion"), pcaprm::error);
+    CHECK_THROWS_WITH_AS(
+        C(planar_2r{}, {{0, collision::primitive::sphere(-1.0, {0, 0, 0})}}, {}, {}),
+        doctest::Contains("negative size"), pcaprm::error);
 }
 
 // ---------------------------------------------------------------------------------------------

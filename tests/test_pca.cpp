@@ -147,3 +147,45 @@ TEST_CASE("forgetting covariance: equal to Welford up to the window, then follow
     CHECK(forget.count() == 220);
     CHECK_THROWS_AS(incremental_covariance<3>(3, 1), error);
 }
+
+TEST_CASE("the PCA sampler stands alone: any predicate, any engine, checked and unchecked draws") {
+    using Q = Eigen::Vector3d;
+    const auto space = box_space<3>::unit_cube();
+    adaptive_pca_sampler<3> vs;
+    std::minstd_rand rng(5); // any std::uniform_random_bit_generator
+    for (int i = 0; i < 20; ++i)
+        vs.add(Q(0.5 + 0.01 * i, 0.5, 0.5 + 0.002 * (i % 3)));
+    REQUIRE(vs.ready());
+    // A plain lambda as the validity predicate: the free half x < 0.6.
+    std::size_t calls = 0;
+    auto left_half = [&calls](const Q& q) {
+        ++calls;
+        return q.x() < 0.6;
+    };
+    int free = 0, draws_in_box = 0;
+    for (int i = 0; i < 500; ++i) {
+        if (auto q = vs.sample(space, left_half, rng)) {
+            CHECK(q->x() < 0.6); // only valid states come back
+            ++free;
+        }
+        if (auto t = vs.draw(space, rng)) { // unchecked: not counted, in V_S and the bounds
+            CHECK(vs.box().contains(*t));
+            CHECK(in_bounds(space, *t));
+            ++draws_in_box;
+        }
+    }
+    CHECK(calls == 500); // one predicate call per checked draw, none for draw()
+    CHECK(free > 100);
+    CHECK(free < 500);
+    CHECK(draws_in_box == 500);
+    // Algorithm 1 with a lambda: the loop counts its own checks against the budget.
+    calls = 0;
+    const auto got = pca_based_sampling(vs, space, left_half, rng, 300);
+    CHECK(calls == 300);
+    CHECK(got.size() > 50);
+    // Same seed, same draws.
+    adaptive_pca_sampler<3> a = vs, b = vs;
+    std::minstd_rand r1(9), r2(9);
+    for (int i = 0; i < 20; ++i)
+        CHECK(*a.draw(space, r1) == *b.draw(space, r2));
+}

@@ -36,4 +36,5 @@
 #include "planner/parameters.hpp"
 #include "planner/region_family.hpp"
 #include "planner/region_prm.hpp"
+#include "planner/strategy_combinators.hpp"
 #include "planner/result.hpp"

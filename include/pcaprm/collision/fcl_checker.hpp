@@ -39,6 +39,8 @@
 #include <utility>
 #include <vector>
 
+#include "../error.hpp"
+
 namespace pcaprm::collision {
 
 // ---------------------------------------------------------------------------------------------
@@ -132,9 +134,12 @@ namespace detail {
 
 [[nodiscard]] inline std::shared_ptr<fcl::CollisionGeometryd> make_geometry(const primitive& p) {
     const auto& s = p.size;
-    if (!s.allFinite() || s.minCoeff() < 0.0)
-        throw std::invalid_argument("pcaprm::collision: bad size for shape '" +
-                                    std::string(p.name) + "'");
+    if (!s.allFinite())
+        throw error(errc::not_finite,
+                    "collision shape '" + std::string(p.name) + "' has a NaN or Inf size");
+    if (s.minCoeff() < 0.0)
+        throw error(errc::non_positive_radius,
+                    "collision shape '" + std::string(p.name) + "' has a negative size");
     switch (p.kind) {
     case shape_kind::box:
         return std::make_shared<fcl::Boxd>(s.x(), s.y(), s.z());
@@ -145,7 +150,8 @@ namespace detail {
     case shape_kind::sphere:
         return std::make_shared<fcl::Sphered>(s.x());
     }
-    throw std::invalid_argument("pcaprm::collision: unknown shape kind");
+    throw error(errc::invalid_parameter,
+                "collision shape '" + std::string(p.name) + "' has an unknown kind");
 }
 
 // A placed shape with its conservative bounds: world AABB and a bounding capsule (segment p0-p1,
@@ -292,9 +298,9 @@ public:
                          [](const link_shape& x, const link_shape& y) { return x.link > y.link; });
         for (const auto& ls : sorted) {
             if (ls.link >= link_count)
-                throw std::invalid_argument("pcaprm::collision: shape '" +
-                                            std::string(ls.shape.name) +
-                                            "' on a link out of range");
+                throw error(errc::invalid_parameter, "collision shape '" +
+                                                         std::string(ls.shape.name) +
+                                                         "' on a link out of range");
             robot_.push_back(make_placed(ls.shape));
             robot_link_.push_back(ls.link);
             robot_offset_.push_back(ls.shape.pose);
@@ -309,7 +315,7 @@ public:
         // Shape-level pairs: robot x scene first (hand first), then self pairs in the given order.
         for (const auto& ex : exclusions)
             if (ex.link >= link_count || ex.obstacle >= scene_.size())
-                throw std::invalid_argument("pcaprm::collision: obstacle exclusion out of range");
+                throw error(errc::invalid_parameter, "obstacle exclusion out of range");
         const auto excluded = [&](std::size_t link, std::size_t obstacle) {
             return std::any_of(exclusions.begin(), exclusions.end(), [&](const auto& ex) {
                 return ex.link == link && ex.obstacle == obstacle;
@@ -322,9 +328,9 @@ public:
                         {static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), true});
         for (const auto& lp : self_pairs) {
             if (lp.a >= link_count || lp.b >= link_count || lp.a == lp.b)
-                throw std::invalid_argument("pcaprm::collision: bad self-collision link pair (" +
-                                            std::to_string(lp.a) + ", " + std::to_string(lp.b) +
-                                            ")");
+                throw error(errc::invalid_parameter, "bad self-collision link pair (" +
+                                                         std::to_string(lp.a) + ", " +
+                                                         std::to_string(lp.b) + ")");
             for (std::size_t i = 0; i < robot_.size(); ++i)
                 for (std::size_t j = 0; j < robot_.size(); ++j)
                     if (robot_link_[i] == lp.a && robot_link_[j] == lp.b)

@@ -8,8 +8,10 @@
 //
 //   adaptive_pca_sampler<11> vs(11);          // S empty
 //   vs.add(goal); ...                          // free samples near the goal
-//   if (vs.ready()) auto q = vs.sample(space, checker, rng);  // one checked draw from V_S
-//   pca_based_sampling(vs, space, checker, rng, budget);      // Algorithm 1 loop
+//   if (vs.ready()) auto q = vs.sample(space, valid, rng);    // one checked draw from V_S
+//   auto target = vs.draw(space, rng);                         // one unchecked draw (RRT-style)
+//   pca_based_sampling(vs, space, valid, rng, budget);        // Algorithm 1 loop
+// `valid` is any validity_predicate: a checker with is_valid(q), or a lambda bool(const Q&).
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -69,13 +71,23 @@ public:
         return *box_;
     }
 
-    // One draw from V_S, collision-checked (counted). Does not add to S: the caller decides
-    // (Algorithm 2 adds only samples in R_S that joined the goal's component).
+    // One unchecked draw from V_S inside the space bounds (nothing after default_max_draws
+    // out-of-bounds draws): a target for planners that want directions, not valid states
+    // (RRT-style). Throws too_few_samples before ready().
+    template <configuration_space Space, random_engine Rng>
+    [[nodiscard]] std::optional<configuration_t<Space>> draw(const Space& space, Rng& rng) {
+        return draw_in_bounds(box(), space, rng);
+    }
+
+    // One draw from V_S, tested with `valid` (any validity_predicate; the planner passes a
+    // counted checker). Does not add to S: the caller decides (Algorithm 2 adds only samples in
+    // R_S that joined the goal's component) and calls add(q), its feedback, for those.
     template <configuration_space Space, class Checker, random_engine Rng>
-    [[nodiscard]] std::optional<configuration_t<Space>>
-    sample(const Space& space, counted_checker<Checker>& checker, Rng& rng) {
-        auto q = draw_in_bounds(box(), space, rng);
-        if (q && checker.is_valid(*q)) return q;
+    requires validity_predicate<Checker, configuration_t<Space>>
+    [[nodiscard]] std::optional<configuration_t<Space>> sample(const Space& space, Checker& valid,
+                                                               Rng& rng) {
+        auto q = draw(space, rng);
+        if (q && check_validity(valid, *q)) return q;
         return std::nullopt;
     }
 
@@ -88,37 +100,38 @@ private:
     std::size_t recomputations_ = 0;
 };
 
-// Algorithm 1 loop: draw from V_S until `budget` configurations have been checked; every free
-// draw accepted by `accept` joins S (so V_S adapts after each). Returns the free draws.
+// Algorithm 1 loop: draw from V_S until `budget` configurations have been checked with `valid`
+// (any validity_predicate); every free draw accepted by `accept` joins S (so V_S adapts after
+// each). Returns the free draws.
 template <int Dim, configuration_space Space, class Checker, random_engine Rng, class Accept>
-std::vector<configuration_t<Space>> pca_based_sampling(adaptive_pca_sampler<Dim>& sampler,
-                                                       const Space& space,
-                                                       counted_checker<Checker>& checker, Rng& rng,
-                                                       std::size_t budget, Accept&& accept) {
+requires validity_predicate<Checker, configuration_t<Space>> std::vector<configuration_t<Space>>
+pca_based_sampling(adaptive_pca_sampler<Dim>& sampler, const Space& space, Checker& valid, Rng& rng,
+                   std::size_t budget, Accept&& accept) {
     if (!sampler.ready())
         throw error(errc::too_few_samples,
                     "pca_based_sampling needs an initial set S of at least d "
                     "free samples, has " +
                         std::to_string(sampler.set_size()));
     std::vector<configuration_t<Space>> free;
-    const std::size_t start = checker.count();
+    std::size_t checks = 0;
+    counted_checker<Checker> checker(valid, checks);
     std::size_t dry = 0;
-    while (checker.count() - start < budget && dry < default_max_draws) {
-        const std::size_t before = checker.count();
+    while (checks < budget && dry < default_max_draws) {
+        const std::size_t before = checks;
         if (auto q = sampler.sample(space, checker, rng)) {
             free.push_back(*q);
             if (accept(*q)) sampler.add(*q);
         }
-        dry = checker.count() == before ? dry + 1 : 0;
+        dry = checks == before ? dry + 1 : 0;
     }
     return free;
 }
 
 template <int Dim, configuration_space Space, class Checker, random_engine Rng>
-std::vector<configuration_t<Space>>
-pca_based_sampling(adaptive_pca_sampler<Dim>& sampler, const Space& space,
-                   counted_checker<Checker>& checker, Rng& rng, std::size_t budget) {
-    return pca_based_sampling(sampler, space, checker, rng, budget,
+requires validity_predicate<Checker, configuration_t<Space>> std::vector<configuration_t<Space>>
+pca_based_sampling(adaptive_pca_sampler<Dim>& sampler, const Space& space, Checker& valid, Rng& rng,
+                   std::size_t budget) {
+    return pca_based_sampling(sampler, space, valid, rng, budget,
                               [](const configuration_t<Space>&) { return true; });
 }
 

@@ -27,19 +27,20 @@ public:
     }
 
     template <configuration_space Space, class R, class Checker, random_engine Rng>
-    [[nodiscard]] std::optional<configuration_t<Space>>
-    sample(const R& region, const Space& space, counted_checker<Checker>& checker, Rng& rng) const {
+    requires validity_predicate<Checker, configuration_t<Space>>
+    [[nodiscard]] std::optional<configuration_t<Space>> sample(const R& region, const Space& space,
+                                                               Checker& checker, Rng& rng) const {
         auto c1 = draw_in_bounds(region, space, rng);
-        if (!c1 || checker.is_valid(*c1)) return std::nullopt;
+        if (!c1 || check_validity(checker, *c1)) return std::nullopt;
         detail::require_dimension(sigma_, c1->size(), "bridge_sampler sigma");
         configuration_t<Space> c2(c1->size());
         fill_standard_normal(c2, rng);
         c2 = *c1 + sigma_.cwiseProduct(c2);
-        if (in_bounds(space, c2) && checker.is_valid(c2)) return std::nullopt;
+        if (in_bounds(space, c2) && check_validity(checker, c2)) return std::nullopt;
         for (int i = 0; i < points_; ++i) {
             const double t = points_ == 1 ? 0.5 : uniform01(rng);
             configuration_t<Space> m = space.interpolate(*c1, c2, t);
-            if (in_bounds(space, m) && checker.is_valid(m)) return m;
+            if (in_bounds(space, m) && check_validity(checker, m)) return m;
         }
         return std::nullopt;
     }

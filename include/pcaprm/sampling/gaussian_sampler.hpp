@@ -25,16 +25,17 @@ public:
     }
 
     template <configuration_space Space, class R, class Checker, random_engine Rng>
-    [[nodiscard]] std::optional<configuration_t<Space>>
-    sample(const R& region, const Space& space, counted_checker<Checker>& checker, Rng& rng) const {
+    requires validity_predicate<Checker, configuration_t<Space>>
+    [[nodiscard]] std::optional<configuration_t<Space>> sample(const R& region, const Space& space,
+                                                               Checker& checker, Rng& rng) const {
         auto c1 = draw_in_bounds(region, space, rng);
         if (!c1) return std::nullopt;
         detail::require_dimension(sigma_, c1->size(), "gaussian_sampler sigma");
         configuration_t<Space> c2(c1->size());
         fill_standard_normal(c2, rng);
         c2 = *c1 + sigma_.cwiseProduct(c2);
-        const bool free1 = checker.is_valid(*c1);
-        const bool free2 = in_bounds(space, c2) && checker.is_valid(c2);
+        const bool free1 = check_validity(checker, *c1);
+        const bool free2 = in_bounds(space, c2) && check_validity(checker, c2);
         if (free1 && !free2) return c1;
         if (free2 && !free1) return c2;
         return std::nullopt;

@@ -1,9 +1,10 @@
 #pragma once
 // Concept: a sampler that yields a free configuration from a region, or nothing.
 //
-// A sampler draws from a samplable_region and collision-checks through a counted_checker, so every
-// configuration it checks is counted (the paper's "Samples"). Draws outside the space bounds, and
-// lifts that fail, are rejected before any check and not counted.
+// A sampler draws from a samplable_region and tests its draws with any validity_predicate (a
+// checker with is_valid, or a callable). The planner passes a counted_checker, so every
+// configuration checked is counted (the paper's "Samples"); a sampler does no counting of its own.
+// Draws outside the space bounds, and lifts that fail, are rejected before any check.
 //
 // Smallest model:
 //   struct first_draw { template <class R, class S, class C, class G>
@@ -24,7 +25,8 @@ namespace pcaprm {
 template <class S, class R, class Space, class Checker, class Rng = std::mt19937_64>
 concept region_sampler = configuration_space<Space> &&
     samplable_region<R, configuration_t<Space>, Rng> &&
-    requires(const S& s, const R& r, const Space& space, counted_checker<Checker>& c, Rng& rng) {
+    validity_predicate<Checker, configuration_t<Space>> &&
+    requires(const S& s, const R& r, const Space& space, Checker& c, Rng& rng) {
     { s.sample(r, space, c, rng) } -> std::same_as<std::optional<configuration_t<Space>>>;
 };
 

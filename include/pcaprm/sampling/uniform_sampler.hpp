@@ -8,10 +8,11 @@ namespace pcaprm {
 
 struct uniform_sampler {
     template <configuration_space Space, class R, class Checker, random_engine Rng>
-    [[nodiscard]] std::optional<configuration_t<Space>>
-    sample(const R& region, const Space& space, counted_checker<Checker>& checker, Rng& rng) const {
+    requires validity_predicate<Checker, configuration_t<Space>>
+    [[nodiscard]] std::optional<configuration_t<Space>> sample(const R& region, const Space& space,
+                                                               Checker& checker, Rng& rng) const {
         auto q = draw_in_bounds(region, space, rng);
-        if (q && checker.is_valid(*q)) return q;
+        if (q && check_validity(checker, *q)) return q;
         return std::nullopt;
     }
 };
