@@ -1,8 +1,16 @@
 add_executable(point_robot_slot point_robot_slot.cpp)
 target_link_libraries(point_robot_slot PRIVATE pcaprm::core pcaprm_warnings)
+add_executable(custom_sampler custom_sampler.cpp)
+target_link_libraries(custom_sampler PRIVATE pcaprm::core pcaprm_warnings)
 if(PCAPRM_WITH_FCL AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tx90_sah_grasp.cpp)
   find_package(CLI11 REQUIRED)
   find_package(nlohmann_json 3 REQUIRED)
   add_executable(tx90_sah_grasp tx90_sah_grasp.cpp)
   target_link_libraries(tx90_sah_grasp PRIVATE pcaprm::pcaprm CLI11::CLI11 nlohmann_json::nlohmann_json pcaprm_warnings)
+endif()
+if(PCAPRM_BUILD_TESTS)
+  # The composed strategy plans the user's own problem (fixed seeds, deterministic).
+  add_test(NAME example_custom_sampler COMMAND custom_sampler --runs 20)
+  set_tests_properties(example_custom_sampler PROPERTIES
+    PASS_REGULAR_EXPRESSION "mixture 70% pca \\+ 30% user +solved (19|20)/20")
 endif()

@@ -31,6 +31,23 @@ add_test(NAME concept_error_names_requirement
 set_tests_properties(concept_error_names_requirement PROPERTIES
   PASS_REGULAR_EXPRESSION "required expression [^\n]*s\\.distance\\(a, b\\)[^\n]* is invalid")
 
+# A temporary space passed to a planner or a motion validator (which keep pointers) must not
+# compile: deleted rvalue constructors.
+foreach(f temporary_space temporary_space_validator)
+  add_test(NAME compile_fail_${f}
+           COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -I${PROJECT_SOURCE_DIR}/include
+                   -isystem ${_eigen_inc} ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/${f}.cpp)
+  set_tests_properties(compile_fail_${f} PROPERTIES
+    PASS_REGULAR_EXPRESSION "use of deleted function[^\n]*const Space&&")
+endforeach()
+
+# A strategy that misses a member fails where the planner is declared, naming the requirement.
+add_test(NAME compile_fail_strategy_missing_observe
+         COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -I${PROJECT_SOURCE_DIR}/include
+                 -isystem ${_eigen_inc} ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/strategy_missing_observe.cpp)
+set_tests_properties(compile_fail_strategy_missing_observe PROPERTIES
+  PASS_REGULAR_EXPRESSION "required expression [^\n]*s\\.observe\\(ctx, q, joins\\)[^\n]* is invalid")
+
 # The CMake package works for downstream projects: installed + find_package, and add_subdirectory.
 set(_pkg ${CMAKE_CURRENT_BINARY_DIR}/package)
 add_test(NAME package_find_package

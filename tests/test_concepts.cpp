@@ -94,6 +94,7 @@ TEST_CASE("regions, checkers, samplers and indices model their concepts") {
     static_assert(!neighbor_index<std::vector<Q2>, Q2>);
 
     using planner = region_prm<box_space<2>, free_everywhere, ball_regions<Q2>, pca_sampling<2>>;
+    static_assert(search_context<planner::context>);
     static_assert(goal_sampling_strategy<pca_sampling<2>, planner::context>);
     static_assert(goal_sampling_strategy<gaussian_sampling<2>, planner::context>);
     static_assert(goal_sampling_strategy<bridge_sampling<2>, planner::context>);

@@ -4,12 +4,21 @@
 //  * gaussian_sampling Boor 1999 in G_S;
 //  * bridge_sampling   Hsu 2003 in G_S;
 //  * uniform_sampling  the plain baseline: M_S only.
-// A strategy sees the planner through its search context (region_prm::context): the space, the
-// counted checker and the regions I_S, M_S, G_S of the current search. Write your own by
-// providing the three members below; goal_sampling_strategy checks them.
+// A strategy sees the planner through its search context (search_context below, modelled by
+// region_prm_context): the space, the counted checker and the regions I_S, M_S, G_S of the current
+// search. Write your own by providing the three members of goal_sampling_strategy; region_prm
+// checks them at the class, so a wrong strategy fails where the planner is declared.
+//
+// When the planner calls a strategy (Algorithm 2):
+//   reset(ctx)              once per solve(), before anything else;
+//   observe(ctx, goal, true) then, for the goal (S = {c_goal});
+//   sample(ctx, rng)        k_VS times per round (the V_S slot); nullopt = nothing free;
+//   observe(ctx, q, joins)  for every new roadmap node q (from any region), with joins = pos(q)
+//                           in R_S and q in the goal's component (then q joins S).
 #include <concepts>
 #include <optional>
 #include <random>
+#include <type_traits>
 
 #include <Eigen/Core>
 
@@ -17,8 +26,29 @@
 #include "../sampling/bridge_sampler.hpp"
 #include "../sampling/gaussian_sampler.hpp"
 #include "../sampling/uniform_sampler.hpp"
+#include "../space/configuration_space.hpp"
+#include "../validity/state_validity_checker.hpp"
+#include "parameters.hpp"
 
 namespace pcaprm {
+
+// What a strategy may use of the search state it is given.
+template <class Ctx, class Rng = std::mt19937_64>
+concept search_context = requires(Ctx& c, const Ctx& cc, Rng& rng) {
+    typename Ctx::configuration;
+    requires configuration_space<std::remove_cvref_t<decltype(cc.space())>>;
+    // The checker to test draws with; it counts every call (the paper's "Samples").
+    requires validity_predicate < std::remove_cvref_t<decltype(c.checker())>,
+    typename Ctx::configuration > ;
+    { cc.parameters() } -> std::same_as<const region_prm_parameters&>;
+    { cc.goal() } -> std::convertible_to<const typename Ctx::configuration&>;
+    c.initial_region(rng);           // I_S
+    c.growth_region(rng);            // M_S(delta_M)
+    c.component_region(rng);         // G_S of eq. 7
+    c.authors_component_region(rng); // the authors' G_S
+    cc.goal_region();                // a fixed ball around the goal (not the paper's)
+    c.graph();                       // the roadmap (read it; the planner adds the nodes)
+};
 
 template <class S, class Ctx, class Rng = std::mt19937_64>
 concept goal_sampling_strategy = requires(S& s, Ctx& ctx, Rng& rng,

@@ -34,14 +34,269 @@
 
 namespace pcaprm {
 
+// The search state of one region_prm query, and what a strategy sees of it (the
+// search_context concept in goal_sampling.hpp): the space, the counted checker, the parameters,
+// the roadmap, the goal, and the regions I_S, M_S, G_S of this search. It does not depend on the
+// strategy, so region_prm can check its Strategy against it at the class. Algorithms 2 and 3
+// are its run() and sample_and_solve().
+template <configuration_space Space, class Checker, class Regions,
+          class Index = nanoflann_index<configuration_t<Space>>, class EdgeMetric = space_distance>
+class region_prm_context {
+public:
+    using configuration = configuration_t<Space>;
+    using result_type = plan_result<configuration>;
+    using vertex = typename roadmap<Space, Index>::vertex;
+
+    region_prm_context(const Space& space, Checker& checker, const Regions& regions,
+                       const region_prm_parameters& params, const EdgeMetric& metric)
+        : space_(&space), checker_(&checker), regions_(&regions), params_(&params),
+          counted_(checker, samples_),
+          motion_(space, checker, params.resolution, params.subdivision, metric,
+                  params.max_checks_per_motion),
+          fine_(space, checker, params.resolution / params.verify_factor,
+                motion_subdivision::resolution, metric, params.max_checks_per_motion),
+          roadmap_(space, params.roadmap), delta_m_(params.delta_i) {}
+    region_prm_context(const region_prm_context&) = delete; // the roadmap is not copyable
+    region_prm_context& operator=(const region_prm_context&) = delete;
+
+    [[nodiscard]] const Space& space() const noexcept { return *space_; }
+    [[nodiscard]] counted_checker<Checker>& checker() noexcept { return counted_; }
+    [[nodiscard]] const region_prm_parameters& parameters() const noexcept { return *params_; }
+    [[nodiscard]] roadmap<Space, Index>& graph() noexcept { return roadmap_; }
+    [[nodiscard]] const configuration& goal() const noexcept { return roadmap_[goal_]; }
+    [[nodiscard]] vertex goal_vertex() const noexcept { return goal_; }
+    [[nodiscard]] vertex init_vertex() const noexcept { return init_; }
+
+    // I_S: radius delta_I around the goal (goal_bias) or a random node of its component.
+    template <random_engine Rng>
+    [[nodiscard]] auto initial_region(Rng& rng) {
+        const configuration& c =
+            uniform01(rng) < parameters().goal_bias ? goal() : random_goal_node(rng);
+        return regions_->initial_region(c, parameters().delta_i);
+    }
+    // M_S: radius delta_M around a random node of the goal's component.
+    template <random_engine Rng>
+    [[nodiscard]] auto growth_region(Rng& rng) {
+        return regions_->growth_region(random_goal_node(rng), delta_m_);
+    }
+    // G_S(delta_I) of eq. 7: radius delta_I around c_cg, a random node of ConnComp(c_goal)
+    // (the goal is one of them), sampled as M_S is (the hand over its whole range).
+    template <random_engine Rng>
+    [[nodiscard]] auto component_region(Rng& rng) {
+        return regions_->growth_region(random_goal_node(rng), parameters().delta_i);
+    }
+    // The authors' code (prmPCAhandarmplanner.cpp, 2013) for G_S: centre the goal with
+    // probability goal_bias, else a random node of its component; radius delta_I times a
+    // uniform draw in (0, 1]; lifted like M_S.
+    template <random_engine Rng>
+    [[nodiscard]] auto authors_component_region(Rng& rng) {
+        const configuration& c =
+            uniform01(rng) < parameters().goal_bias ? goal() : random_goal_node(rng);
+        const double u = 1.0 - uniform01(rng); // (0, 1]: a ball needs a positive radius
+        return regions_->growth_region(c, parameters().delta_i * u);
+    }
+    // Not the paper's G_S: a fixed ball of radius delta_G (default delta_R) around the goal,
+    // lifted like I_S (hand near the goal's posture).
+    [[nodiscard]] auto goal_region() const {
+        const double r = parameters().delta_g > 0.0 ? parameters().delta_g : parameters().delta_r;
+        return regions_->goal_region(roadmap_[goal_], r);
+    }
+
+    template <random_engine Rng>
+    [[nodiscard]] const configuration& random_goal_node(Rng& rng) {
+        const auto& members = roadmap_.component_members(goal_);
+        const auto i = std::uniform_int_distribution<std::size_t>(0, members.size() - 1)(rng);
+        return roadmap_[members[i]];
+    }
+
+    // Algorithm 2 with `strategy` in the V_S slot.
+    template <class Strategy, random_engine Rng>
+    result_type run(Strategy& strategy, const configuration& init, const configuration& goal,
+                    Rng& rng) {
+        result_type r;
+        std::size_t end_checks = 0;
+        counted_checker<Checker> ends(*checker_, end_checks);
+        if (!ends.is_valid(init))
+            return finish(strategy, r, plan_status::invalid_start,
+                          "start configuration is in collision", end_checks);
+        if (!ends.is_valid(goal))
+            return finish(strategy, r, plan_status::invalid_goal,
+                          "goal configuration is in collision", end_checks);
+
+        init_ = roadmap_.add_vertex(init);
+        goal_ = roadmap_.add(goal, motion_);
+        const auto& prm = parameters();
+        goal_pos_ = regions_->pos(goal);
+        delta_m_max_ = prm.restart == delta_m_restart::query_distance
+                           ? (regions_->pos(init) - goal_pos_).norm()
+                           : prm.delta_r;
+        if (delta_m_max_ < prm.delta_i) delta_m_max_ = prm.delta_i;
+        strategy.reset(*this);
+        strategy.observe(*this, goal, true);
+        if (try_solve(r)) return finish(strategy, r, plan_status::solved, "", end_checks);
+
+        std::size_t dry = 0;
+        // Returns true when the search must stop (solved, budget, stall).
+        // An attempt that checked anything is one sample in the authors' count.
+        auto attempt = [&](sample_source from, auto&& draw) {
+            const std::size_t before = samples_;
+            auto q = draw();
+            if (samples_ != before) ++attempts_;
+            if (q && sample_and_solve(strategy, *q, from, r, rng)) return true;
+            dry = samples_ == before ? dry + 1 : 0;
+            return budget_used() >= prm.max_samples || dry >= prm.max_dry_attempts;
+        };
+        const auto stop_now = [&] {
+            return solved_ || budget_used() >= prm.max_samples || dry >= prm.max_dry_attempts;
+        };
+        // k samples from draw: k free ones (at most draws_per_free * k attempts) or k draws.
+        const auto fill = [&](int k, bool count_free, sample_source from, auto&& draw) {
+            if (!count_free) {
+                for (int i = 0; i < k && !stop_now(); ++i)
+                    if (attempt(from, draw)) return true;
+                return stop_now();
+            }
+            const std::size_t cap = static_cast<std::size_t>(k) * prm.draws_per_free;
+            int got = 0;
+            for (std::size_t a = 0; got < k && a < cap && !stop_now(); ++a) {
+                const std::size_t before = free_;
+                if (attempt(from, draw)) return true;
+                got += free_ > before;
+            }
+            return stop_now();
+        };
+        const int n_interp = prm.interpolated_samples;
+        while (!stop_now()) {
+            // Around the init-goal line (authors' code), then V_S (or G_S), then M_S.
+            for (int i = 0; i < n_interp && !stop_now(); ++i) {
+                const double t = n_interp == 1 ? 0.5 : double(i) / double(n_interp - 1);
+                const configuration centre = space().interpolate(init, goal, t);
+                attempt(sample_source::line, [&] {
+                    return uniform_sampler{}.sample(regions_->initial_region(centre, delta_m_),
+                                                    space(), counted_, rng);
+                });
+            }
+            if (stop_now()) break;
+            if (fill(prm.k_vs, prm.count_free_vs, sample_source::vs,
+                     [&] { return strategy.sample(*this, rng); }))
+                break;
+            if (fill(prm.k_ms, prm.count_free_ms, sample_source::ms, [&] {
+                    return uniform_sampler{}.sample(growth_region(rng), space(), counted_, rng);
+                }))
+                break;
+            // delta_M schedule: start at delta_I, grow by delta_I each round, restart above
+            // the limit (query distance, or delta_R for the authors' variant).
+            delta_m_ += prm.delta_i;
+            if (delta_m_ > delta_m_max_) delta_m_ = prm.delta_i;
+        }
+        if (solved_) return finish(strategy, r, plan_status::solved, "", end_checks);
+        if (dry >= prm.max_dry_attempts)
+            return finish(strategy, r, plan_status::sampling_stalled,
+                          std::to_string(dry) + " consecutive draws produced nothing to check "
+                                                "(regions outside the bounds, or lifts failing)",
+                          end_checks);
+        return finish(strategy, r, plan_status::budget_exhausted,
+                      "no path within " + std::to_string(prm.max_samples) +
+                          (prm.budget == sample_counting::attempts ? " sampler attempts"
+                                                                   : " collision-checked samples"),
+                      end_checks);
+    }
+
+private:
+    [[nodiscard]] std::size_t budget_used() const noexcept {
+        return parameters().budget == sample_counting::attempts ? attempts_ : samples_;
+    }
+    // Algorithm 3.
+    template <class Strategy, random_engine Rng>
+    bool sample_and_solve(Strategy& strategy, const configuration& q, sample_source from,
+                          result_type& r, Rng& rng) {
+        ++free_;
+        const vertex v = roadmap_.add(q, motion_);
+        if ((parameters().connect_query_sources & static_cast<unsigned>(from)) != 0 &&
+            parameters().connect_query_probability > 0.0 &&
+            uniform01(rng) < parameters().connect_query_probability) {
+            roadmap_.connect(init_, v, motion_);
+            roadmap_.connect(goal_, v, motion_);
+        }
+        const bool in_rs = (regions_->pos(q) - goal_pos_).norm() <= parameters().delta_r;
+        strategy.observe(*this, q, in_rs && roadmap_.same_component(v, goal_));
+        return try_solve(r);
+    }
+    // PRM-SOLVE, then the path's edges re-checked at the fine resolution (once per edge);
+    // an edge that fails is removed and A* runs again on what is left.
+    bool try_solve(result_type& r) {
+        while (roadmap_.same_component(init_, goal_)) {
+            auto path = roadmap_.solve(init_, goal_);
+            if (!path) return false;
+            bool valid = true;
+            for (std::size_t i = 1; i < path->size(); ++i) {
+                const vertex u = (*path)[i - 1], v = (*path)[i];
+                auto& e = roadmap_.edge(u, v);
+                if (e.verified) continue;
+                if (parameters().verify_factor <= 1.0 || fine_.is_valid(roadmap_[u], roadmap_[v])) {
+                    e.verified = true;
+                } else {
+                    roadmap_.remove_edge(u, v);
+                    ++rejected_edges_;
+                    valid = false;
+                }
+            }
+            if (valid) {
+                r.path = roadmap_.configurations(*path);
+                solved_ = true;
+                return true;
+            }
+            roadmap_.rebuild_components(); // removals may have split a component
+        }
+        return false;
+    }
+    template <class Strategy>
+    result_type& finish(const Strategy& strategy, result_type& r, plan_status s, std::string msg,
+                        std::size_t end_checks) {
+        r.status = s;
+        r.message = std::move(msg);
+        r.samples = samples_;
+        r.attempts = attempts_;
+        r.free_samples = free_;
+        r.nodes = roadmap_.num_vertices();
+        r.edges = roadmap_.num_edges();
+        r.motion_checks = motion_.motions() + fine_.motions();
+        r.motion_config_checks = motion_.checks() + fine_.checks();
+        r.collision_checks = samples_ + r.motion_config_checks + end_checks;
+        r.rejected_edges = rejected_edges_;
+        if constexpr (requires(const Strategy& st) { st.set_size(); })
+            r.pca_set_size = strategy.set_size();
+        return r;
+    }
+
+    const Space* space_;
+    Checker* checker_;
+    const Regions* regions_;
+    const region_prm_parameters* params_;
+    std::size_t samples_ = 0, attempts_ = 0, free_ = 0;
+    counted_checker<Checker> counted_;
+    discrete_motion_validator<Space, Checker, EdgeMetric> motion_;
+    discrete_motion_validator<Space, Checker, EdgeMetric> fine_; // final-path verification
+    std::size_t rejected_edges_ = 0;
+    roadmap<Space, Index> roadmap_;
+    vertex init_{}, goal_{};
+    Eigen::VectorXd goal_pos_;
+    double delta_m_, delta_m_max_ = 0.0;
+    bool solved_ = false;
+};
+
 template <configuration_space Space, class Checker, class Regions, class Strategy,
           class Index = nanoflann_index<configuration_t<Space>>, class EdgeMetric = space_distance>
 requires state_validity_checker<Checker, configuration_t<Space>> &&
-    region_family<Regions, configuration_t<Space>> && neighbor_index<Index, configuration_t<Space>>
+    region_family<Regions, configuration_t<Space>> &&
+    neighbor_index<Index, configuration_t<Space>> &&
+    goal_sampling_strategy<Strategy, region_prm_context<Space, Checker, Regions, Index, EdgeMetric>>
 class region_prm {
 public:
     using configuration = configuration_t<Space>;
     using result_type = plan_result<configuration>;
+    // The search state a strategy sees (one per solve()).
+    using context = region_prm_context<Space, Checker, Regions, Index, EdgeMetric>;
 
     // edge_metric: the distance an edge is cut into checked points by (the space's metric by
     // default; the hand-arm's Kautham emulation measures joint radians).
@@ -51,17 +306,23 @@ public:
           strategy_(std::move(strategy)), params_(params), metric_(std::move(edge_metric)) {
         params_.validate();
     }
+    // The planner keeps a pointer to the space (and the checker): a temporary would dangle.
+    region_prm(const Space&&, Checker&, Regions, Strategy, region_prm_parameters = {},
+               EdgeMetric = {}) = delete;
 
     // One planning query. Dimension, NaN and bounds problems throw pcaprm::error; a colliding
     // start or goal returns status invalid_start / invalid_goal.
     template <random_engine Rng>
     [[nodiscard]] result_type solve(const configuration& init, const configuration& goal,
                                     Rng& rng) {
+        static_assert(goal_sampling_strategy<Strategy, context, Rng>,
+                      "Strategy must provide reset(ctx), sample(ctx, rng) -> optional<Q>, "
+                      "observe(ctx, q, bool) for this engine type");
         validate_query(init, "start configuration");
         validate_query(goal, "goal configuration");
         const auto t0 = std::chrono::steady_clock::now();
-        context ctx(*this);
-        result_type r = ctx.run(init, goal, rng);
+        context ctx(*space_, *checker_, regions_, params_, metric_);
+        result_type r = ctx.run(strategy_, init, goal, rng);
         r.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         return r;
     }
@@ -69,249 +330,6 @@ public:
     [[nodiscard]] const region_prm_parameters& parameters() const noexcept { return params_; }
     [[nodiscard]] const Strategy& strategy() const noexcept { return strategy_; }
     [[nodiscard]] const Regions& regions() const noexcept { return regions_; }
-
-    // The search state a strategy sees: space, counted checker, and the regions of this search.
-    class context {
-    public:
-        using configuration = region_prm::configuration;
-        using vertex = typename roadmap<Space, Index>::vertex;
-
-        explicit context(region_prm& p)
-            : p_(&p), counted_(*p.checker_, samples_),
-              motion_(*p.space_, *p.checker_, p.params_.resolution, p.params_.subdivision,
-                      p.metric_, p.params_.max_checks_per_motion),
-              fine_(*p.space_, *p.checker_, p.params_.resolution / p.params_.verify_factor,
-                    motion_subdivision::resolution, p.metric_, p.params_.max_checks_per_motion),
-              roadmap_(*p.space_, p.params_.roadmap), delta_m_(p.params_.delta_i) {}
-
-        [[nodiscard]] const Space& space() const noexcept { return *p_->space_; }
-        [[nodiscard]] counted_checker<Checker>& checker() noexcept { return counted_; }
-        [[nodiscard]] const region_prm_parameters& parameters() const noexcept {
-            return p_->params_;
-        }
-        [[nodiscard]] roadmap<Space, Index>& graph() noexcept { return roadmap_; }
-        [[nodiscard]] const configuration& goal() const noexcept { return roadmap_[goal_]; }
-        [[nodiscard]] vertex goal_vertex() const noexcept { return goal_; }
-        [[nodiscard]] vertex init_vertex() const noexcept { return init_; }
-
-        // I_S: radius delta_I around the goal (goal_bias) or a random node of its component.
-        template <random_engine Rng>
-        [[nodiscard]] auto initial_region(Rng& rng) {
-            const configuration& c =
-                uniform01(rng) < parameters().goal_bias ? goal() : random_goal_node(rng);
-            return p_->regions_.initial_region(c, parameters().delta_i);
-        }
-        // M_S: radius delta_M around a random node of the goal's component.
-        template <random_engine Rng>
-        [[nodiscard]] auto growth_region(Rng& rng) {
-            return p_->regions_.growth_region(random_goal_node(rng), delta_m_);
-        }
-        // G_S(delta_I) of eq. 7: radius delta_I around c_cg, a random node of ConnComp(c_goal)
-        // (the goal is one of them), sampled as M_S is (the hand over its whole range).
-        template <random_engine Rng>
-        [[nodiscard]] auto component_region(Rng& rng) {
-            return p_->regions_.growth_region(random_goal_node(rng), parameters().delta_i);
-        }
-        // The authors' code (prmPCAhandarmplanner.cpp, 2013) for G_S: centre the goal with
-        // probability goal_bias, else a random node of its component; radius delta_I times a
-        // uniform draw in (0, 1]; lifted like M_S.
-        template <random_engine Rng>
-        [[nodiscard]] auto authors_component_region(Rng& rng) {
-            const configuration& c =
-                uniform01(rng) < parameters().goal_bias ? goal() : random_goal_node(rng);
-            const double u = 1.0 - uniform01(rng); // (0, 1]: a ball needs a positive radius
-            return p_->regions_.growth_region(c, parameters().delta_i * u);
-        }
-        // Not the paper's G_S: a fixed ball of radius delta_G (default delta_R) around the goal,
-        // lifted like I_S (hand near the goal's posture).
-        [[nodiscard]] auto goal_region() const {
-            const double r =
-                parameters().delta_g > 0.0 ? parameters().delta_g : parameters().delta_r;
-            return p_->regions_.goal_region(roadmap_[goal_], r);
-        }
-
-        template <random_engine Rng>
-        [[nodiscard]] const configuration& random_goal_node(Rng& rng) {
-            const auto& members = roadmap_.component_members(goal_);
-            const auto i = std::uniform_int_distribution<std::size_t>(0, members.size() - 1)(rng);
-            return roadmap_[members[i]];
-        }
-
-        template <random_engine Rng>
-        result_type run(const configuration& init, const configuration& goal, Rng& rng) {
-            static_assert(goal_sampling_strategy<Strategy, context, Rng>,
-                          "Strategy must provide reset(ctx), sample(ctx, rng) -> optional<Q>, "
-                          "observe(ctx, q, bool)");
-            result_type r;
-            std::size_t end_checks = 0;
-            counted_checker<Checker> ends(*p_->checker_, end_checks);
-            if (!ends.is_valid(init))
-                return finish(r, plan_status::invalid_start, "start configuration is in collision",
-                              end_checks);
-            if (!ends.is_valid(goal))
-                return finish(r, plan_status::invalid_goal, "goal configuration is in collision",
-                              end_checks);
-
-            init_ = roadmap_.add_vertex(init);
-            goal_ = roadmap_.add(goal, motion_);
-            const auto& prm = parameters();
-            goal_pos_ = p_->regions_.pos(goal);
-            delta_m_max_ = prm.restart == delta_m_restart::query_distance
-                               ? (p_->regions_.pos(init) - goal_pos_).norm()
-                               : prm.delta_r;
-            if (delta_m_max_ < prm.delta_i) delta_m_max_ = prm.delta_i;
-            p_->strategy_.reset(*this);
-            p_->strategy_.observe(*this, goal, true);
-            if (try_solve(r)) return finish(r, plan_status::solved, "", end_checks);
-
-            std::size_t dry = 0;
-            // Returns true when the search must stop (solved, budget, stall).
-            // An attempt that checked anything is one sample in the authors' count.
-            auto attempt = [&](sample_source from, auto&& draw) {
-                const std::size_t before = samples_;
-                auto q = draw();
-                if (samples_ != before) ++attempts_;
-                if (q && sample_and_solve(*q, from, r, rng)) return true;
-                dry = samples_ == before ? dry + 1 : 0;
-                return budget_used() >= prm.max_samples || dry >= prm.max_dry_attempts;
-            };
-            const auto stop_now = [&] {
-                return solved_ || budget_used() >= prm.max_samples || dry >= prm.max_dry_attempts;
-            };
-            // k samples from draw: k free ones (at most draws_per_free * k attempts) or k draws.
-            const auto fill = [&](int k, bool count_free, sample_source from, auto&& draw) {
-                if (!count_free) {
-                    for (int i = 0; i < k && !stop_now(); ++i)
-                        if (attempt(from, draw)) return true;
-                    return stop_now();
-                }
-                const std::size_t cap = static_cast<std::size_t>(k) * prm.draws_per_free;
-                int got = 0;
-                for (std::size_t a = 0; got < k && a < cap && !stop_now(); ++a) {
-                    const std::size_t before = free_;
-                    if (attempt(from, draw)) return true;
-                    got += free_ > before;
-                }
-                return stop_now();
-            };
-            const int n_interp = prm.interpolated_samples;
-            while (!stop_now()) {
-                // Around the init-goal line (authors' code), then V_S (or G_S), then M_S.
-                for (int i = 0; i < n_interp && !stop_now(); ++i) {
-                    const double t = n_interp == 1 ? 0.5 : double(i) / double(n_interp - 1);
-                    const configuration centre = space().interpolate(init, goal, t);
-                    attempt(sample_source::line, [&] {
-                        return uniform_sampler{}.sample(
-                            p_->regions_.initial_region(centre, delta_m_), space(), counted_, rng);
-                    });
-                }
-                if (stop_now()) break;
-                if (fill(prm.k_vs, prm.count_free_vs, sample_source::vs,
-                         [&] { return p_->strategy_.sample(*this, rng); }))
-                    break;
-                if (fill(prm.k_ms, prm.count_free_ms, sample_source::ms, [&] {
-                        return uniform_sampler{}.sample(growth_region(rng), space(), counted_, rng);
-                    }))
-                    break;
-                // delta_M schedule: start at delta_I, grow by delta_I each round, restart above
-                // the limit (query distance, or delta_R for the authors' variant).
-                delta_m_ += prm.delta_i;
-                if (delta_m_ > delta_m_max_) delta_m_ = prm.delta_i;
-            }
-            if (solved_) return finish(r, plan_status::solved, "", end_checks);
-            if (dry >= prm.max_dry_attempts)
-                return finish(r, plan_status::sampling_stalled,
-                              std::to_string(dry) +
-                                  " consecutive draws produced nothing to check "
-                                  "(regions outside the bounds, or lifts failing)",
-                              end_checks);
-            return finish(r, plan_status::budget_exhausted,
-                          "no path within " + std::to_string(prm.max_samples) +
-                              (prm.budget == sample_counting::attempts
-                                   ? " sampler attempts"
-                                   : " collision-checked samples"),
-                          end_checks);
-        }
-
-    private:
-        [[nodiscard]] std::size_t budget_used() const noexcept {
-            return parameters().budget == sample_counting::attempts ? attempts_ : samples_;
-        }
-        // Algorithm 3.
-        template <random_engine Rng>
-        bool sample_and_solve(const configuration& q, sample_source from, result_type& r,
-                              Rng& rng) {
-            ++free_;
-            const vertex v = roadmap_.add(q, motion_);
-            if ((parameters().connect_query_sources & static_cast<unsigned>(from)) != 0 &&
-                parameters().connect_query_probability > 0.0 &&
-                uniform01(rng) < parameters().connect_query_probability) {
-                roadmap_.connect(init_, v, motion_);
-                roadmap_.connect(goal_, v, motion_);
-            }
-            const bool in_rs = (p_->regions_.pos(q) - goal_pos_).norm() <= parameters().delta_r;
-            p_->strategy_.observe(*this, q, in_rs && roadmap_.same_component(v, goal_));
-            return try_solve(r);
-        }
-        // PRM-SOLVE, then the path's edges re-checked at the fine resolution (once per edge);
-        // an edge that fails is removed and A* runs again on what is left.
-        bool try_solve(result_type& r) {
-            while (roadmap_.same_component(init_, goal_)) {
-                auto path = roadmap_.solve(init_, goal_);
-                if (!path) return false;
-                bool valid = true;
-                for (std::size_t i = 1; i < path->size(); ++i) {
-                    const vertex u = (*path)[i - 1], v = (*path)[i];
-                    auto& e = roadmap_.edge(u, v);
-                    if (e.verified) continue;
-                    if (parameters().verify_factor <= 1.0 ||
-                        fine_.is_valid(roadmap_[u], roadmap_[v])) {
-                        e.verified = true;
-                    } else {
-                        roadmap_.remove_edge(u, v);
-                        ++rejected_edges_;
-                        valid = false;
-                    }
-                }
-                if (valid) {
-                    r.path = roadmap_.configurations(*path);
-                    solved_ = true;
-                    return true;
-                }
-                roadmap_.rebuild_components(); // removals may have split a component
-            }
-            return false;
-        }
-        result_type& finish(result_type& r, plan_status s, std::string msg,
-                            std::size_t end_checks) {
-            r.status = s;
-            r.message = std::move(msg);
-            r.samples = samples_;
-            r.attempts = attempts_;
-            r.free_samples = free_;
-            r.nodes = roadmap_.num_vertices();
-            r.edges = roadmap_.num_edges();
-            r.motion_checks = motion_.motions() + fine_.motions();
-            r.motion_config_checks = motion_.checks() + fine_.checks();
-            r.collision_checks = samples_ + r.motion_config_checks + end_checks;
-            r.rejected_edges = rejected_edges_;
-            if constexpr (requires(const Strategy& st) { st.set_size(); })
-                r.pca_set_size = p_->strategy_.set_size();
-            return r;
-        }
-
-        region_prm* p_;
-        std::size_t samples_ = 0, attempts_ = 0, free_ = 0;
-        counted_checker<Checker> counted_;
-        discrete_motion_validator<Space, Checker, EdgeMetric> motion_;
-        discrete_motion_validator<Space, Checker, EdgeMetric> fine_; // final-path verification
-        std::size_t rejected_edges_ = 0;
-        roadmap<Space, Index> roadmap_;
-        vertex init_{}, goal_{};
-        Eigen::VectorXd goal_pos_;
-        double delta_m_, delta_m_max_ = 0.0;
-        bool solved_ = false;
-    };
 
 private:
     void validate_query(const configuration& q, const char* what) const {

@@ -59,7 +59,8 @@ public:
         if (!(params_.max_edge_length > 0.0)) // +inf (the default) means no threshold
             throw error(errc::non_positive_radius, "roadmap max_edge_length must be > 0 (or inf)");
     }
-    roadmap(const roadmap&) = delete; // the disjoint-sets maps point into graph_
+    roadmap(const Space&&, roadmap_parameters) = delete; // keeps a pointer to the space
+    roadmap(const roadmap&) = delete;                    // the disjoint-sets maps point into graph_
     roadmap& operator=(const roadmap&) = delete;
 
     // A vertex with no edges (start and goal are added like this).

@@ -105,6 +105,10 @@ public:
         if (max_checks_ == 0)
             throw error(errc::invalid_parameter, "max_checks_per_motion must be >= 1");
     }
+    // The validator keeps pointers to the space and the checker: a temporary space would dangle.
+    discrete_motion_validator(const Space&&, Checker&, double,
+                              motion_subdivision = motion_subdivision::resolution, Metric = {},
+                              std::uint64_t = default_max_checks_per_motion) = delete;
 
     // The endpoints are assumed valid (both are roadmap nodes); only interior points are checked.
     [[nodiscard]] bool is_valid(const configuration& a, const configuration& b) {
