@@ -212,3 +212,26 @@ TEST_CASE("library checks run before Eigen's assertions and before overflow") {
     expect_error([] { pca_box<2>(Q2::Zero(), Eigen::Matrix2d::Identity(), Q2(1e308, 1)); },
                  errc::not_finite, "not finite");
 }
+
+TEST_CASE("values whose squares overflow are refused where they enter (found by fuzzing)") {
+    // Neighbour indices: coordinates above 1e150 would give inf distances, on which nanoflann
+    // and brute force disagree.
+    nanoflann_index<Q2> kd;
+    brute_force_index<Q2> bf;
+    expect_error([&] { (void)kd.add(Q2(1e200, 0.0)); }, errc::out_of_bounds, "above 1e150");
+    expect_error([&] { (void)bf.add(Q2(1e200, 0.0)); }, errc::out_of_bounds, "above 1e150");
+    kd.add(Q2(1.5, 0.0));
+    std::vector<neighbor> out;
+    expect_error([&] { kd.k_nearest(Q2(-1e154, -4.0), 1, out); }, errc::out_of_bounds,
+                 "k_nearest query");
+    // A ball whose draws or distances would overflow.
+    expect_error([] { projected_ball<Q2>(Q2(1e308, 0.0), 1e308); }, errc::out_of_bounds,
+                 "above 1e150");
+    expect_error([] { projected_ball<Q2>(Q2(0.0, 0.0), 1e200); }, errc::out_of_bounds,
+                 "above 1e150");
+    // pca_box::contains inverts the axes by transposing them: they must be orthonormal.
+    Eigen::Matrix2d singular;
+    singular << -1, -1, -1, -1;
+    expect_error([&] { pca_box<2>(Q2(0.36, 0.5), singular, Q2(0.001, 0.001)); },
+                 errc::invalid_parameter, "orthonormal");
+}

@@ -21,7 +21,9 @@ struct neighbor {
 };
 
 // The contract both indices keep (tests/test_neighbors.cpp checks them against each other):
-//  * add and every query refuse a point of the wrong dimension or with NaN / Inf (pcaprm::error);
+//  * add and every query refuse a point of the wrong dimension, with NaN / Inf, or with a
+//    coordinate above max_index_coordinate = 1e150 in magnitude (squared distances of such points
+//    overflow, and the two indices would then disagree) (pcaprm::error);
 //  * within_radius is inclusive (distance <= r); r < 0 or NaN is an error, r = +inf means all;
 //  * results are sorted by (distance, id).
 template <class N, class Q>
@@ -33,11 +35,17 @@ concept neighbor_index = requires(N& n, const N& cn, const Q& q, std::size_t k, 
     cn.within_radius(q, r, out); // all with distance <= r
 };
 
+inline constexpr double max_index_coordinate = 1e150;
+
 namespace detail {
 template <class Q>
 void require_query(const Q& q, std::size_t dim, const char* what) {
     require_dimension(q, static_cast<long>(dim), what);
     require_finite(q, what);
+    if (q.size() > 0 && !(q.cwiseAbs().maxCoeff() <= max_index_coordinate))
+        throw error(errc::out_of_bounds, std::string(what) +
+                                             " has a coordinate above 1e150 in magnitude "
+                                             "(squared distances would overflow)");
 }
 inline void require_radius(double r) {
     if (std::isnan(r) || r < 0.0)

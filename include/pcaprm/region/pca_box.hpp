@@ -45,6 +45,9 @@ public:
         detail::require_finite(axes_.reshaped(), "pca_box axes");
         if (!(half_widths_.array() > 0.0).all())
             throw error(errc::non_positive_radius, "pca_box half-widths must all be > 0");
+        // contains() projects on the axes with A^T: that inverts A only if A is orthonormal.
+        if (!((axes_.transpose() * axes_ - matrix::Identity(d, d)).cwiseAbs().maxCoeff() <= 1e-8))
+            throw error(errc::invalid_parameter, "pca_box axes must be orthonormal columns");
         // u_j ~ U(-h_j, h_j) needs 2 h_j finite; the corners must be finite numbers too.
         if (!(2.0 * half_widths_).allFinite() || !(centre_ + axes_ * half_widths_).allFinite() ||
             !(centre_ - axes_ * half_widths_).allFinite())

@@ -53,6 +53,8 @@ struct identity_lift {
     }
 };
 
+inline constexpr double max_ball_extent = 1e150;
+
 template <eigen_vector Q, projection<Q> Projection = identity_projection,
           lift<Projection, Q> Lift = identity_lift>
 class projected_ball {
@@ -65,6 +67,13 @@ public:
           centre_(pos_(centre).eval()), radius_(radius) {
         detail::require_positive(radius, "ball radius");
         detail::require_finite(centre_, "ball centre");
+        // Distances in the projected space are Euclidean norms: keep them clear of overflow
+        // (squares above DBL_MAX), so every draw is finite and contains() stays exact.
+        if (!(radius <= max_ball_extent) ||
+            (centre_.size() > 0 && !(centre_.cwiseAbs().maxCoeff() <= max_ball_extent)))
+            throw error(
+                errc::out_of_bounds,
+                "ball centre or radius above 1e150 in magnitude (distances would overflow)");
     }
 
     [[nodiscard]] bool contains(const Q& q) const { return (pos_(q) - centre_).norm() <= radius_; }
