@@ -15,6 +15,7 @@ option(PCAPRM_BUILD_TESTS "Build the doctest suites" ${PCAPRM_IS_TOP_LEVEL})
 option(PCAPRM_BUILD_EXAMPLES "Build the examples" ${PCAPRM_IS_TOP_LEVEL})
 option(PCAPRM_BUILD_BENCHMARKS "Build the benchmarks" ${PCAPRM_IS_TOP_LEVEL})
 option(PCAPRM_SANITIZE "Build tests and examples with ASan + UBSan" OFF)
+option(PCAPRM_FUZZ "Build only the libFuzzer targets of tests/fuzz (needs clang)" OFF)
 
 if(PCAPRM_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -53,6 +54,22 @@ if(PCAPRM_WITH_FCL)
 endif()
 list(APPEND _pcaprm_targets pcaprm_all)
 
+# OMPL adapters (include/pcaprm/ompl): built and tested when OMPL 1.5 is found. Not part of the
+# exported targets: find_package(pcaprm COMPONENTS ompl) creates pcaprm::ompl (see the config).
+option(PCAPRM_WITH_OMPL "Provide pcaprm::ompl if OMPL is found" ON)
+if(PCAPRM_WITH_OMPL)
+  find_package(ompl QUIET)
+  if(ompl_FOUND OR OMPL_FOUND)
+    # Debian's omplConfig.cmake appends Boost .so dev links and ode to OMPL_LIBRARIES whether or
+    # not they are installed; libompl itself carries its runtime dependencies.
+    list(GET OMPL_LIBRARIES 0 _pcaprm_ompl_library)
+    add_library(pcaprm_ompl INTERFACE)
+    add_library(pcaprm::ompl ALIAS pcaprm_ompl)
+    target_include_directories(pcaprm_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+    target_link_libraries(pcaprm_ompl INTERFACE pcaprm_core ${_pcaprm_ompl_library})
+  endif()
+endif()
+
 # Warnings for everything this project builds itself (not imposed on users).
 add_library(pcaprm_warnings INTERFACE)
 target_compile_options(pcaprm_warnings INTERFACE -Wall -Wextra -Wpedantic)
@@ -80,6 +97,10 @@ install(FILES ${PROJECT_BINARY_DIR}/pcaprmConfig.cmake ${PROJECT_BINARY_DIR}/pca
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pcaprm)
 
 # --- project's own programs ----------------------------------------------------------------------
+if(PCAPRM_FUZZ) # the fuzz targets and nothing else (no tests, examples, benchmarks)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 if(PCAPRM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -23,6 +23,10 @@ if(PCAPRM_WITH_FCL)
   endforeach()
 endif()
 
+if(TARGET pcaprm::ompl)
+  pcaprm_add_test(test_ompl SOURCES test_ompl.cpp LIBS pcaprm::ompl)
+endif()
+
 # A type that misses a concept requirement must fail with a message naming the requirement.
 get_target_property(_eigen_inc Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 add_test(NAME concept_error_names_requirement

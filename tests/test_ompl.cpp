@@ -1,0 +1,117 @@
+// The PCA sampler inside OMPL 1.5: adapters return only valid states, and the sampler raises
+// OMPL PRM's success on the 6-D oblique slot at a fixed budget of collision checks.
+#include <doctest/doctest.h>
+
+#include <atomic>
+#include <cstddef>
+#include <memory>
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/util/Console.h>
+
+#include <pcaprm/ompl/pca_sampler.hpp>
+#include <pcaprm/scenarios/oblique_slot.hpp>
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace {
+constexpr int D = 6;
+struct slot_problem {
+    pcaprm::scenarios::oblique_slot<D> world{D, {.narrow_dims = D - 1}};
+    std::shared_ptr<ob::RealVectorStateSpace> space = std::make_shared<ob::RealVectorStateSpace>(D);
+    ob::SpaceInformationPtr si;
+    std::shared_ptr<std::atomic<std::size_t>> checks =
+        std::make_shared<std::atomic<std::size_t>>(0);
+    slot_problem() {
+        space->setBounds(0.0, 1.0);
+        si = std::make_shared<ob::SpaceInformation>(space);
+        auto w = world;
+        auto c = checks;
+        si->setStateValidityChecker([w, c](const ob::State* s) {
+            ++*c;
+            return w.is_valid(pcaprm::ompl::to_eigen(s, D));
+        });
+        si->setStateValidityCheckingResolution(0.005 / std::sqrt(double(D))); // of the extent
+        si->setup();
+    }
+};
+} // namespace
+
+TEST_CASE("OMPL adapters: conversions, bounds, and only valid states from the PCA sampler") {
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    slot_problem p;
+    const auto box = pcaprm::ompl::make_box_space(p.space->getBounds());
+    CHECK(box.dim() == D);
+    pcaprm::ompl::pca_sampler_options opt;
+    opt.goal = p.world.goal();
+    pcaprm::ompl::pca_valid_state_sampler vss(p.si.get(), opt);
+    CHECK(vss.pca().ready());
+    ob::ScopedState<> s(p.space);
+    int got = 0;
+    for (int i = 0; i < 300; ++i)
+        if (vss.sample(s.get())) {
+            ++got;
+            CHECK(p.world.is_valid(pcaprm::ompl::to_eigen(s.get(), D)));
+            CHECK(p.space->satisfiesBounds(s.get()));
+        }
+    CHECK(got == 300);
+    CHECK(vss.pca().set_size() > static_cast<std::size_t>(2 * D)); // samples joined S
+    // The unchecked sampler draws inside the bounds, from a V_S it is given.
+    auto vs = std::make_shared<pcaprm::adaptive_pca_sampler<>>(D);
+    for (int i = 0; i <= D; ++i) {
+        Eigen::VectorXd q = p.world.goal();
+        q[i % D] += 0.001 * (i + 1);
+        vs->add(q);
+    }
+    pcaprm::ompl::pca_state_sampler ss(p.space.get(), vs, 1.0);
+    for (int i = 0; i < 100; ++i) {
+        ss.sampleUniform(s.get());
+        CHECK(p.space->satisfiesBounds(s.get()));
+        CHECK(vs->box().contains(pcaprm::ompl::to_eigen(s.get(), D)));
+    }
+    // Bad options name the problem.
+    opt.goal = Eigen::VectorXd::Zero(3);
+    CHECK_THROWS_WITH_AS(pcaprm::ompl::pca_valid_state_sampler(p.si.get(), opt),
+                         doctest::Contains("goal has dimension 3"), pcaprm::error);
+}
+
+// OMPL's PRM checks solutions in a second thread, so runs are not bit-reproducible: the
+// thresholds leave room (measured: uniform 0/8, PCA 4-7/8 over repeated runs of 8).
+TEST_CASE("OMPL's PRM on the 6-D slot: the PCA sampler raises success at a fixed check budget") {
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    constexpr int runs = 20;
+    constexpr std::size_t budget = 1000000; // collision checks per run (samples and edges)
+    int solved_uniform = 0, solved_pca = 0;
+    for (int pca = 0; pca < 2; ++pca)
+        for (int run = 0; run < runs; ++run) {
+            slot_problem p;
+            if (pca) {
+                pcaprm::ompl::pca_sampler_options opt;
+                opt.goal = p.world.goal();
+                p.si->setValidStateSamplerAllocator(
+                    pcaprm::ompl::pca_valid_state_sampler_allocator(opt));
+            }
+            auto pdef = std::make_shared<ob::ProblemDefinition>(p.si);
+            ob::ScopedState<> start(p.space), goal(p.space);
+            pcaprm::ompl::to_state(p.world.start(), start.get());
+            pcaprm::ompl::to_state(p.world.goal(), goal.get());
+            pdef->setStartAndGoalStates(start, goal);
+            og::PRM prm(p.si);
+            prm.setProblemDefinition(pdef);
+            prm.setup();
+            const auto checks = p.checks;
+            checks->store(0);
+            const auto status = prm.solve(
+                ob::PlannerTerminationCondition([checks, budget] { return *checks >= budget; }));
+            const bool ok = status == ob::PlannerStatus::EXACT_SOLUTION;
+            (pca ? solved_pca : solved_uniform) += ok;
+        }
+    MESSAGE("OMPL PRM, 6-D slot, " << runs << " runs, " << budget << " checks: uniform "
+                                   << solved_uniform << ", PCA " << solved_pca);
+    CHECK(solved_pca >= 7);
+    CHECK(solved_pca >= solved_uniform + 5);
+}
