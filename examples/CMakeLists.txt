@@ -8,6 +8,16 @@ if(PCAPRM_WITH_FCL AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tx90_sah_grasp.cpp)
   add_executable(tx90_sah_grasp tx90_sah_grasp.cpp)
   target_link_libraries(tx90_sah_grasp PRIVATE pcaprm::pcaprm CLI11::CLI11 nlohmann_json::nlohmann_json pcaprm_warnings)
 endif()
+if(TARGET pcaprm::ompl AND PCAPRM_WITH_FCL)
+  add_executable(ompl_pca_sampler ompl_pca_sampler.cpp)
+  target_link_libraries(ompl_pca_sampler PRIVATE pcaprm::ompl pcaprm::pcaprm pcaprm_warnings)
+endif()
+if(PCAPRM_BUILD_TESTS AND TARGET ompl_pca_sampler)
+  # Runs, prints the side-by-side table (a smoke test; test_ompl asserts the success gain).
+  add_test(NAME example_ompl_pca_sampler COMMAND ompl_pca_sampler --runs 1 --time 0.2)
+  set_tests_properties(example_ompl_pca_sampler PROPERTIES
+    PASS_REGULAR_EXPRESSION "t-object 11-D +RRTConnect +pcaprm")
+endif()
 if(PCAPRM_BUILD_TESTS)
   # The composed strategy plans the user's own problem (fixed seeds, deterministic).
   add_test(NAME example_custom_sampler COMMAND custom_sampler --runs 20)
