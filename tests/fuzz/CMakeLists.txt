@@ -1,0 +1,24 @@
+# libFuzzer targets (built only with -DPCAPRM_FUZZ=ON, which builds nothing else of the project):
+#   cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++-14 -DPCAPRM_FUZZ=ON -DPCAPRM_WITH_FCL=OFF
+#   cmake --build build-fuzz -j2
+#   build-fuzz/tests/fuzz/fuzz_planner -max_total_time=60 <a writable copy of corpus/fuzz_planner>
+# .ci/fuzz does all of that for the four targets. Seeds: corpus/<target>/ (make_corpus.py).
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "PCAPRM_FUZZ needs clang with libFuzzer (e.g. -DCMAKE_CXX_COMPILER=clang++-14); "
+                      "the compiler is ${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER}")
+endif()
+
+set(PCAPRM_FUZZ_SANITIZERS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
+set(PCAPRM_FUZZ_TARGETS fuzz_pca fuzz_neighbors fuzz_regions fuzz_planner)
+
+foreach(t IN LISTS PCAPRM_FUZZ_TARGETS)
+  add_executable(${t} ${t}.cpp fuzz_input.hpp)
+  target_link_libraries(${t} PRIVATE pcaprm::core)
+  # -O1 -g after the build type's flags (the last -O wins); -UNDEBUG keeps Eigen's assertions
+  # (and the library's) on whatever CMAKE_BUILD_TYPE says.
+  target_compile_options(${t} PRIVATE ${PCAPRM_FUZZ_SANITIZERS} -O1 -g -fno-omit-frame-pointer
+                                      -UNDEBUG -Wall -Wextra)
+  target_link_options(${t} PRIVATE ${PCAPRM_FUZZ_SANITIZERS})
+endforeach()
+
+add_custom_target(fuzz DEPENDS ${PCAPRM_FUZZ_TARGETS})
