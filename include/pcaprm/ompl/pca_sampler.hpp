@@ -60,6 +60,12 @@ inline void to_state(const Eigen::VectorXd& q, ob::State* s) {
                        Eigen::Map<const Eigen::VectorXd>(b.high.data(), n));
 }
 
+// The box space of a real-vector state space (refuses any other kind, by name).
+[[nodiscard]] inline box_space<> box_space_of(const ob::StateSpace& space) {
+    (void)real_vector_dimension(space);
+    return make_box_space(space.as<ob::RealVectorStateSpace>()->getBounds());
+}
+
 // A pcaprm validity checker over SpaceInformation::isValid (one scratch state, not shared
 // across threads).
 class space_information_checker {
@@ -102,9 +108,9 @@ class pca_valid_state_sampler : public ob::ValidStateSampler {
 public:
     pca_valid_state_sampler(const ob::SpaceInformation* si, pca_sampler_options opt)
         : ob::ValidStateSampler(si), dim_(real_vector_dimension(*si->getStateSpace())),
-          space_(make_box_space(si->getStateSpace()->as<ob::RealVectorStateSpace>()->getBounds())),
-          checker_(si), opt_(std::move(opt)), vs_(dim_, opt_.box, 0, opt_.window),
-          engine_(engine_from_ompl()), uniform_(si->allocStateSampler()) {
+          space_(box_space_of(*si->getStateSpace())), checker_(si), opt_(std::move(opt)),
+          vs_(dim_, opt_.box, 0, opt_.window), engine_(engine_from_ompl()),
+          uniform_(si->allocStateSampler()) {
         name_ = "pcaprm_pca";
         detail::require_dimension(opt_.goal, static_cast<long>(dim_), "pca_sampler_options goal");
         space_.validate(opt_.goal, "pca_sampler_options goal");
@@ -185,9 +191,8 @@ class pca_state_sampler : public ob::StateSampler {
 public:
     pca_state_sampler(const ob::StateSpace* space, std::shared_ptr<adaptive_pca_sampler<>> vs,
                       double vs_probability = 0.5)
-        : ob::StateSampler(space), dim_(real_vector_dimension(*space)),
-          space_(make_box_space(space->as<ob::RealVectorStateSpace>()->getBounds())),
-          vs_(std::move(vs)), p_(vs_probability), engine_(engine_from_ompl()),
+        : ob::StateSampler(space), space_(box_space_of(*space)), vs_(std::move(vs)),
+          p_(vs_probability), engine_(engine_from_ompl()),
           uniform_(space->allocDefaultStateSampler()) {
         if (!vs_) throw error(errc::invalid_parameter, "pca_state_sampler needs a PCA sampler");
         if (!(p_ >= 0.0 && p_ <= 1.0))
@@ -206,7 +211,6 @@ public:
     }
 
 private:
-    std::size_t dim_;
     box_space<> space_;
     std::shared_ptr<adaptive_pca_sampler<>> vs_;
     double p_;
