@@ -6,6 +6,7 @@
 // fixed-seed std::mt19937_64, so every run measures the same inputs.
 #include <benchmark/benchmark.h>
 
+#include <pcaprm/apps/grasp.hpp>
 #include <pcaprm/neighbors/brute_force_index.hpp>
 #include <pcaprm/neighbors/nanoflann_index.hpp>
 #include <pcaprm/pca/incremental_covariance.hpp>
@@ -269,7 +270,7 @@ BENCHMARK(BM_CollisionCheck)->ArgsProduct({{0, 1, 2}, {0, 1, 2}});
 // Edges of a solved plan (pca sampler, first of seeds 1..50 that solves): real, valid roadmap
 // edges of the final path.
 std::vector<std::pair<vec, vec>> path_edges(const pcaprm::tasks::task& t) {
-    using namespace pcaprm::robots;
+    using namespace pcaprm::apps;
     const auto opt = grasp_options_for(t);
     for (std::uint64_t seed = 1; seed <= 50; ++seed) {
         const auto r = plan_grasp(t, sampler_kind::pca, seed, opt);

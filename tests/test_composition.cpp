@@ -57,7 +57,7 @@ struct near_goal_box {
 // No virtual call anywhere in a composed strategy.
 static_assert(!std::is_polymorphic_v<mixture<pca_sampling<2>, near_goal_box>>);
 static_assert(!std::is_polymorphic_v<filtered<pca_sampling<2>, bool (*)(const Q2&)>>);
-static_assert(!std::is_polymorphic_v<mixture<mixture<pca_sampling<2>, uniform_sampling>, tagged>>);
+static_assert(!std::is_polymorphic_v<mixture<mixture<pca_sampling<2>, growth_region_sampling>, tagged>>);
 
 TEST_CASE("mixture: draws split by the weight; both parts see every reset and observe") {
     mixture m(tagged{1.0}, tagged{2.0}, 0.3);

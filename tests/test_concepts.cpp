@@ -98,7 +98,7 @@ TEST_CASE("regions, checkers, samplers and indices model their concepts") {
     static_assert(goal_sampling_strategy<pca_sampling<2>, planner::context>);
     static_assert(goal_sampling_strategy<gaussian_sampling<2>, planner::context>);
     static_assert(goal_sampling_strategy<bridge_sampling<2>, planner::context>);
-    static_assert(goal_sampling_strategy<uniform_sampling, planner::context>);
+    static_assert(goal_sampling_strategy<growth_region_sampling, planner::context>);
     static_assert(!goal_sampling_strategy<always_free_strategy_missing_observe, planner::context>);
     CHECK(true); // the assertions above are compile-time
 }

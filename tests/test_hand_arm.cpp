@@ -2,16 +2,18 @@
 // test of the flagship setup: PCA-based PRM on the t-object task.
 #include <doctest/doctest.h>
 
+#include <pcaprm/apps/grasp.hpp>
 #include <pcaprm/robots/hand_arm_regions.hpp>
 
 #include <cstdint>
 #include <random>
 
 using namespace pcaprm::robots;
+using namespace pcaprm::apps;
 using configuration = tx90_sah::configuration;
 
-static_assert(pcaprm::region_family<hand_arm_regions, configuration>);
-static_assert(pcaprm::lift<hand_arm_lift, flange_projection, configuration>);
+static_assert(pcaprm::region_family<hand_arm_regions<>, configuration>);
+static_assert(pcaprm::lift<hand_arm_lift<>, flange_projection, configuration>);
 
 TEST_CASE("Kuffner coordinates round-trip a rotation (up to the quaternion sign)") {
     std::mt19937_64 rng(3);

@@ -56,7 +56,7 @@ void compare(int narrow_dims, int min_solved, double ratio, double gauss_ratio) 
     const tally pca = run<D>(world, pca_sampling<D>{}); // defaults: box +-3 sigma
     const tally gauss = run<D>(world, gaussian_sampling<D>{sigma});
     const tally bridge = run<D>(world, bridge_sampling<D>{sigma});
-    const tally uni = run<D>(world, uniform_sampling{});
+    const tally uni = run<D>(world, growth_region_sampling{});
     std::printf(
         "narrow passage %2d-D (%d narrow dirs): solved/50 pca %d gaussian %d bridge %d uniform %d; "
         "median samples pca %.0f gaussian %.0f bridge %.0f uniform %.0f\n",

@@ -101,7 +101,7 @@ TEST_CASE("every path returned re-verifies at 10x finer resolution, for every sa
     check(pca_sampling<D>{});
     check(gaussian_sampling<D>{Q::Constant(0.03)});
     check(bridge_sampling<D>{Q::Constant(0.03)});
-    check(uniform_sampling{});
+    check(growth_region_sampling{});
     // The fixed goal ball (not the paper's G_S) and the authors' variant of eq. 7.
     check(gaussian_sampling<D>{Q::Constant(0.03), baseline_region::authors_2013});
     check(bridge_sampling<D>{Q::Constant(0.03), 1, baseline_region::authors_2013});

@@ -1,14 +1,16 @@
-// The parameter profiles of the hand-arm planner (pcaprm/robots/grasp_profiles.hpp), the
+// The parameter profiles of the hand-arm planner (pcaprm/apps/grasp_profiles.hpp), the
 // Kautham emulation pieces (joint-radian metric, self-colliding hand redraws) and the strict
 // re-check that every profile's paths get.
 #include <doctest/doctest.h>
 
-#include <pcaprm/robots/grasp_profiles.hpp>
+#include <pcaprm/apps/grasp_profiles.hpp>
 
 #include <cstdint>
+#include <memory>
 #include <random>
 
 using namespace pcaprm::robots;
+using namespace pcaprm::apps;
 using configuration = tx90_sah::configuration;
 
 namespace {
@@ -139,7 +141,9 @@ TEST_CASE("self-colliding hand redraws (authors' code): far fewer self-colliding
     auto share = [&](int redraws) {
         hand_arm_region_options ro;
         ro.self_collision_redraws = redraws;
-        const auto regions = make_hand_arm_regions(model, t.goal, ro);
+        const auto regions = make_hand_arm_regions(
+            model, t.goal, ro,
+            std::make_shared<tx90_sah_checker>(make_tx90_sah_hand_self_checker(model)));
         std::mt19937_64 rng(4);
         int lifted = 0, colliding = 0;
         for (int i = 0; i < 400; ++i) {
@@ -155,6 +159,11 @@ TEST_CASE("self-colliding hand redraws (authors' code): far fewer self-colliding
     MESSAGE("self-colliding hands: " << without << " without redraws, " << with << " with 10");
     CHECK(without > 0.3);
     CHECK(with < 0.05);
+    // Redraws need the predicate that judges them.
+    hand_arm_region_options ro;
+    ro.self_collision_redraws = 10;
+    CHECK_THROWS_WITH_AS((void)make_hand_arm_regions(model, t.goal, ro),
+                         doctest::Contains("needs a hand self-collision predicate"), pcaprm::error);
 }
 
 TEST_CASE("strict profile: every solved t-object path is collision-free under the strict "

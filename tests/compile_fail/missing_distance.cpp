@@ -17,6 +17,6 @@ struct free_everywhere {
 int main() {
     using Q = Eigen::Matrix<double, 1, 1>;
     pcaprm::region_prm<line_without_distance, free_everywhere, pcaprm::ball_regions<Q>,
-                       pcaprm::uniform_sampling>* planner = nullptr;
+                       pcaprm::growth_region_sampling>* planner = nullptr;
     (void)planner;
 }

@@ -3,7 +3,8 @@
 //  * pca_sampling      the paper's method: V_S from the PCA of S (I_S until |S| is enough);
 //  * gaussian_sampling Boor 1999 in G_S;
 //  * bridge_sampling   Hsu 2003 in G_S;
-//  * uniform_sampling  the plain baseline: M_S only.
+//  * growth_region_sampling  the plain baseline: M_S only (uniform in M_S through its lift, not
+//                            uniform over C-space; formerly uniform_sampling).
 // A strategy sees the planner through its search context (search_context below, modelled by
 // region_prm_context): the space, the counted checker and the regions I_S, M_S, G_S of the current
 // search. Write your own by providing the three members of goal_sampling_strategy; region_prm
@@ -161,7 +162,8 @@ struct bridge_sampling : baseline_sampling<bridge_sampler<Dim>> {
               bridge_sampler<Dim>(std::move(sigma), bridge_points), where) {}
 };
 
-struct uniform_sampling {
+// The V_S slot filled from M_S: no PCA, no Gaussian or bridge test.
+struct growth_region_sampling {
     template <class Ctx>
     void reset(Ctx&) {}
     template <class Ctx, random_engine Rng>
@@ -171,5 +173,9 @@ struct uniform_sampling {
     template <class Ctx>
     void observe(Ctx&, const typename Ctx::configuration&, bool) {}
 };
+
+// The former name, which read as "uniform over C-space".
+using uniform_sampling [[deprecated("named growth_region_sampling: it samples M_S, not C-space")]] =
+    growth_region_sampling;
 
 } // namespace pcaprm

@@ -23,9 +23,9 @@
 #include <string>
 #include <string_view>
 
-#include "pcaprm/robots/hand_arm_regions.hpp"
+#include "pcaprm/apps/grasp.hpp"
 
-namespace pcaprm::robots {
+namespace pcaprm::apps {
 
 enum class grasp_profile { strict, paper, kautham_2013 };
 
@@ -284,7 +284,7 @@ inline void apply(const profile_values& v, grasp_options& o) {
     case sampler_family::any:
         return true;
     case sampler_family::pca:
-        return k == sampler_kind::pca || k == sampler_kind::uniform;
+        return k == sampler_kind::pca || k == sampler_kind::growth_region;
     case sampler_family::baseline:
         return k == sampler_kind::gaussian || k == sampler_kind::bridge;
     }
@@ -435,4 +435,4 @@ inline void apply_setting(std::string_view setting, grasp_options& o) {
     apply(v, o);
 }
 
-} // namespace pcaprm::robots
+} // namespace pcaprm::apps

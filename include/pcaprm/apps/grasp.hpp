@@ -1,0 +1,269 @@
+#pragma once
+// The hand-arm grasp planner as an application of the library (the tx90_sah_grasp demo, the
+// benchmarks and the tests): the TX90 + SAH model, its hand-arm regions (robots/), the FCL scene
+// of a task (robots/tx90_sah_geometry.hpp) and region_prm, put together with named options.
+//
+//   plan_grasp(task, sampler_kind::pca, rng, grasp_options_for(task))   // FCL checker inside
+//   plan_grasp(my_checker, task, kind, rng, options)                      // any checker
+//   verify_path(task, self_collision::full, path, strict_verification_resolution)
+#include <Eigen/Core>
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <random>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "pcaprm/neighbors/nanoflann_index.hpp"
+#include "pcaprm/planner/goal_sampling.hpp"
+#include "pcaprm/planner/parameters.hpp"
+#include "pcaprm/planner/region_prm.hpp"
+#include "pcaprm/planner/result.hpp"
+#include "pcaprm/random.hpp"
+#include "pcaprm/robots/hand_arm_regions.hpp"
+#include "pcaprm/robots/tx90_sah.hpp"
+#include "pcaprm/robots/tx90_sah_geometry.hpp"
+#include "pcaprm/space/box_space.hpp"
+#include "pcaprm/tasks/task.hpp"
+#include "pcaprm/validity/motion_validator.hpp"
+#include "pcaprm/validity/state_validity_checker.hpp"
+
+namespace pcaprm::apps {
+
+using robots::self_collision;
+using robots::tx90_sah;
+using configuration = tx90_sah::configuration;
+inline constexpr int dimension = tx90_sah::dimension;
+
+// The V_S slot's filler. growth_region: M_S only (growth_region_sampling; "uniform" is its old
+// name, still accepted by sampler_kind_from_name).
+enum class sampler_kind { pca, gaussian, bridge, growth_region };
+
+inline constexpr std::string_view sampler_kind_names[] = {"pca", "gaussian", "bridge",
+                                                          "growth-region"};
+
+[[nodiscard]] constexpr const char* to_string(sampler_kind k) noexcept {
+    switch (k) {
+    case sampler_kind::pca:
+        return "pca";
+    case sampler_kind::gaussian:
+        return "gaussian";
+    case sampler_kind::bridge:
+        return "bridge";
+    case sampler_kind::growth_region:
+        return "growth-region";
+    }
+    return "unknown";
+}
+
+[[nodiscard]] inline std::optional<sampler_kind> sampler_kind_from_name(std::string_view n) {
+    if (n == "pca") return sampler_kind::pca;
+    if (n == "gaussian") return sampler_kind::gaussian;
+    if (n == "bridge") return sampler_kind::bridge;
+    if (n == "growth-region" || n == "uniform") return sampler_kind::growth_region;
+    return std::nullopt;
+}
+
+[[nodiscard]] constexpr const char* to_string(self_collision l) noexcept {
+    switch (l) {
+    case self_collision::full:
+        return "full";
+    case self_collision::arm_only:
+        return "arm_only";
+    case self_collision::none:
+        return "none";
+    }
+    return "unknown";
+}
+
+[[nodiscard]] inline std::optional<self_collision> self_collision_from_name(std::string_view n) {
+    if (n == "full") return self_collision::full;
+    if (n == "arm_only") return self_collision::arm_only;
+    if (n == "none") return self_collision::none;
+    return std::nullopt;
+}
+
+// The distance an edge is cut into checked points by (region_prm's EdgeMetric):
+//  * controls:      Euclidean distance in the 11-D control space (pcaprm's planner);
+//  * joint_radians: Euclidean distance over the 23 joint values in radians (6 arm + 17 hand,
+//                   Med and Dist counted separately), as Kautham's linear local planner measures
+//                   it (libplanner/linearlocplan.cpp, 2013).
+// A runtime choice with one branch per edge (not per check): edges cost tens of checks.
+enum class edge_metric { controls, joint_radians };
+
+[[nodiscard]] constexpr const char* to_string(edge_metric m) noexcept {
+    return m == edge_metric::controls ? "controls" : "joint_radians";
+}
+
+// Joint-space distance of two configurations [rad].
+[[nodiscard]] inline double joint_distance(const configuration& a,
+                                           const configuration& b) noexcept {
+    const double arm = (tx90_sah::arm_joints(a) - tx90_sah::arm_joints(b)).squaredNorm();
+    const double hand = (tx90_sah::hand_joints(a) - tx90_sah::hand_joints(b)).squaredNorm();
+    return std::sqrt(arm + hand);
+}
+
+struct tx90_sah_edge_metric {
+    edge_metric kind = edge_metric::controls;
+    template <class Space>
+    [[nodiscard]] double operator()(const Space& s, const configuration& a,
+                                    const configuration& b) const {
+        return kind == edge_metric::controls ? s.distance(a, b) : joint_distance(a, b);
+    }
+};
+
+// The strict re-check every reported path gets, whatever the profile: every waypoint and every
+// segment at 0.0005 control units, full self-collision, on a fresh checker.
+inline constexpr double strict_verification_resolution = 0.0005;
+
+struct grasp_options {
+    region_prm_parameters prm = default_prm();
+    double half_width_sigmas = 3.0; // PCA box half-width (authors' code: 3)
+    double min_half_width = 1e-3;
+    std::size_t pca_window = 0; // forgetting S (incremental_covariance); 0: the paper's S
+    // Self-collision level. Default `full` (every pair of tx90_sah_self_pairs), as the authors'
+    // Kautham planner does (Robot::collisionCheck calls autocollision() on every check).
+    // Measured on t-object, PCA sampler, seeds 1..30, 40,000 samples: full 29/30 solved,
+    // arm_only 19/30, none 19/30 (every path re-verified at resolution / 10).
+    self_collision level = self_collision::full;
+    robots::hand_arm_region_options regions{};
+    edge_metric metric = edge_metric::controls;
+    baseline_region baseline = baseline_region::component_ball; // eq. 7
+    configuration gaussian_sigma = robots::default_baseline_sigma();
+    configuration bridge_sigma = robots::default_baseline_sigma();
+    int bridge_points = 1;
+
+    // The paper's Table 1 values, motion resolution 0.005 control units.
+    [[nodiscard]] static region_prm_parameters default_prm() {
+        region_prm_parameters p;
+        p.resolution = 0.005;
+        return p;
+    }
+};
+
+// The paper's parameters of a task (Table 1) as grasp_options.
+[[nodiscard]] inline grasp_options grasp_options_for(const tasks::task& t) {
+    grasp_options o;
+    o.prm.delta_r = t.paper.delta_r;
+    o.prm.delta_i = t.paper.delta_i;
+    o.prm.k_vs = t.paper.k_vs;
+    o.prm.k_ms = t.paper.k_ms;
+    o.prm.max_samples = static_cast<std::size_t>(t.paper.max_samples);
+    o.prm.roadmap.neighbors = static_cast<std::size_t>(t.paper.neighbours);
+    o.half_width_sigmas = t.paper.lambda_sigma;
+    return o;
+}
+
+// The hand self-collision checker the lifts' redraws use (o.regions.self_collision_redraws > 0),
+// shared by the copies of one query's lifts; empty without redraws.
+using hand_self_checker = robots::tx90_sah_checker;
+
+[[nodiscard]] inline std::shared_ptr<hand_self_checker>
+make_hand_self_checker(const robots::tx90_sah& model, const grasp_options& o) {
+    if (o.regions.self_collision_redraws <= 0) return {};
+    return std::make_shared<hand_self_checker>(robots::make_tx90_sah_hand_self_checker(model));
+}
+
+using grasp_regions = robots::hand_arm_regions<hand_self_checker>;
+
+// The regions of the task's query under o.
+[[nodiscard]] inline grasp_regions make_grasp_regions(const tasks::task& t,
+                                                      const grasp_options& o) {
+    const auto model = robots::make_tx90_sah(t);
+    return robots::make_hand_arm_regions(model, t.goal, o.regions,
+                                         make_hand_self_checker(model, o));
+}
+
+// Plans the task's query with the given sampler in the V_S slot, checking with `checker` (any
+// checker of the task's scene: the FCL one of make_tx90_sah_checker, or a wrapper around it that
+// times or counts) and drawing from rng only.
+template <class Checker, random_engine Rng>
+requires state_validity_checker<Checker, configuration>
+[[nodiscard]] plan_result<configuration> plan_grasp(Checker& checker, const tasks::task& t,
+                                                    sampler_kind kind, Rng& rng,
+                                                    const grasp_options& o) {
+    const auto space = box_space<dimension>::unit_cube();
+    auto regions = make_grasp_regions(t, o);
+    const tx90_sah_edge_metric metric{o.metric};
+    const auto run = [&](auto strategy) {
+        region_prm<box_space<dimension>, Checker, grasp_regions, decltype(strategy),
+                   nanoflann_index<configuration>, tx90_sah_edge_metric>
+            prm(space, checker, regions, std::move(strategy), o.prm, metric);
+        return prm.solve(t.init, t.goal, rng);
+    };
+    switch (kind) {
+    case sampler_kind::gaussian:
+        return run(gaussian_sampling<dimension>{o.gaussian_sigma, o.baseline});
+    case sampler_kind::bridge:
+        return run(bridge_sampling<dimension>{o.bridge_sigma, o.bridge_points, o.baseline});
+    case sampler_kind::growth_region:
+        return run(growth_region_sampling{});
+    case sampler_kind::pca:
+        break;
+    }
+    return run(pca_sampling<dimension>{pca_box_options{o.half_width_sigmas, o.min_half_width}, 0,
+                                       o.pca_window});
+}
+
+// Plans the task's query on a fresh FCL checker of the task (self-collision o.level).
+template <random_engine Rng>
+[[nodiscard]] plan_result<configuration> plan_grasp(const tasks::task& t, sampler_kind kind,
+                                                    Rng& rng, const grasp_options& o) {
+    auto checker = robots::make_tx90_sah_checker(t, o.level);
+    return plan_grasp(checker, t, kind, rng, o);
+}
+
+// Same, with a std::mt19937_64 seeded with `seed`.
+[[nodiscard]] inline plan_result<configuration>
+plan_grasp(const tasks::task& t, sampler_kind kind, std::uint64_t seed, const grasp_options& o) {
+    std::mt19937_64 rng(seed);
+    return plan_grasp(t, kind, rng, o);
+}
+
+struct path_verification {
+    bool valid = true;
+    std::size_t checks = 0;        // configurations checked
+    std::size_t first_invalid = 0; // waypoint index, or segment i (waypoints i, i+1)
+    bool invalid_waypoint = false; // the failure is a waypoint (else a segment interior)
+};
+
+// Re-checks a path on a fresh checker of the task: every waypoint, and every segment at
+// `resolution` (control units).
+[[nodiscard]] inline path_verification verify_path(const tasks::task& t, self_collision level,
+                                                   const std::vector<configuration>& path,
+                                                   double resolution) {
+    const auto space = box_space<dimension>::unit_cube();
+    auto checker = robots::make_tx90_sah_checker(t, level);
+    discrete_motion_validator motion(space, checker, resolution);
+    path_verification v;
+    for (std::size_t i = 0; i < path.size(); ++i) {
+        ++v.checks;
+        if (!checker.is_valid(path[i])) {
+            v = {false, v.checks, i, true};
+            return v;
+        }
+    }
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+        const bool ok = motion.is_valid(path[i], path[i + 1]);
+        if (!ok) {
+            v = {false, v.checks + motion.checks(), i, false};
+            return v;
+        }
+    }
+    v.checks += motion.checks();
+    return v;
+}
+
+// Path length in control space.
+[[nodiscard]] inline double path_length(const std::vector<configuration>& path) noexcept {
+    double l = 0.0;
+    for (std::size_t i = 0; i + 1 < path.size(); ++i)
+        l += (path[i + 1] - path[i]).norm();
+    return l;
+}
+
+} // namespace pcaprm::apps
