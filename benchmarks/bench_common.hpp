@@ -5,11 +5,12 @@
 //
 // Determinism: a run's result depends only on (task, sampler, parameters, seed) and its seed only
 // on --seed and the run index, so the records are identical for every --threads and --shard.
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include <pcaprm/apps/atomic_file.hpp>
 #include <pcaprm/apps/cli.hpp>
-#include <pcaprm/robots/grasp_profiles.hpp>
+#include <pcaprm/apps/grasp_cli.hpp>
 
 #include <algorithm>
 #include <atomic>
@@ -20,15 +21,18 @@
 #include <ctime>
 #include <fstream>
 #include <functional>
+#include <iostream>
 #include <map>
 #include <mutex>
 #include <numeric>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <thread>
 #include <tuple>
+#include <type_traits>
 #include <vector>
 
 #include <unistd.h>
@@ -73,15 +77,15 @@ struct timed_checker {
     }
 };
 
-// pcaprm::robots::plan_grasp with the checker wrapped in timed_checker: the same space, regions,
+// pcaprm::apps::plan_grasp with the checker wrapped in timed_checker: the same space, regions,
 // strategies and draws (so the same result for the same rng), plus the time spent in is_valid.
 template <class Rng>
 [[nodiscard]] pcaprm::plan_result<configuration>
-plan_grasp_timed(const pcaprm::tasks::task& t, pcaprm::robots::sampler_kind kind, Rng& rng,
-                 const pcaprm::robots::grasp_options& o, double& collision_s) {
+plan_grasp_timed(const pcaprm::tasks::task& t, pcaprm::apps::sampler_kind kind, Rng& rng,
+                 const pcaprm::apps::grasp_options& o, double& collision_s) {
     auto base = pcaprm::robots::make_tx90_sah_checker(t, o.level);
     timed_checker<decltype(base)> checker{&base};
-    auto r = pcaprm::robots::plan_grasp_with(checker, t, kind, rng, o);
+    auto r = pcaprm::apps::plan_grasp(checker, t, kind, rng, o);
     collision_s = checker.seconds;
     return r;
 }
@@ -111,74 +115,98 @@ struct record {
     double time_s = 0.0, collision_time_s = 0.0, path_length = 0.0;
 };
 
+// Every field of a record, declared once: the JSON and CSV columns (in this order) and the OMPL
+// log's properties are written from this list. f(name, value, ompl) with `ompl` the property name
+// in the OMPL benchmark log (nullptr: not in the log). R is record or const record.
+struct ompl_property {
+    const char* name = nullptr;
+    bool solved_only = false; // empty in the log for unsolved runs (OMPL's convention)
+    bool segments = false;    // waypoints, written as segments (waypoints - 1)
+};
+
+template <class R, class F>
+void for_each_field(R& r, F&& f) {
+    f("job", r.j.index, ompl_property{});
+    f("task", r.j.task, ompl_property{});
+    f("sampler", r.j.sampler, ompl_property{});
+    f("profile", r.j.profile, ompl_property{});
+    f("settings", r.j.settings, ompl_property{});
+    f("run", r.j.run, ompl_property{"run"});
+    f("seed", r.j.seed, ompl_property{});
+    f("k_vs", r.j.k_vs, ompl_property{"k vs"});
+    f("k_ms", r.j.k_ms, ompl_property{"k ms"});
+    f("max_samples", r.j.max_samples, ompl_property{});
+    f("solved", r.solved, ompl_property{"solved"});
+    f("verified", r.verified, ompl_property{"strictly verified"});
+    f("status", r.status, ompl_property{});
+    f("samples", r.samples, ompl_property{"collision checked samples"});
+    f("attempts", r.attempts, ompl_property{"sampler attempts"});
+    f("free_samples", r.free_samples, ompl_property{"free samples"});
+    f("nodes", r.nodes, ompl_property{"graph states"});
+    f("edges", r.edges, ompl_property{"graph motions"});
+    f("motion_checks", r.motion_checks, ompl_property{"motion checks"});
+    f("motion_config_checks", r.motion_config_checks, ompl_property{"motion collision checks"});
+    f("collision_checks", r.collision_checks, ompl_property{"collision checks"});
+    f("pca_set_size", r.pca_set_size, ompl_property{"pca set size"});
+    f("rejected_edges", r.rejected_edges, ompl_property{});
+    f("path_waypoints", r.path_waypoints, ompl_property{"solution segments", true, true});
+    f("path_length", r.path_length, ompl_property{"solution length", true});
+    f("verify_checks", r.verify_checks, ompl_property{});
+    f("time_s", r.time_s, ompl_property{"time"});
+    f("collision_time_s", r.collision_time_s, ompl_property{"collision time"});
+}
+
 inline nlohmann::json to_json(const record& r) {
-    return {{"job", r.j.index},
-            {"task", r.j.task},
-            {"sampler", r.j.sampler},
-            {"profile", r.j.profile},
-            {"settings", r.j.settings},
-            {"run", r.j.run},
-            {"seed", r.j.seed},
-            {"k_vs", r.j.k_vs},
-            {"k_ms", r.j.k_ms},
-            {"max_samples", r.j.max_samples},
-            {"solved", r.solved},
-            {"verified", r.verified},
-            {"status", r.status},
-            {"samples", r.samples},
-            {"attempts", r.attempts},
-            {"free_samples", r.free_samples},
-            {"nodes", r.nodes},
-            {"edges", r.edges},
-            {"motion_checks", r.motion_checks},
-            {"motion_config_checks", r.motion_config_checks},
-            {"collision_checks", r.collision_checks},
-            {"pca_set_size", r.pca_set_size},
-            {"rejected_edges", r.rejected_edges},
-            {"path_waypoints", r.path_waypoints},
-            {"path_length", r.path_length},
-            {"verify_checks", r.verify_checks},
-            {"time_s", r.time_s},
-            {"collision_time_s", r.collision_time_s}};
+    nlohmann::json j = nlohmann::json::object();
+    for_each_field(r, [&](const char* name, const auto& v, ompl_property) { j[name] = v; });
+    return j;
 }
 
 inline record from_json(const nlohmann::json& x) {
     record r;
-    r.j.index = x.at("job");
-    r.j.task = x.at("task");
-    r.j.sampler = x.at("sampler");
-    r.j.profile = x.at("profile");
-    r.j.settings = x.at("settings").get<std::vector<std::string>>();
-    r.j.run = x.at("run");
-    r.j.seed = x.at("seed");
-    r.j.k_vs = x.at("k_vs");
-    r.j.k_ms = x.at("k_ms");
-    r.j.max_samples = x.at("max_samples");
-    r.solved = x.at("solved");
-    r.verified = x.at("verified");
-    r.status = x.at("status");
-    r.samples = x.at("samples");
-    r.attempts = x.at("attempts");
-    r.free_samples = x.at("free_samples");
-    r.nodes = x.at("nodes");
-    r.edges = x.at("edges");
-    r.motion_checks = x.at("motion_checks");
-    r.motion_config_checks = x.at("motion_config_checks");
-    r.collision_checks = x.at("collision_checks");
-    r.pca_set_size = x.at("pca_set_size");
-    r.rejected_edges = x.at("rejected_edges");
-    r.path_waypoints = x.at("path_waypoints");
-    r.path_length = x.at("path_length");
-    r.verify_checks = x.at("verify_checks");
-    r.time_s = x.at("time_s");
-    r.collision_time_s = x.at("collision_time_s");
+    for_each_field(r, [&](const char* name, auto& v, ompl_property) {
+        v = x.at(name).template get<std::remove_cvref_t<decltype(v)>>();
+    });
     return r;
+}
+
+// One value as CSV / OMPL log text: integers in full, reals with 9 digits, flags as 0 / 1,
+// lists joined by ';'.
+template <class T>
+[[nodiscard]] std::string field_text(const T& v) {
+    if constexpr (std::is_same_v<T, bool>) {
+        return v ? "1" : "0";
+    } else if constexpr (std::is_same_v<T, std::string>) {
+        return v;
+    } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
+        std::string out;
+        for (const auto& x : v)
+            out += (out.empty() ? "" : ";") + x;
+        return out;
+    } else if constexpr (std::is_floating_point_v<T>) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.9g", v);
+        return buf;
+    } else {
+        static_assert(std::is_integral_v<T>, "a record field is a flag, count, real or text");
+        return std::to_string(v);
+    }
+}
+
+template <class T>
+[[nodiscard]] constexpr const char* ompl_type() noexcept {
+    if constexpr (std::is_same_v<T, bool>)
+        return "BOOLEAN";
+    else if constexpr (std::is_floating_point_v<T>)
+        return "REAL";
+    else
+        return "INTEGER";
 }
 
 // The options of a job: its profile for its task and sampler, then its --set overrides, then
 // the effective k_VS, k_MS and budget it records.
-[[nodiscard]] inline pcaprm::robots::grasp_options job_options(const job& j) {
-    using namespace pcaprm::robots;
+[[nodiscard]] inline pcaprm::apps::grasp_options job_options(const job& j) {
+    using namespace pcaprm::apps;
     const auto task = pcaprm::tasks::task_by_name(j.task);
     const auto kind = sampler_kind_from_name(j.sampler);
     const auto profile = grasp_profile_from_name(j.profile);
@@ -209,10 +237,10 @@ inline record from_json(const nlohmann::json& x) {
 
 // One planning run, then the strict re-check of its path (every waypoint, every segment at
 // strict_verification_resolution, full self-collision), whatever the profile. `timed`: through
-// plan_grasp_timed (collision time measured), else through pcaprm::robots::plan_grasp itself
+// plan_grasp_timed (collision time measured), else through pcaprm::apps::plan_grasp itself
 // (collision_time_s = 0), for cross-checking.
 [[nodiscard]] inline record run_job(const job& j, bool timed) {
-    using namespace pcaprm::robots;
+    using namespace pcaprm::apps;
     const auto task = *pcaprm::tasks::task_by_name(j.task);
     const auto kind = *sampler_kind_from_name(j.sampler);
     grasp_options opt = job_options(j);
@@ -404,26 +432,20 @@ inline void check_outputs(std::initializer_list<std::string> files) {
 
 inline void write_csv(const std::string& file, const std::vector<record>& rs) {
     std::ostringstream f; // written atomically below
-    f << "job,task,sampler,profile,settings,run,seed,k_vs,k_ms,max_samples,solved,verified,status,"
-         "samples,attempts,free_samples,nodes,edges,motion_checks,motion_config_checks,"
-         "collision_checks,pca_set_size,rejected_edges,path_waypoints,path_length,verify_checks,"
-         "time_s,collision_time_s\n";
-    char buf[640];
+    const char* sep = "";
+    const record none{};
+    for_each_field(none, [&](const char* name, const auto&, ompl_property) {
+        f << sep << name;
+        sep = ",";
+    });
+    f << "\n";
     for (const auto& r : rs) {
-        std::string settings;
-        for (const auto& x : r.j.settings)
-            settings += (settings.empty() ? "" : ";") + x;
-        std::snprintf(buf, sizeof buf,
-                      "%zu,%s,%s,%s,%s,%zu,%llu,%d,%d,%zu,%d,%d,%s,%zu,%zu,%zu,%zu,%zu,%zu,%zu,%zu,"
-                      "%zu,%zu,%zu,%.9g,%zu,%.9g,%.9g\n",
-                      r.j.index, r.j.task.c_str(), r.j.sampler.c_str(), r.j.profile.c_str(),
-                      settings.c_str(), r.j.run, static_cast<unsigned long long>(r.j.seed),
-                      r.j.k_vs, r.j.k_ms, r.j.max_samples, r.solved ? 1 : 0, r.verified ? 1 : 0,
-                      r.status.c_str(), r.samples, r.attempts, r.free_samples, r.nodes, r.edges,
-                      r.motion_checks, r.motion_config_checks, r.collision_checks, r.pca_set_size,
-                      r.rejected_edges, r.path_waypoints, r.path_length, r.verify_checks, r.time_s,
-                      r.collision_time_s);
-        f << buf;
+        sep = "";
+        for_each_field(r, [&](const char*, const auto& v, ompl_property) {
+            f << sep << field_text(v);
+            sep = ",";
+        });
+        f << "\n";
     }
     pcaprm::apps::write_file_atomically(file, f.str());
 }
@@ -482,7 +504,7 @@ inline void write_ompl_log(const std::string& file, const std::string& experimen
                            const std::string& setup, std::uint64_t seed,
                            const std::vector<record>& rs,
                            const std::function<std::string(const record&)>& planner_name,
-                           double total_time) {
+                           double total_time, double time_budget = INFINITY) {
     std::vector<std::string> names;
     std::map<std::string, std::vector<const record*>> groups;
     for (const auto& r : rs) {
@@ -501,48 +523,36 @@ inline void write_ompl_log(const std::string& file, const std::string& experimen
     f << "<<<|\n" << setup << "\n|>>>\n";
     f << "<<<|\n" << std::thread::hardware_concurrency() << " hardware threads\n|>>>\n";
     f << seed << " is the random seed\n";
-    f << "inf seconds per run\n"; // the budget is collision-checked samples, not time
+    f << time_budget << " seconds per run\n"; // inf: the budget is samples, not time
     f << "inf MB per run\n";
     f << max_runs << " runs per planner\n";
     f << total_time << " seconds spent to collect the data\n";
     f << "0 enum types\n";
     f << names.size() << " planners\n";
-    static const char* props[] = {"time REAL",
-                                  "solved BOOLEAN",
-                                  "graph states INTEGER",
-                                  "graph motions INTEGER",
-                                  "solution length REAL",
-                                  "solution segments INTEGER",
-                                  "collision checked samples INTEGER",
-                                  "sampler attempts INTEGER",
-                                  "strictly verified BOOLEAN",
-                                  "free samples INTEGER",
-                                  "collision checks INTEGER",
-                                  "motion checks INTEGER",
-                                  "motion collision checks INTEGER",
-                                  "collision time REAL",
-                                  "pca set size INTEGER",
-                                  "run INTEGER",
-                                  "k vs INTEGER",
-                                  "k ms INTEGER"};
+    std::vector<std::string> props;
+    const record none{};
+    for_each_field(none, [&](const char*, const auto& v, ompl_property p) {
+        if (p.name)
+            props.push_back(std::string(p.name) + " " +
+                            ompl_type<std::remove_cvref_t<decltype(v)>>());
+    });
     for (const auto& n : names) {
         f << n << "\n0 common properties\n";
-        f << std::size(props) << " properties for each run\n";
-        for (const char* p : props)
+        f << props.size() << " properties for each run\n";
+        for (const auto& p : props)
             f << p << "\n";
         f << groups[n].size() << " runs\n";
         for (const record* r : groups[n]) {
-            char buf[512];
-            std::snprintf(buf, sizeof buf,
-                          "%.9g; %d; %zu; %zu; %s; %s; %zu; %zu; %d; %zu; %zu; %zu; %zu; %.9g; "
-                          "%zu; %zu; %d; %d; \n",
-                          r->time_s, r->solved ? 1 : 0, r->nodes, r->edges,
-                          r->solved ? std::to_string(r->path_length).c_str() : "",
-                          r->solved ? std::to_string(r->path_waypoints - 1).c_str() : "",
-                          r->samples, r->attempts, r->verified ? 1 : 0, r->free_samples,
-                          r->collision_checks, r->motion_checks, r->motion_config_checks,
-                          r->collision_time_s, r->pca_set_size, r->j.run, r->j.k_vs, r->j.k_ms);
-            f << buf;
+            for_each_field(*r, [&](const char*, const auto& v, ompl_property p) {
+                if (!p.name) return;
+                if (p.solved_only && !r->solved)
+                    f << "; ";
+                else if constexpr (std::is_integral_v<std::remove_cvref_t<decltype(v)>>)
+                    f << field_text(p.segments && v > 0 ? v - 1 : v) << "; ";
+                else
+                    f << field_text(v) << "; ";
+            });
+            f << "\n";
         }
         f << ".\n";
     }
@@ -567,6 +577,135 @@ inline void write_ompl_log(const std::string& file, const std::string& experimen
     while (std::getline(ss, item, sep))
         if (!item.empty()) out.push_back(item);
     return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The programs' shared command line and flow: jobs -> shard -> runs -> table -> CSV, JSON, OMPL
+// log (or --merge of shard outputs -> table -> outputs).
+
+// What every experiment takes: the tasks, how many runs, the base seed.
+struct experiment_options {
+    std::string tasks = "t-object,yellow-can";
+    std::size_t runs = 1;
+    std::uint64_t seed = 1;
+};
+
+inline void add_experiment_options(CLI::App& app, experiment_options& o, const char* runs_help) {
+    app.add_option("--tasks", o.tasks, "Comma-separated tasks")->capture_default_str();
+    app.add_option("--runs", o.runs, runs_help)
+        ->check(pcaprm::apps::count_in(1, 1'000'000))
+        ->capture_default_str();
+    app.add_option("--seed", o.seed, "Base seed; run i uses bench::run_seed(seed, i)")
+        ->check(pcaprm::apps::count_in(0))
+        ->capture_default_str();
+}
+
+// How the runs are executed and where the results go.
+struct run_options {
+    unsigned threads = std::max(1u, std::thread::hardware_concurrency());
+    std::string shard = "0/1", csv, json, ompl_log;
+    std::vector<std::string> merge;
+    bool quiet = false;
+};
+
+inline void add_run_options(CLI::App& app, run_options& o, const char* ompl_log_help) {
+    app.add_option("--threads", o.threads, "Worker threads")
+        ->check(pcaprm::apps::count_in(1, 1024))
+        ->capture_default_str();
+    app.add_option("--shard", o.shard, "Run only jobs j with j % N == i")->capture_default_str();
+    app.add_option("--csv", o.csv, "Per-run records as CSV");
+    app.add_option("--json", o.json, "Per-run records and the configuration as JSON");
+    app.add_option("--ompl-log", o.ompl_log, ompl_log_help);
+    app.add_option("--merge", o.merge, "Merge these JSON outputs of shards instead of running")
+        ->expected(1, -1);
+    app.add_flag("--quiet", o.quiet, "No progress line");
+}
+
+// Parses the command line; the exit code when the program must stop there (--help: 0, bad
+// arguments: 2, as every program here).
+[[nodiscard]] inline std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv) {
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        (void)app.exit(e);
+        return 2;
+    }
+    return std::nullopt;
+}
+
+// The tasks of --tasks, each checked.
+[[nodiscard]] inline std::vector<std::string> task_list(const std::string& arg) {
+    const auto tasks = split(arg);
+    if (tasks.empty()) throw std::invalid_argument("--tasks is empty");
+    for (const auto& t : tasks)
+        if (!pcaprm::tasks::task_by_name(t)) throw std::invalid_argument("unknown task " + t);
+    return tasks;
+}
+
+struct experiment {
+    std::string name; // "table1": the progress label, "pcaprm_<name>_<task>" in the OMPL log
+    // Every job of the experiment (unsharded, in run-major order); records its parameters in
+    // config, which must have "tasks" and "seed" (and "time" for a time budget per run).
+    std::function<std::vector<job>(nlohmann::json& config)> make_jobs;
+    std::function<record(const job&)> run;
+    std::function<void(const std::vector<record>&, const nlohmann::json&)> print;
+    std::function<std::string(const record&)> ompl_planner; // a record's planner in the OMPL log
+};
+
+// Runs the experiment (or merges shard outputs), prints its table, writes the outputs. Returns the
+// exit code: 0, or 2 after an error message.
+[[nodiscard]] inline int run_experiment(const experiment& e, const run_options& o) {
+    try {
+        check_outputs({o.csv, o.json, o.ompl_log});
+        nlohmann::json config;
+        std::vector<record> records;
+        double wall = 0.0;
+        if (!o.merge.empty()) {
+            records = merge_json(o.merge, config);
+        } else {
+            const auto sh = parse_shard(o.shard);
+            const auto all = e.make_jobs(config);
+            config["experiment"] = e.name;
+            config["total_jobs"] = all.size();
+            const auto t0 = clock_type::now();
+            records = run_all(select_shard(all, sh), o.threads, e.run, e.name.c_str(), !o.quiet);
+            wall = std::chrono::duration<double>(clock_type::now() - t0).count();
+            config["threads"] = o.threads;
+            config["shard"] = o.shard;
+            std::fprintf(stderr, "%zu runs in %.1f s wall on %u threads\n", records.size(), wall,
+                         o.threads);
+        }
+        e.print(records, config);
+        if (!o.csv.empty()) write_csv(o.csv, records);
+        if (!o.json.empty()) {
+            nlohmann::json c = config;
+            c["wall_s"] = wall;
+            write_json(o.json, c, records);
+        }
+        if (!o.ompl_log.empty()) {
+            const auto tasks = config.at("tasks").get<std::vector<std::string>>();
+            const double budget = config.value("time", static_cast<double>(INFINITY));
+            for (const auto& t : tasks) {
+                std::vector<record> rt;
+                double total = 0;
+                for (const auto& r : records)
+                    if (r.j.task == t) {
+                        rt.push_back(r);
+                        total += r.time_s;
+                    }
+                write_ompl_log(per_task_file(o.ompl_log, t, tasks.size() > 1),
+                               "pcaprm_" + e.name + "_" + t, config.dump(),
+                               config.value("seed", std::uint64_t{1}), rt, e.ompl_planner, total,
+                               budget);
+            }
+        }
+    } catch (const std::exception& ex) {
+        std::cerr << "error: " << ex.what() << "\n";
+        return 2;
+    }
+    return 0;
 }
 
 } // namespace bench

@@ -90,30 +90,20 @@ void print_grid(const std::vector<bench::record>& rs, const nlohmann::json& conf
 
 int main(int argc, char** argv) {
     CLI::App app{"Fig. 6 of Rosell et al. (Autonomous Robots 2013): success over k_MS x k_VS"};
-    std::string tasks_arg = "t-object,yellow-can", sampler = "pca", grid_arg = "1-20",
-                profile = "strict";
+    std::string grid_arg = "1-20", sampler = "pca", profile = "strict";
+    bench::experiment_options ex{.runs = 29};
+    bench::run_options ro;
     std::vector<std::string> settings;
-    std::size_t runs = 29, max_t = 2000, max_can = 10000;
-    std::uint64_t seed = 1;
-    unsigned threads = std::max(1u, std::thread::hardware_concurrency());
-    std::string shard_arg = "0/1", csv, json, ompl_log;
-    std::vector<std::string> merge;
-    bool quiet = false;
-    app.add_option("--tasks", tasks_arg, "Comma-separated tasks")->capture_default_str();
+    std::size_t max_t = 2000, max_can = 10000;
+    bench::add_experiment_options(app, ex, "Runs per cell");
     app.add_option("--sampler", sampler, "Sampler in the V_S slot")
-        ->check(CLI::IsMember({"pca", "gaussian", "bridge", "uniform"}))
+        ->check(CLI::IsMember({"pca", "gaussian", "bridge", "growth-region"}))
         ->capture_default_str();
     app.add_option("--profile", profile, "Parameter profile (strict, paper, kautham-2013)")
         ->check(CLI::IsMember({"strict", "paper", "kautham-2013"}))
         ->capture_default_str();
-    app.add_option("--set", settings, "key=value on top of the profile (see bench_table1)");
+    pcaprm::apps::add_setting_flags(app, settings, {}); // --set only: the grid sets k_VS, k_MS
     app.add_option("--grid", grid_arg, "k values for both axes: list and ranges, e.g. 1,5,10-12")
-        ->capture_default_str();
-    app.add_option("--runs", runs, "Runs per cell")
-        ->check(pcaprm::apps::count_in(1, 1'000'000))
-        ->capture_default_str();
-    app.add_option("--seed", seed, "Base seed; run i uses bench::run_seed(seed, i)")
-        ->check(pcaprm::apps::count_in(0))
         ->capture_default_str();
     app.add_option("--max-samples-t-object", max_t, "Budget for t-object tasks")
         ->check(pcaprm::apps::count_in(1, pcaprm::apps::max_of<std::size_t>()))
@@ -121,100 +111,39 @@ int main(int argc, char** argv) {
     app.add_option("--max-samples-yellow-can", max_can, "Budget for yellow-can")
         ->check(pcaprm::apps::count_in(1, pcaprm::apps::max_of<std::size_t>()))
         ->capture_default_str();
-    app.add_option("--threads", threads, "Worker threads")
-        ->check(pcaprm::apps::count_in(1, 1024))
-        ->capture_default_str();
-    app.add_option("--shard", shard_arg, "Run only jobs j with j % N == i")->capture_default_str();
-    app.add_option("--csv", csv, "Per-run records as CSV");
-    app.add_option("--json", json, "Per-run records and the configuration as JSON");
-    app.add_option("--ompl-log", ompl_log,
-                   "OMPL benchmark log (one planner per grid cell; FILE.<task>.log if several)");
-    app.add_option("--merge", merge, "Merge these JSON outputs of shards instead of running")
-        ->expected(1, -1);
-    app.add_flag("--quiet", quiet, "No progress line");
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-        (void)app.exit(e);
-        return 2; // bad arguments, as every program here
-    }
+    bench::add_run_options(
+        app, ro, "OMPL benchmark log (one planner per grid cell; FILE.<task>.log if several)");
+    if (const auto code = bench::parse_command_line(app, argc, argv)) return *code;
 
-    try {
-        bench::check_outputs({csv, json, ompl_log});
-        nlohmann::json config;
-        std::vector<bench::record> records;
-        double wall = 0.0;
-        if (!merge.empty()) {
-            records = bench::merge_json(merge, config);
-        } else {
-            const auto tasks = bench::split(tasks_arg);
-            const auto grid = parse_grid(grid_arg);
+    bench::experiment e;
+    e.name = "fig6";
+    e.make_jobs = [&](nlohmann::json& config) {
+        const auto tasks = bench::task_list(ex.tasks);
+        const auto grid = parse_grid(grid_arg);
+        std::vector<bench::job> all;
+        for (std::size_t r = 0; r < ex.runs; ++r)
             for (const auto& t : tasks)
-                if (!pcaprm::tasks::task_by_name(t))
-                    throw std::invalid_argument("unknown task " + t);
-            const auto sh = bench::parse_shard(shard_arg);
-            std::vector<bench::job> all;
-            for (std::size_t r = 0; r < runs; ++r)
-                for (const auto& t : tasks)
-                    for (int km : grid)
-                        for (int kv : grid)
-                            all.push_back(bench::make_job(all.size(), t, sampler, profile, r,
-                                                          bench::run_seed(seed, r), settings, kv,
-                                                          km, t == "yellow-can" ? max_can : max_t));
-            config = {{"experiment", "fig6"},
-                      {"tasks", tasks},
-                      {"sampler", sampler},
-                      {"profile", profile},
-                      {"settings", settings},
-                      {"grid", grid},
-                      {"runs", runs},
-                      {"seed", seed},
-                      {"max_samples_t_object", max_t},
-                      {"max_samples_yellow_can", max_can},
-                      {"total_jobs", all.size()}};
-            const auto mine = bench::select_shard(all, sh);
-            const auto t0 = bench::clock_type::now();
-            records = bench::run_all(
-                mine, threads, [](const bench::job& j) { return bench::run_job(j, true); }, "fig6",
-                !quiet);
-            wall = std::chrono::duration<double>(bench::clock_type::now() - t0).count();
-            config["threads"] = threads;
-            config["shard"] = shard_arg;
-            std::fprintf(stderr, "%zu runs in %.1f s wall on %u threads\n", records.size(), wall,
-                         threads);
-        }
-        print_grid(records, config);
-        if (!csv.empty()) bench::write_csv(csv, records);
-        if (!json.empty()) {
-            nlohmann::json c = config;
-            c["wall_s"] = wall;
-            bench::write_json(json, c, records);
-        }
-        if (!ompl_log.empty()) {
-            const auto tasks = config.at("tasks").get<std::vector<std::string>>();
-            for (const auto& t : tasks) {
-                std::vector<bench::record> rt;
-                double total = 0;
-                for (const auto& r : records)
-                    if (r.j.task == t) {
-                        rt.push_back(r);
-                        total += r.time_s;
-                    }
-                bench::write_ompl_log(
-                    bench::per_task_file(ompl_log, t, tasks.size() > 1), "pcaprm_fig6_" + t,
-                    config.dump(), config.value("seed", std::uint64_t{1}), rt,
-                    [](const bench::record& r) {
-                        return "pcaprm_prm_" + r.j.sampler + "_kms" + std::to_string(r.j.k_ms) +
-                               "_kvs" + std::to_string(r.j.k_vs);
-                    },
-                    total);
-            }
-        }
-    } catch (const std::exception& e) {
-        std::cerr << "error: " << e.what() << "\n";
-        return 2;
-    }
-    return 0;
+                for (int km : grid)
+                    for (int kv : grid)
+                        all.push_back(bench::make_job(all.size(), t, sampler, profile, r,
+                                                      bench::run_seed(ex.seed, r), settings, kv, km,
+                                                      t == "yellow-can" ? max_can : max_t));
+        config = {{"tasks", tasks},
+                  {"sampler", sampler},
+                  {"profile", profile},
+                  {"settings", settings},
+                  {"grid", grid},
+                  {"runs", ex.runs},
+                  {"seed", ex.seed},
+                  {"max_samples_t_object", max_t},
+                  {"max_samples_yellow_can", max_can}};
+        return all;
+    };
+    e.run = [](const bench::job& j) { return bench::run_job(j, true); };
+    e.print = print_grid;
+    e.ompl_planner = [](const bench::record& r) {
+        return "pcaprm_prm_" + r.j.sampler + "_kms" + std::to_string(r.j.k_ms) + "_kvs" +
+               std::to_string(r.j.k_vs);
+    };
+    return bench::run_experiment(e, ro);
 }

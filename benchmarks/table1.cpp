@@ -6,18 +6,18 @@
 //   bench_table1 --set neighbours=40 --set baseline=authors_2013 ...   (one-off overrides)
 //   bench_table1 --shard 0/4 --json s0.json   ...   bench_table1 --merge s0.json s1.json ...
 //
-// Each run goes through bench::plan_grasp_timed (pcaprm::robots::plan_grasp with the collision
+// Each run goes through bench::plan_grasp_timed (pcaprm::apps::plan_grasp with the collision
 // checker timed; --untimed calls plan_grasp itself). Records are independent of --threads.
+// --k-vs, --k-ms, --max-samples are shortcuts for --set k_vs=..., applied after the profile.
 #include <CLI/CLI.hpp>
 
 #include "bench_common.hpp"
 
 #include <cstdio>
-#include <iostream>
 #include <map>
 #include <optional>
 #include <string>
-#include <thread>
+#include <string_view>
 #include <vector>
 
 namespace {
@@ -147,146 +147,59 @@ void print_table(const std::vector<bench::record>& rs, const std::vector<std::st
 
 int main(int argc, char** argv) {
     CLI::App app{"Table 1 of Rosell et al. (Autonomous Robots 2013) on the TX90 + SAH tasks"};
-    std::string tasks_arg = "t-object,yellow-can", samplers_arg = "pca,gaussian,bridge",
-                profiles_arg = "strict";
-    std::size_t runs = 72, max_samples = 0;
-    std::uint64_t seed = 1;
-    int k_vs = -1, k_ms = -1;
-    std::vector<std::string> settings;
-    unsigned threads = std::max(1u, std::thread::hardware_concurrency());
-    std::string shard_arg = "0/1", csv, json, ompl_log;
-    std::vector<std::string> merge;
-    bool untimed = false, quiet = false;
-    app.add_option("--tasks", tasks_arg, "Comma-separated tasks")->capture_default_str();
+    std::string samplers_arg = "pca,gaussian,bridge", profiles_arg = "strict";
+    bench::experiment_options ex{.runs = 72};
+    bench::run_options ro;
+    std::vector<std::string> settings; // --set and the named planner flags, in order
+    bool untimed = false;
+    bench::add_experiment_options(app, ex, "Runs per task and sampler");
     app.add_option("--samplers", samplers_arg,
-                   "Comma-separated samplers (pca, gaussian, bridge, "
-                   "uniform)")
-        ->capture_default_str();
-    app.add_option("--runs", runs, "Runs per task and sampler")
-        ->check(pcaprm::apps::count_in(1, 1'000'000))
-        ->capture_default_str();
-    app.add_option("--seed", seed, "Base seed; run i uses bench::run_seed(seed, i)")
-        ->check(pcaprm::apps::count_in(0))
+                   "Comma-separated samplers (pca, gaussian, bridge, growth-region)")
         ->capture_default_str();
     app.add_option("--profiles,--profile", profiles_arg,
                    "Comma-separated parameter profiles (strict, paper, kautham-2013)")
         ->capture_default_str();
-    app.add_option("--k-vs", k_vs, "Samples from V_S per round (default: the profile's)")
-        ->check(pcaprm::apps::count_in(0, pcaprm::region_prm_parameters::max_k));
-    app.add_option("--k-ms", k_ms, "Samples from M_S per round (default: the profile's)")
-        ->check(pcaprm::apps::count_in(0, pcaprm::region_prm_parameters::max_k));
-    app.add_option("--max-samples", max_samples, "Sample budget per run (default: the profile's)")
-        ->check(pcaprm::apps::count_in(1, pcaprm::apps::max_of<std::size_t>()));
-    app.add_option("--set", settings,
-                   "key=value on top of the profile (e.g. neighbours=20, baseline=authors_2013; "
-                   "keys: pcaprm::robots::apply_setting)");
-    app.add_option("--threads", threads, "Worker threads")
-        ->check(pcaprm::apps::count_in(1, 1024))
-        ->capture_default_str();
-    app.add_option("--shard", shard_arg, "Run only jobs j with j % N == i")->capture_default_str();
-    app.add_option("--csv", csv, "Per-run records as CSV");
-    app.add_option("--json", json, "Per-run records and the configuration as JSON");
-    app.add_option("--ompl-log", ompl_log,
-                   "OMPL benchmark log (one file per task: FILE -> FILE.<task>.log if several)");
-    app.add_option("--merge", merge, "Merge these JSON outputs of shards instead of running")
-        ->expected(1, -1);
+    static constexpr std::string_view flags[] = {"--k-vs", "--k-ms", "--max-samples"};
+    pcaprm::apps::add_setting_flags(app, settings, flags);
+    bench::add_run_options(
+        app, ro, "OMPL benchmark log (one file per task: FILE -> FILE.<task>.log if several)");
     app.add_flag("--untimed", untimed,
-                 "Call pcaprm::robots::plan_grasp directly (no collision timing)");
-    app.add_flag("--quiet", quiet, "No progress line");
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-        (void)app.exit(e);
-        return 2; // bad arguments, as every program here
-    }
+                 "Call pcaprm::apps::plan_grasp directly (no collision timing)");
+    if (const auto code = bench::parse_command_line(app, argc, argv)) return *code;
 
-    try {
-        bench::check_outputs({csv, json, ompl_log});
-        nlohmann::json config;
-        std::vector<bench::record> records;
-        double wall = 0.0;
-        if (!merge.empty()) {
-            records = bench::merge_json(merge, config);
-        } else {
-            const auto tasks = bench::split(tasks_arg), samplers = bench::split(samplers_arg);
-            for (const auto& t : tasks)
-                if (!pcaprm::tasks::task_by_name(t))
-                    throw std::invalid_argument("unknown task " + t);
-            for (const auto& s : samplers)
-                if (!pcaprm::robots::sampler_kind_from_name(s))
-                    throw std::invalid_argument("unknown sampler " + s);
-            const auto profiles = bench::split(profiles_arg);
+    bench::experiment e;
+    e.name = "table1";
+    e.make_jobs = [&](nlohmann::json& config) {
+        const auto tasks = bench::task_list(ex.tasks), samplers = bench::split(samplers_arg),
+                   profiles = bench::split(profiles_arg);
+        for (const auto& s : samplers)
+            if (!pcaprm::apps::sampler_kind_from_name(s))
+                throw std::invalid_argument("unknown sampler " + s);
+        for (const auto& p : profiles)
+            if (!pcaprm::apps::grasp_profile_from_name(p))
+                throw std::invalid_argument("unknown profile " + p +
+                                            " (strict, paper, kautham-2013)");
+        // Job order: run-major, so every sampler progresses alike (machine drift, sharding).
+        std::vector<bench::job> all;
+        for (std::size_t r = 0; r < ex.runs; ++r)
             for (const auto& p : profiles)
-                if (!pcaprm::robots::grasp_profile_from_name(p))
-                    throw std::invalid_argument("unknown profile " + p +
-                                                " (strict, paper, kautham-2013)");
-            if (k_vs == 0 && k_ms == 0) throw std::invalid_argument("--k-vs, --k-ms both 0");
-            const auto sh = bench::parse_shard(shard_arg);
-            // Job order: run-major, so every sampler progresses alike (machine drift, sharding).
-            std::vector<bench::job> all;
-            for (std::size_t r = 0; r < runs; ++r)
-                for (const auto& p : profiles)
-                    for (const auto& t : tasks)
-                        for (const auto& s : samplers)
-                            all.push_back(bench::make_job(all.size(), t, s, p, r,
-                                                          bench::run_seed(seed, r), settings, k_vs,
-                                                          k_ms, max_samples));
-            config = {{"experiment", "table1"},
-                      {"profiles", profiles},
-                      {"tasks", tasks},
-                      {"samplers", samplers},
-                      {"runs", runs},
-                      {"seed", seed},
-                      {"settings", settings},
-                      {"k_vs", k_vs},
-                      {"k_ms", k_ms},
-                      {"max_samples", max_samples},
-                      {"total_jobs", all.size()},
-                      {"timed", !untimed}};
-            const auto mine = bench::select_shard(all, sh);
-            const auto t0 = bench::clock_type::now();
-            records = bench::run_all(
-                mine, threads, [&](const bench::job& j) { return bench::run_job(j, !untimed); },
-                "table1", !quiet);
-            wall = std::chrono::duration<double>(bench::clock_type::now() - t0).count();
-            config["threads"] = threads;
-            config["shard"] = shard_arg;
-            std::fprintf(stderr, "%zu runs in %.1f s wall on %u threads\n", records.size(), wall,
-                         threads);
-        }
-        const auto tasks = config.at("tasks").get<std::vector<std::string>>();
-        const auto samplers = config.at("samplers").get<std::vector<std::string>>();
-        const auto profiles = config.at("profiles").get<std::vector<std::string>>();
-        print_table(records, profiles, tasks, samplers, config);
-        if (!csv.empty()) bench::write_csv(csv, records);
-        if (!json.empty()) {
-            nlohmann::json c = config;
-            c["wall_s"] = wall;
-            bench::write_json(json, c, records);
-        }
-        if (!ompl_log.empty()) {
-            for (const auto& t : tasks) {
-                std::vector<bench::record> rt;
-                double total = 0;
-                for (const auto& r : records)
-                    if (r.j.task == t) {
-                        rt.push_back(r);
-                        total += r.time_s;
-                    }
-                bench::write_ompl_log(
-                    bench::per_task_file(ompl_log, t, tasks.size() > 1), "pcaprm_table1_" + t,
-                    config.dump(), config.value("seed", std::uint64_t{1}), rt,
-                    [](const bench::record& r) {
-                        return "pcaprm_prm_" + r.j.sampler + "_" + r.j.profile;
-                    },
-                    total);
-            }
-        }
-    } catch (const std::exception& e) {
-        std::cerr << "error: " << e.what() << "\n";
-        return 2;
-    }
-    return 0;
+                for (const auto& t : tasks)
+                    for (const auto& s : samplers)
+                        all.push_back(bench::make_job(all.size(), t, s, p, r,
+                                                      bench::run_seed(ex.seed, r), settings));
+        config = {{"profiles", profiles}, {"tasks", tasks},  {"samplers", samplers},
+                  {"runs", ex.runs},      {"seed", ex.seed}, {"settings", settings},
+                  {"timed", !untimed}};
+        return all;
+    };
+    e.run = [&](const bench::job& j) { return bench::run_job(j, !untimed); };
+    e.print = [](const std::vector<bench::record>& rs, const nlohmann::json& config) {
+        print_table(rs, config.at("profiles").get<std::vector<std::string>>(),
+                    config.at("tasks").get<std::vector<std::string>>(),
+                    config.at("samplers").get<std::vector<std::string>>(), config);
+    };
+    e.ompl_planner = [](const bench::record& r) {
+        return "pcaprm_prm_" + r.j.sampler + "_" + r.j.profile;
+    };
+    return bench::run_experiment(e, ro);
 }

@@ -13,7 +13,7 @@
 
 #include <pcaprm/apps/atomic_file.hpp>
 #include <pcaprm/apps/cli.hpp>
-#include <pcaprm/robots/grasp_profiles.hpp>
+#include <pcaprm/apps/grasp_cli.hpp>
 
 #include <algorithm>
 #include <cstdint>
@@ -98,53 +98,33 @@ nlohmann::json path_json(const pcaprm::tasks::task& t, const path_type& path,
 
 int main(int argc, char** argv) {
     using namespace pcaprm::robots;
+    using namespace pcaprm::apps;
     CLI::App app{"Plan a grasp for the TX90 + SAH hand with the adaptive PCA-based PRM "
                  "(Rosell et al. 2013) or a baseline sampler."};
     std::string task_name = "t-object", sampler_name = "pca", level_name = "full", out_file,
                 profile_name = "strict";
     std::uint64_t seed = 1;
-    int k_vs = 10, k_ms = 1, smooth = 0;
-    std::size_t max_samples = 40000, neighbors = 20;
-    double delta_r = 0.150, delta_i = 0.050, resolution = 0.005, half_width_sigmas = 3.0;
-    std::vector<std::string> settings;
+    int smooth = 0;
+    std::vector<std::string> settings; // --set and the named planner flags, in order
+    const auto names = [](const auto& list) {
+        return std::vector<std::string>(std::begin(list), std::end(list));
+    };
     app.add_option("--task", task_name, "Task")
-        ->check(CLI::IsMember({"t-object", "t-object-three-cans", "yellow-can"}))
+        ->check(CLI::IsMember(names(pcaprm::tasks::task_names)))
         ->capture_default_str();
     app.add_option("--sampler", sampler_name, "Sampler in the V_S slot")
-        ->check(CLI::IsMember({"pca", "gaussian", "bridge", "uniform"}))
+        ->check(CLI::IsMember(names(sampler_kind_names)))
         ->capture_default_str();
     app.add_option("--profile", profile_name,
                    "Parameter profile: strict (ours, best measured), paper (the text's values), "
                    "kautham-2013 (the authors' files and local planner); flags override it")
-        ->check(CLI::IsMember({"strict", "paper", "kautham-2013"}))
+        ->check(CLI::IsMember(names(grasp_profile_names)))
         ->capture_default_str();
     using pcaprm::apps::count_in;
-    using pcaprm::apps::max_of;
     app.add_option("--seed", seed, "Seed of the std::mt19937_64 used for every draw")
         ->check(count_in(0))
         ->capture_default_str();
-    auto* o_kvs = app.add_option("--k-vs", k_vs, "Samples from V_S (or G_S) per round")
-                      ->check(count_in(0, pcaprm::region_prm_parameters::max_k));
-    auto* o_kms = app.add_option("--k-ms", k_ms, "Samples from M_S per round")
-                      ->check(count_in(0, pcaprm::region_prm_parameters::max_k));
-    auto* o_max = app.add_option("--max-samples", max_samples, "Sample budget")
-                      ->check(count_in(1, max_of<std::size_t>()));
-    auto* o_dr = app.add_option("--delta-r", delta_r, "R_S radius [m of wrist position]")
-                     ->check(pcaprm::apps::positive_number());
-    auto* o_di = app.add_option("--delta-i", delta_i, "I_S radius and M_S step [m]")
-                     ->check(pcaprm::apps::positive_number());
-    auto* o_nb = app.add_option("--neighbors", neighbors, "Nearest neighbours tried per new node")
-                     ->check(count_in(1, 100'000));
-    auto* o_res = app.add_option("--resolution", resolution,
-                                 "Motion check step [control units, or rad for the "
-                                 "kautham-2013 joint metric]")
-                      ->check(pcaprm::apps::positive_number());
-    auto* o_hw = app.add_option("--half-width-sigmas", half_width_sigmas,
-                                "PCA box half-width in standard deviations")
-                     ->check(pcaprm::apps::positive_number());
-    app.add_option("--set", settings,
-                   "key=value on top of the profile (e.g. baseline=authors_2013, "
-                   "bridge_points=1; keys: pcaprm::robots::apply_setting)");
+    pcaprm::apps::add_setting_flags(app, settings);
     app.add_option("--self-collision", level_name, "Self-collision pairs tested while planning")
         ->check(CLI::IsMember({"full", "arm_only", "none"}))
         ->capture_default_str();
@@ -157,21 +137,9 @@ int main(int argc, char** argv) {
     grasp_options opt;
     try {
         app.parse(argc, argv);
-        const auto kind = *sampler_kind_from_name(sampler_name);
-        opt = profile_options(*grasp_profile_from_name(profile_name), task_of(), kind);
-        // Explicit flags override the profile.
-        if (o_kvs->count()) opt.prm.k_vs = k_vs;
-        if (o_kms->count()) opt.prm.k_ms = k_ms;
-        if (o_max->count()) opt.prm.max_samples = max_samples;
-        if (o_dr->count()) opt.prm.delta_r = delta_r;
-        if (o_di->count()) opt.prm.delta_i = delta_i;
-        if (o_nb->count()) opt.prm.roadmap.neighbors = neighbors;
-        if (o_res->count()) opt.prm.resolution = resolution;
-        if (o_hw->count()) opt.half_width_sigmas = half_width_sigmas;
-        for (const auto& x : settings)
-            apply_setting(x, opt);
+        opt = pcaprm::apps::options_with_settings(*grasp_profile_from_name(profile_name), task_of(),
+                                                  *sampler_kind_from_name(sampler_name), settings);
         opt.level = *self_collision_from_name(level_name);
-        opt.prm.validate();
         // A missing or unwritable folder is found now, not after planning.
         if (!out_file.empty()) pcaprm::apps::check_output_file(out_file);
     } catch (const CLI::CallForHelp& e) {
