@@ -39,7 +39,10 @@ target_include_directories(pcaprm_core INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(pcaprm_core INTERFACE Eigen3::Eigen Boost::headers nanoflann::nanoflann)
 
-set(_pcaprm_targets pcaprm_core)
+# pcaprm::core needs Eigen, Boost and nanoflann only. pcaprm::fcl (the FCL checker, the TX90+SAH
+# flagship and its application headers) is a package component of its own, exported separately,
+# so find_package(pcaprm) never looks for FCL: find_package(pcaprm COMPONENTS fcl) does.
+# pcaprm::pcaprm is everything that was built (core + fcl).
 add_library(pcaprm_all INTERFACE)
 add_library(pcaprm::pcaprm ALIAS pcaprm_all)
 set_target_properties(pcaprm_all PROPERTIES EXPORT_NAME pcaprm)
@@ -50,9 +53,11 @@ if(PCAPRM_WITH_FCL)
   set_target_properties(pcaprm_fcl PROPERTIES EXPORT_NAME fcl)
   target_link_libraries(pcaprm_fcl INTERFACE pcaprm_core fcl)
   target_link_libraries(pcaprm_all INTERFACE pcaprm_fcl)
-  list(APPEND _pcaprm_targets pcaprm_fcl)
+  set(_pcaprm_fcl_targets pcaprm_fcl pcaprm_all)
+  set(_pcaprm_targets pcaprm_core)
+else()
+  set(_pcaprm_targets pcaprm_core pcaprm_all)
 endif()
-list(APPEND _pcaprm_targets pcaprm_all)
 
 # OMPL adapters (include/pcaprm/ompl): built and tested when OMPL 1.5 is found. Not part of the
 # exported targets: find_package(pcaprm COMPONENTS ompl) creates pcaprm::ompl (see the config).
@@ -88,6 +93,10 @@ endif()
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS ${_pcaprm_targets} EXPORT pcaprmTargets)
 install(EXPORT pcaprmTargets NAMESPACE pcaprm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pcaprm)
+if(PCAPRM_WITH_FCL)
+  install(TARGETS ${_pcaprm_fcl_targets} EXPORT pcaprmFclTargets)
+  install(EXPORT pcaprmFclTargets NAMESPACE pcaprm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pcaprm)
+endif()
 set(PCAPRM_WITH_FCL_VALUE ${PCAPRM_WITH_FCL})
 configure_package_config_file(cmake/pcaprmConfig.cmake.in
   ${PROJECT_BINARY_DIR}/pcaprmConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pcaprm)

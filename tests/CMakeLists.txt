@@ -52,9 +52,36 @@ add_test(NAME compile_fail_strategy_missing_observe
 set_tests_properties(compile_fail_strategy_missing_observe PROPERTIES
   PASS_REGULAR_EXPRESSION "required expression [^\n]*s\\.observe\\(ctx, q, joins\\)[^\n]* is invalid")
 
-# The CMake package works for downstream projects: installed + find_package, and add_subdirectory.
+# The CMake package works for downstream projects: installed + find_package (core alone with FCL
+# and OMPL made unfindable; the fcl and ompl components; a missing component's message), and
+# add_subdirectory.
 set(_pkg ${CMAKE_CURRENT_BINARY_DIR}/package)
+set(_consumer '${CMAKE_COMMAND}' -S '${CMAKE_CURRENT_SOURCE_DIR}/package' -DCMAKE_PREFIX_PATH='${_pkg}/prefix' -DCMAKE_BUILD_TYPE=Release)
+list(JOIN _consumer " " _consumer)
+add_test(NAME package_install
+         COMMAND sh -c "'${CMAKE_COMMAND}' --install '${PROJECT_BINARY_DIR}' --prefix '${_pkg}/prefix' >/dev/null")
+set_tests_properties(package_install PROPERTIES FIXTURES_SETUP pcaprm_installed)
 add_test(NAME package_find_package
-         COMMAND sh -c "'${CMAKE_COMMAND}' --install '${PROJECT_BINARY_DIR}' --prefix '${_pkg}/prefix' >/dev/null && '${CMAKE_COMMAND}' -S '${CMAKE_CURRENT_SOURCE_DIR}/package' -B '${_pkg}/fp' -DCMAKE_PREFIX_PATH='${_pkg}/prefix' -DCMAKE_BUILD_TYPE=Release >/dev/null && '${CMAKE_COMMAND}' --build '${_pkg}/fp' && '${_pkg}/fp/consumer'")
+         COMMAND sh -c "${_consumer} -B '${_pkg}/fp' -DCMAKE_DISABLE_FIND_PACKAGE_fcl=ON -DCMAKE_DISABLE_FIND_PACKAGE_ompl=ON >/dev/null && '${CMAKE_COMMAND}' --build '${_pkg}/fp' && '${_pkg}/fp/consumer'")
+set_tests_properties(package_find_package PROPERTIES FIXTURES_REQUIRED pcaprm_installed)
+add_test(NAME package_component_missing
+         COMMAND sh -c "${_consumer} -B '${_pkg}/missing' -DCOMPONENTS=fcl -DCMAKE_DISABLE_FIND_PACKAGE_fcl=ON 2>&1; echo exit=$?")
+set_tests_properties(package_component_missing PROPERTIES FIXTURES_REQUIRED pcaprm_installed
+  PASS_REGULAR_EXPRESSION "Component fcl: FCL 0.7 not found.*exit=1")
+if(PCAPRM_WITH_FCL AND TARGET pcaprm_ompl)
+  add_test(NAME package_components
+           COMMAND sh -c "${_consumer} -B '${_pkg}/comp' -DCOMPONENTS=fcl,ompl >/dev/null && '${CMAKE_COMMAND}' --build '${_pkg}/comp' && '${_pkg}/comp/consumer_fcl' && '${_pkg}/comp/consumer_ompl'")
+  set_tests_properties(package_components PROPERTIES FIXTURES_REQUIRED pcaprm_installed)
+endif()
 add_test(NAME package_add_subdirectory
          COMMAND sh -c "'${CMAKE_COMMAND}' -S '${CMAKE_CURRENT_SOURCE_DIR}/package' -B '${_pkg}/sub' -DPCAPRM_SOURCE_DIR='${PROJECT_SOURCE_DIR}' -DCMAKE_BUILD_TYPE=Release >/dev/null && '${CMAKE_COMMAND}' --build '${_pkg}/sub' --target consumer && '${_pkg}/sub/consumer'")
+
+# Layering: pcaprm::core's umbrella header and the hand-arm regions include no FCL and no OMPL
+# header (the checker and the planning setup are in pcaprm::fcl's collision/ and apps/).
+set(_deps_cmd "")
+foreach(h pcaprm.hpp robots/hand_arm_regions.hpp robots/tx90_sah.hpp tasks/task.hpp)
+  string(APPEND _deps_cmd "'${CMAKE_CXX_COMPILER}' -std=c++20 -M -I'${PROJECT_SOURCE_DIR}/include' -isystem '${_eigen_inc}' -x c++ '${PROJECT_SOURCE_DIR}/include/pcaprm/${h}' && ")
+endforeach()
+add_test(NAME layering_core_needs_no_fcl_or_ompl
+         COMMAND sh -c "{ ${_deps_cmd} true; } > deps.txt && if grep -qE '/(fcl|ompl[^/]*)/' deps.txt; then grep -oE '[^ ]*/(fcl|ompl[^/]*)/[^ ]*' deps.txt | head -3; echo layering-broken; else echo layering-ok; fi")
+set_tests_properties(layering_core_needs_no_fcl_or_ompl PROPERTIES PASS_REGULAR_EXPRESSION "layering-ok")

@@ -1,0 +1,7 @@
+// Downstream use of the fcl component: the flagship's checker on the T-object task's goal.
+#include <pcaprm/robots/tx90_sah_geometry.hpp>
+int main() {
+    const auto t = pcaprm::tasks::t_object();
+    auto checker = pcaprm::robots::make_tx90_sah_checker(t);
+    return checker.is_valid(t.goal) && checker.is_valid(t.init) ? 0 : 1;
+}
