@@ -26,8 +26,11 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
 
+#include <pcaprm/ompl/region_prm_planner.hpp>
+
 #include "bench_common.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -70,9 +73,29 @@ struct ompl_planner {
     std::function<ob::ValidStateSamplerPtr(const ob::SpaceInformation*)> sampler; // empty: default
 };
 
-std::vector<ompl_planner> ompl_planners() {
+// OMPL's defaults scale with the space's extent (sqrt(11) = 3.32 here): range 0.2 * 3.32 = 0.66,
+// Gaussian / bridge std dev 0.1 * 3.32 = 0.33, BiTRRT frontier threshold 0.01 * 3.32 = 0.033. No
+// straight motion of 0.05 or more leaves the t-object goal (0 of 400 random directions), so
+// --range and --stddev let the comparison be about the planners rather than the defaults
+// (docs/benchmarks.md reports both).
+struct ompl_tuning {
+    double range = 0.0;  // 0: OMPL's default
+    double stddev = 0.0; // 0: OMPL's default
+};
+
+template <class Planner>
+std::shared_ptr<Planner> with_range(std::shared_ptr<Planner> p, double range) {
+    if (range > 0) p->setRange(range);
+    return p;
+}
+
+std::vector<ompl_planner> ompl_planners(const ompl_tuning& tu) {
     const auto prm = [](const ob::SpaceInformationPtr& si) {
         return std::make_shared<og::PRM>(si);
+    };
+    const auto with_stddev = [tu](auto sampler) {
+        if (tu.stddev > 0) sampler->setStdDev(tu.stddev);
+        return sampler;
     };
     return {
         {"ompl_prm_uniform", prm,
@@ -80,24 +103,40 @@ std::vector<ompl_planner> ompl_planners() {
              return std::make_shared<ob::UniformValidStateSampler>(si);
          }},
         {"ompl_prm_gaussian", prm,
-         [](const ob::SpaceInformation* si) {
-             return std::make_shared<ob::GaussianValidStateSampler>(si);
+         [with_stddev](const ob::SpaceInformation* si) {
+             return with_stddev(std::make_shared<ob::GaussianValidStateSampler>(si));
          }},
         {"ompl_prm_bridge", prm,
-         [](const ob::SpaceInformation* si) {
-             return std::make_shared<ob::BridgeTestValidStateSampler>(si);
+         [with_stddev](const ob::SpaceInformation* si) {
+             return with_stddev(std::make_shared<ob::BridgeTestValidStateSampler>(si));
          }},
+        // LazyPRM: setRange before anything calls setMaxNearestNeighbors (that binds range 0).
         {"ompl_lazyprm",
-         [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::LazyPRM>(si); },
+         [tu](const ob::SpaceInformationPtr& si) {
+             return with_range(std::make_shared<og::LazyPRM>(si), tu.range);
+         },
          {}},
         {"ompl_rrtconnect",
-         [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::RRTConnect>(si); },
+         [tu](const ob::SpaceInformationPtr& si) {
+             return with_range(std::make_shared<og::RRTConnect>(si), tu.range);
+         },
          {}},
+        // BiTRRT rejects "non-frontier" nodes (closer than the frontier threshold) once they
+        // exceed a share of the frontier ones: with a range below the threshold it adds no node.
         {"ompl_bitrrt",
-         [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::BiTRRT>(si); },
+         [tu](const ob::SpaceInformationPtr& si) {
+             auto p = with_range(std::make_shared<og::BiTRRT>(si), tu.range);
+             if (tu.range > 0) p->setFrontierThreshold(0.5 * tu.range);
+             return p;
+         },
+         {}},
+        {"ompl_regionprm", // pcaprm's region PRM through OMPL's Planner interface (identity pos)
+         [](const ob::SpaceInformationPtr& si) { return pcaprm::ompl::make_region_prm(si); },
          {}},
         {"ompl_kpiece1",
-         [](const ob::SpaceInformationPtr& si) { return std::make_shared<og::KPIECE1>(si); },
+         [tu](const ob::SpaceInformationPtr& si) {
+             return with_range(std::make_shared<og::KPIECE1>(si), tu.range);
+         },
          {}},
     };
 }
@@ -142,24 +181,53 @@ bench::record run_ompl(const ompl_planner& p, const bench::job& j, double time_b
     return r;
 }
 
+// The side-by-side table: per task and planner, success, median and p90 time (failed runs
+// count as infinite), median collision checks and path length.
+void print_peer(const std::vector<bench::record>& records, const nlohmann::json& config) {
+    const auto tasks = config.at("tasks").get<std::vector<std::string>>();
+    const auto names = config.at("planners").get<std::vector<std::string>>();
+    std::printf("%zu runs per cell, time budget %.1f s, resolution %.4g, our max %zu samples\n",
+                config.at("runs").get<std::size_t>(), config.at("time").get<double>(),
+                config.at("resolution").get<double>(), config.at("max_samples").get<std::size_t>());
+    for (const auto& t : tasks) {
+        std::printf("\n%s\n%-20s %6s %10s %10s %12s %10s\n", t.c_str(), "planner", "succ",
+                    "med t [s]", "p90 t [s]", "med checks", "med len");
+        for (const auto& n : names) {
+            std::vector<double> times, checks, lens;
+            std::size_t ok = 0, all = 0;
+            for (const auto& r : records) {
+                if (r.j.task != t || r.j.sampler != n) continue;
+                ++all;
+                times.push_back(r.solved ? r.time_s : INFINITY);
+                checks.push_back(static_cast<double>(r.collision_checks));
+                if (r.solved) {
+                    ++ok;
+                    lens.push_back(r.path_length);
+                }
+            }
+            if (all == 0) continue;
+            std::printf("%-20s %5.0f%% %10.3f %10.3f %12.0f %10.3f\n", n.c_str(),
+                        100.0 * static_cast<double>(ok) / static_cast<double>(all),
+                        bench::median(times), bench::quantile(times, 0.9), bench::median(checks),
+                        bench::median(lens));
+        }
+    }
+    std::printf("(times of failed runs count as infinite in the median and p90)\n");
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{"OMPL planners and pcaprm on the TX90 + SAH tasks, same checker and budget"};
-    std::string tasks_arg = "t-object,yellow-can", ours_arg = "pca,gaussian,bridge,uniform",
-                omplp_arg = "all", json, csv, ompl_log;
-    std::size_t runs = 10, max_samples = 40000;
-    std::uint64_t seed = 1;
+    std::string ours_arg = "pca,gaussian,bridge,growth-region", omplp_arg = "all";
+    std::size_t max_samples = 40000;
     double time_budget = 5.0, resolution = 0.005;
-    app.add_option("--tasks", tasks_arg, "Comma-separated tasks")->capture_default_str();
+    bench::experiment_options ex{.runs = 10};
+    bench::run_options ro;
+    ro.threads = 1; // timed runs: one at a time unless asked
+    bench::add_experiment_options(app, ex, "Runs per task and planner");
     app.add_option("--ours", ours_arg, "Our samplers (pcaprm region PRM)")->capture_default_str();
     app.add_option("--ompl", omplp_arg, "OMPL planners (names without ompl_, or all)")
-        ->capture_default_str();
-    app.add_option("--runs", runs, "Runs per task and planner")
-        ->check(pcaprm::apps::count_in(1, 1'000'000))
-        ->capture_default_str();
-    app.add_option("--seed", seed, "Base seed")
-        ->check(pcaprm::apps::count_in(0))
         ->capture_default_str();
     app.add_option("--time", time_budget, "Time budget per run [s]")
         ->check(pcaprm::apps::positive_number())
@@ -170,119 +238,91 @@ int main(int argc, char** argv) {
     app.add_option("--resolution", resolution, "Motion resolution [control units]")
         ->check(pcaprm::apps::positive_number())
         ->capture_default_str();
-    app.add_option("--json", json, "Per-run records as JSON");
-    app.add_option("--csv", csv, "Per-run records as CSV");
-    app.add_option("--ompl-log", ompl_log, "OMPL benchmark log (FILE.<task>.log if several)");
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-        (void)app.exit(e);
-        return 2; // bad arguments, as every program here
-    }
+    ompl_tuning tuning;
+    app.add_option("--range", tuning.range,
+                   "OMPL range of LazyPRM, RRTConnect, BiTRRT, KPIECE1 [control units]; 0: OMPL's")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    app.add_option("--stddev", tuning.stddev,
+                   "Std dev of OMPL's Gaussian / bridge samplers [control units]; 0: OMPL's")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    bench::add_run_options(app, ro, "OMPL benchmark log (FILE.<task>.log if several)");
+    if (const auto code = bench::parse_command_line(app, argc, argv)) return *code;
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     // OMPL seeds its generators once per process (setSeed after the first RNG is ignored), so
-    // OMPL runs are reproducible as a sequence for a given --seed, not one by one.
-    ompl::RNG::setSeed(static_cast<std::uint32_t>(bench::splitmix64(seed) & 0xffffffffu) | 1u);
-    try {
-        bench::check_outputs({csv, json, ompl_log});
-        const auto tasks = bench::split(tasks_arg), ours = bench::split(ours_arg);
-        std::vector<ompl_planner> theirs;
-        for (auto& p : ompl_planners())
-            if (omplp_arg == "all" || omplp_arg.find(p.name.substr(5)) != std::string::npos)
-                theirs.push_back(p);
+    // OMPL runs are reproducible as a sequence for a given --seed (and --threads 1), not one by
+    // one.
+    ompl::RNG::setSeed(static_cast<std::uint32_t>(bench::splitmix64(ex.seed) & 0xffffffffu) | 1u);
+
+    std::vector<ompl_planner> theirs;
+    const auto wanted = bench::split(omplp_arg);
+    for (auto& p : ompl_planners(tuning))
+        if (omplp_arg == "all" ||
+            std::find(wanted.begin(), wanted.end(), p.name.substr(5)) != wanted.end())
+            theirs.push_back(p);
+    for (const auto& w : wanted)
+        if (w != "all" && std::none_of(theirs.begin(), theirs.end(), [&](const ompl_planner& p) {
+                return p.name.substr(5) == w;
+            })) {
+            std::cerr << "error: unknown OMPL planner " << w << "\n";
+            return 2;
+        }
+    bench::experiment e;
+    e.name = "ompl_peer";
+    e.make_jobs = [&](nlohmann::json& config) {
+        const auto tasks = bench::task_list(ex.tasks);
         std::vector<std::string> names;
-        for (const auto& s : ours)
+        for (const auto& s : bench::split(ours_arg)) {
+            if (!pcaprm::apps::sampler_kind_from_name(s))
+                throw std::invalid_argument("unknown sampler " + s);
             names.push_back("pcaprm_" + s);
+        }
         for (const auto& p : theirs)
             names.push_back(p.name);
-        const std::size_t total = runs * tasks.size() * names.size();
-        std::vector<bench::record> records;
-        const auto t0 = bench::clock_type::now();
-        std::size_t index = 0;
-        for (std::size_t r = 0; r < runs; ++r)
+        // Run-major: every planner does run i before any does run i + 1 (machine drift).
+        std::vector<bench::job> all;
+        for (std::size_t r = 0; r < ex.runs; ++r)
             for (const auto& t : tasks)
-                for (const auto& n : names) {
-                    bench::job j{index++, t, n,           "strict", r, bench::run_seed(seed, r),
-                                 10,      1, max_samples, {}};
-                    bench::record rec;
-                    if (n.rfind("pcaprm_", 0) == 0) {
-                        bench::job jj = j;
-                        jj.sampler = n.substr(7);
-                        rec = bench::run_job(jj, false);
-                        rec.j.sampler = n;
-                        if (rec.time_s > time_budget) {
-                            rec.solved = false;
-                            rec.status = "timeout";
-                        }
-                    } else {
-                        for (const auto& p : theirs)
-                            if (p.name == n) rec = run_ompl(p, j, time_budget, resolution);
-                    }
-                    records.push_back(rec);
-                    const double el =
-                        std::chrono::duration<double>(bench::clock_type::now() - t0).count();
-                    std::fprintf(
-                        stderr, "\r[ompl_peer] %zu/%zu runs, elapsed %s, ETA %s   ", records.size(),
-                        total, bench::format_duration(el).c_str(),
-                        bench::format_duration(el / records.size() * (total - records.size()))
-                            .c_str());
-                }
-        std::fprintf(stderr, "\n");
-        std::printf("%zu runs per cell, time budget %.1f s, resolution %.4g, our max %zu "
-                    "samples\n",
-                    runs, time_budget, resolution, max_samples);
-        for (const auto& t : tasks) {
-            std::printf("\n%s\n%-20s %6s %10s %10s %12s %10s\n", t.c_str(), "planner", "succ",
-                        "med t [s]", "p90 t [s]", "med checks", "med len");
-            for (const auto& n : names) {
-                std::vector<double> times, checks, lens;
-                std::size_t ok = 0, all = 0;
-                for (const auto& r : records) {
-                    if (r.j.task != t || r.j.sampler != n) continue;
-                    ++all;
-                    times.push_back(r.solved ? r.time_s : INFINITY);
-                    checks.push_back(static_cast<double>(r.collision_checks));
-                    if (r.solved) {
-                        ++ok;
-                        lens.push_back(r.path_length);
-                    }
-                }
-                std::printf("%-20s %5.0f%% %10.3f %10.3f %12.0f %10.3f\n", n.c_str(),
-                            100.0 * ok / static_cast<double>(all), bench::median(times),
-                            bench::quantile(times, 0.9), bench::median(checks),
-                            bench::median(lens));
+                for (const auto& n : names)
+                    all.push_back(bench::job{all.size(),
+                                             t,
+                                             n,
+                                             "strict",
+                                             r,
+                                             bench::run_seed(ex.seed, r),
+                                             10,
+                                             1,
+                                             max_samples,
+                                             {}});
+        config = {{"tasks", tasks},
+                  {"planners", names},
+                  {"runs", ex.runs},
+                  {"seed", ex.seed},
+                  {"time", time_budget},
+                  {"resolution", resolution},
+                  {"ompl_range", tuning.range},
+                  {"ompl_stddev", tuning.stddev},
+                  {"max_samples", max_samples}};
+        return all;
+    };
+    e.run = [&](const bench::job& j) {
+        if (j.sampler.rfind("pcaprm_", 0) == 0) {
+            bench::job ours = j;
+            ours.sampler = j.sampler.substr(7);
+            bench::record rec = bench::run_job(ours, false);
+            rec.j.sampler = j.sampler;
+            if (rec.time_s > time_budget) {
+                rec.solved = false;
+                rec.status = "timeout";
             }
+            return rec;
         }
-        std::printf("(times of failed runs count as infinite in the median and p90)\n");
-        nlohmann::json config = {{"experiment", "ompl_peer"},
-                                 {"tasks", tasks},
-                                 {"planners", names},
-                                 {"runs", runs},
-                                 {"seed", seed},
-                                 {"time", time_budget},
-                                 {"resolution", resolution},
-                                 {"max_samples", max_samples}};
-        if (!csv.empty()) bench::write_csv(csv, records);
-        if (!json.empty()) bench::write_json(json, config, records);
-        if (!ompl_log.empty())
-            for (const auto& t : tasks) {
-                std::vector<bench::record> rt;
-                double tot = 0;
-                for (const auto& r : records)
-                    if (r.j.task == t) {
-                        rt.push_back(r);
-                        tot += r.time_s;
-                    }
-                bench::write_ompl_log(
-                    bench::per_task_file(ompl_log, t, tasks.size() > 1), "pcaprm_ompl_peer_" + t,
-                    config.dump(), seed, rt, [](const bench::record& r) { return r.j.sampler; },
-                    tot);
-            }
-    } catch (const std::exception& e) {
-        std::cerr << "error: " << e.what() << "\n";
-        return 2;
-    }
-    return 0;
+        for (const auto& p : theirs)
+            if (p.name == j.sampler) return run_ompl(p, j, time_budget, resolution);
+        throw std::invalid_argument("unknown planner " + j.sampler);
+    };
+    e.print = print_peer;
+    e.ompl_planner = [](const bench::record& r) { return r.j.sampler; };
+    return bench::run_experiment(e, ro);
 }

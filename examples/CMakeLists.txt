@@ -16,7 +16,7 @@ if(PCAPRM_BUILD_TESTS AND TARGET ompl_pca_sampler)
   # Runs, prints the side-by-side table (a smoke test; test_ompl asserts the success gain).
   add_test(NAME example_ompl_pca_sampler COMMAND ompl_pca_sampler --runs 1 --time 0.2)
   set_tests_properties(example_ompl_pca_sampler PROPERTIES
-    PASS_REGULAR_EXPRESSION "t-object 11-D +RRTConnect +pcaprm")
+    PASS_REGULAR_EXPRESSION "t-object 11-D +RRTConnect +pcaprm.*t-object 11-D +RegionPRM")
 endif()
 if(PCAPRM_BUILD_TESTS)
   # The composed strategy plans the user's own problem (fixed seeds, deterministic).

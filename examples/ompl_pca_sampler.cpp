@@ -1,6 +1,8 @@
 // pcaprm's PCA sampler inside OMPL's planners, next to OMPL's own samplers: PRM (valid-state
 // sampler) and RRTConnect (state sampler), on the 6-D oblique slot and on the T-object grasp
-// (TX90 + SAH, 11-D, FCL), same seeds and the same time budget per run.
+// (TX90 + SAH, 11-D, FCL), same seeds and the same time budget per run; and pcaprm's region PRM
+// itself as an OMPL planner (pcaprm::ompl::RegionPRM, identity projection: it knows nothing of
+// the wrist), picked like any other.
 //
 //   ompl_pca_sampler [--runs 10] [--time 2] [--tasks slot,t-object]
 #include <algorithm>
@@ -21,7 +23,8 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <pcaprm/ompl/pca_sampler.hpp>
-#include <pcaprm/robots/hand_arm_regions.hpp>
+#include <pcaprm/ompl/region_prm_planner.hpp>
+#include <pcaprm/robots/tx90_sah_geometry.hpp>
 #include <pcaprm/scenarios/oblique_slot.hpp>
 
 namespace ob = ompl::base;
@@ -72,6 +75,8 @@ outcome run(const problem& pb, const std::string& planner, bool pca, int runs, d
         ob::PlannerPtr p;
         if (planner == "PRM")
             p = std::make_shared<og::PRM>(si);
+        else if (planner == "RegionPRM")
+            p = pcaprm::ompl::make_region_prm(si); // its own PCA sampling, no sampler set
         else
             p = std::make_shared<og::RRTConnect>(si);
         p->setProblemDefinition(pdef);
@@ -141,9 +146,10 @@ int main(int argc, char** argv) {
     std::printf("%-14s %-11s %-9s %8s %14s   (%d runs, %.1f s each)\n", "problem", "planner",
                 "sampler", "solved", "median time", runs, budget);
     for (const auto& pb : problems)
-        for (const std::string planner : {"PRM", "RRTConnect"})
+        for (const std::string planner : {"PRM", "RRTConnect", "RegionPRM"})
             for (const bool pca : {false, true}) {
-                const auto o = run(pb, planner, pca, runs, budget);
+                if (planner == "RegionPRM" && !pca) continue;
+                const auto o = run(pb, planner, planner == "RegionPRM" ? false : pca, runs, budget);
                 std::printf("%-14s %-11s %-9s %5d/%-2d %12.3f s\n", pb.name.c_str(),
                             planner.c_str(), pca ? "pcaprm" : "uniform", o.solved, runs,
                             median(o.times));

@@ -3,22 +3,38 @@
 #include <doctest/doctest.h>
 
 #include <atomic>
+#include <cstdint>
+#include <cstdlib>
 #include <cstddef>
 #include <memory>
 
+#include <ompl/base/PlannerData.h>
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
+#include <ompl/base/spaces/SO2StateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/planners/prm/PRM.h>
 #include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
 
 #include <pcaprm/ompl/pca_sampler.hpp>
+#include <pcaprm/ompl/region_prm_planner.hpp>
 #include <pcaprm/scenarios/oblique_slot.hpp>
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
 namespace {
+// OMPL seeds its generators once per process, before the first one is made: our planners draw
+// from engines seeded by ompl::RNG, so this makes RegionPRM's runs repeat (OMPL's PRM checks
+// solutions in a second thread and does not repeat exactly).
+const std::uint32_t seed = [] {
+    const char* s = std::getenv("PCAPRM_OMPL_SEED");
+    const auto v = static_cast<std::uint32_t>(s ? std::strtoul(s, nullptr, 10) : 1);
+    ompl::RNG::setSeed(v);
+    return v;
+}();
 constexpr int D = 6;
 struct slot_problem {
     pcaprm::scenarios::oblique_slot<D> world{D, {.narrow_dims = D - 1}};
@@ -114,4 +130,85 @@ TEST_CASE("OMPL's PRM on the 6-D slot: the PCA sampler raises success at a fixed
                                    << solved_uniform << ", PCA " << solved_pca);
     CHECK(solved_pca >= 7);
     CHECK(solved_pca >= solved_uniform + 5);
+}
+
+namespace {
+std::shared_ptr<ob::ProblemDefinition> slot_query(const slot_problem& p) {
+    auto pdef = std::make_shared<ob::ProblemDefinition>(p.si);
+    ob::ScopedState<> start(p.space), goal(p.space);
+    pcaprm::ompl::to_state(p.world.start(), start.get());
+    pcaprm::ompl::to_state(p.world.goal(), goal.get());
+    pdef->setStartAndGoalStates(start, goal);
+    return pdef;
+}
+} // namespace
+
+TEST_CASE("RegionPRM as an ompl::base::Planner: solves the 6-D slot, exports its roadmap") {
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    constexpr int runs = 20;
+    int solved = 0;
+    for (int run = 0; run < runs; ++run) {
+        slot_problem p;
+        auto planner = pcaprm::ompl::make_region_prm(p.si);
+        CHECK(planner->getName() == "RegionPRM");
+        planner->parameters().max_samples = 20000; // the budget ends a run, not the clock
+        const auto pdef = slot_query(p);
+        planner->setProblemDefinition(pdef);
+        planner->setup();
+        const auto status = planner->solve(ob::timedPlannerTerminationCondition(600.0));
+        const auto& r = planner->last_result();
+        CAPTURE(run);
+        CAPTURE(r.message);
+        // The exported roadmap is the query's: every node, both directions of every edge,
+        // the start and the goal tagged.
+        ob::PlannerData data(p.si);
+        planner->getPlannerData(data);
+        CHECK(data.numVertices() == r.nodes);
+        CHECK(data.numEdges() == 2 * r.edges);
+        CHECK(data.numStartVertices() == 1);
+        CHECK(data.numGoalVertices() == 1);
+        if (status != ob::PlannerStatus::EXACT_SOLUTION) {
+            CHECK(r.status == pcaprm::plan_status::budget_exhausted);
+            continue;
+        }
+        ++solved;
+        // The solution OMPL holds is valid under OMPL's own checks and joins start to goal.
+        const auto* path = pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+        REQUIRE(path->getStateCount() >= 2);
+        CHECK(path->check());
+        for (std::size_t i = 0; i + 1 < path->getStateCount(); ++i)
+            CHECK(p.si->checkMotion(path->getState(i), path->getState(i + 1)));
+        CHECK((pcaprm::ompl::to_eigen(path->getState(0), D) - p.world.start()).norm() == 0.0);
+        CHECK(
+            (pcaprm::ompl::to_eigen(path->getState(path->getStateCount() - 1), D) - p.world.goal())
+                .norm() == 0.0);
+    }
+    MESSAGE("RegionPRM through OMPL, 6-D slot, 20,000 samples, OMPL seed " << seed << ": " << solved
+                                                                               << "/" << runs);
+    CHECK(solved >= 15); // measured 17-20 of 20 over OMPL seeds 1-8
+}
+
+TEST_CASE("RegionPRM: the termination condition stops it; parameters; wrong spaces refused") {
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    slot_problem p;
+    auto planner = pcaprm::ompl::make_region_prm(p.si);
+    planner->setProblemDefinition(slot_query(p));
+    planner->setup();
+    CHECK(planner->solve(ob::plannerAlwaysTerminatingCondition()) == ob::PlannerStatus::TIMEOUT);
+    CHECK(planner->last_result().status == pcaprm::plan_status::stopped);
+    CHECK(planner->last_result().samples == 0);
+    // The resolution is OMPL's, in the space's units.
+    CHECK(
+        planner->parameters().resolution ==
+        doctest::Approx(p.si->getStateValidityCheckingResolution() * p.space->getMaximumExtent()));
+    // OMPL's parameter interface: a valid value is taken, an invalid one is refused by name.
+    CHECK(planner->params().setParam("k_vs", "5"));
+    CHECK(planner->parameters().k_vs == 5);
+    const double delta_r = planner->parameters().delta_r;
+    (void)planner->params().setParam("delta_r", "-1");
+    CHECK(planner->parameters().delta_r == delta_r);
+    // Only real-vector spaces.
+    auto so2 = std::make_shared<ob::SpaceInformation>(std::make_shared<ob::SO2StateSpace>());
+    CHECK_THROWS_WITH_AS(pcaprm::ompl::make_region_prm(so2),
+                         doctest::Contains("RealVectorStateSpace"), pcaprm::error);
 }

@@ -2,7 +2,7 @@
 // The region-based PRM of the paper: Algorithm 2 (PCA-based PRM) and Algorithm 3
 // (Sample-and-Solve), generic over the space, the checker, the regions (through pos(c)) and the
 // strategy that fills the V_S slot (pca_sampling, or a baseline: gaussian_sampling,
-// bridge_sampling, uniform_sampling).
+// bridge_sampling, growth_region_sampling).
 //
 //   Algorithm 2                                  Algorithm 3: sample_and_solve(c)
 //   add c_ini, c_goal; S = {c_goal}; dM = dI      PRM-ADD(c)
@@ -16,6 +16,7 @@
 // MaxTrials counts collision-checked samples. No virtual calls: every component is a template
 // parameter, so a sampler composition is a compile-time expression.
 #include <chrono>
+#include <concepts>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -33,6 +34,17 @@
 #include "result.hpp"
 
 namespace pcaprm {
+
+// The default stop condition of a query: none (the sample budget ends it).
+struct never_stop {
+    [[nodiscard]] constexpr bool operator()() const noexcept { return false; }
+};
+
+// The default roadmap visitor of a query: nothing.
+struct ignore_roadmap {
+    template <class Roadmap>
+    constexpr void operator()(const Roadmap&) const noexcept {}
+};
 
 // The search state of one region_prm query, and what a strategy sees of it (the
 // search_context concept in goal_sampling.hpp): the space, the counted checker, the parameters,
@@ -109,10 +121,10 @@ public:
         return roadmap_[members[i]];
     }
 
-    // Algorithm 2 with `strategy` in the V_S slot.
-    template <class Strategy, random_engine Rng>
+    // Algorithm 2 with `strategy` in the V_S slot; `stop()` is polled before every draw.
+    template <class Strategy, random_engine Rng, class Stop = never_stop>
     result_type run(Strategy& strategy, const configuration& init, const configuration& goal,
-                    Rng& rng) {
+                    Rng& rng, Stop&& stop = {}) {
         result_type r;
         std::size_t end_checks = 0;
         counted_checker<Checker> ends(*checker_, end_checks);
@@ -146,8 +158,12 @@ public:
             dry = samples_ == before ? dry + 1 : 0;
             return budget_used() >= prm.max_samples || dry >= prm.max_dry_attempts;
         };
+        bool stopped = false;
         const auto stop_now = [&] {
-            return solved_ || budget_used() >= prm.max_samples || dry >= prm.max_dry_attempts;
+            if (solved_ || budget_used() >= prm.max_samples || dry >= prm.max_dry_attempts)
+                return true;
+            stopped = stopped || static_cast<bool>(stop());
+            return stopped;
         };
         // k samples from draw: k free ones (at most draws_per_free * k attempts) or k draws.
         const auto fill = [&](int k, bool count_free, sample_source from, auto&& draw) {
@@ -190,6 +206,13 @@ public:
             if (delta_m_ > delta_m_max_) delta_m_ = prm.delta_i;
         }
         if (solved_) return finish(strategy, r, plan_status::solved, "", end_checks);
+        if (stopped)
+            return finish(strategy, r, plan_status::stopped,
+                          "stopped by the caller after " + std::to_string(budget_used()) +
+                              (prm.budget == sample_counting::attempts
+                                   ? " sampler attempts"
+                                   : " collision-checked samples"),
+                          end_checks);
         if (dry >= prm.max_dry_attempts)
             return finish(strategy, r, plan_status::sampling_stalled,
                           std::to_string(dry) + " consecutive draws produced nothing to check "
@@ -312,9 +335,14 @@ public:
 
     // One planning query. Dimension, NaN and bounds problems throw pcaprm::error; a colliding
     // start or goal returns status invalid_start / invalid_goal.
-    template <random_engine Rng>
-    [[nodiscard]] result_type solve(const configuration& init, const configuration& goal,
-                                    Rng& rng) {
+    //  * stop: a callable () -> bool polled before every draw (e.g. a deadline, OMPL's
+    //    termination condition); true ends the query with status `stopped`;
+    //  * visit: called with the final roadmap (const roadmap<Space, Index>&) before it is freed;
+    //    vertex 0 is the start and vertex 1 the goal when both were valid.
+    template <random_engine Rng, class Stop = never_stop, class Visit = ignore_roadmap>
+    requires std::predicate<Stop&> && std::invocable < Visit&, const roadmap<Space, Index>
+    & > [[nodiscard]] result_type solve(const configuration& init, const configuration& goal,
+                                        Rng& rng, Stop stop = {}, Visit visit = {}) {
         static_assert(goal_sampling_strategy<Strategy, context, Rng>,
                       "Strategy must provide reset(ctx), sample(ctx, rng) -> optional<Q>, "
                       "observe(ctx, q, bool) for this engine type");
@@ -322,7 +350,8 @@ public:
         validate_query(goal, "goal configuration");
         const auto t0 = std::chrono::steady_clock::now();
         context ctx(*space_, *checker_, regions_, params_, metric_);
-        result_type r = ctx.run(strategy_, init, goal, rng);
+        result_type r = ctx.run(strategy_, init, goal, rng, stop);
+        visit(std::as_const(ctx.graph()));
         r.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         return r;
     }

@@ -13,6 +13,7 @@ enum class plan_status {
     sampling_stalled, // the samplers kept producing nothing to check (e.g. IK always failing)
     invalid_start,    // start configuration in collision
     invalid_goal,     // goal configuration in collision
+    stopped,          // the caller's stop condition (solve's `stop`) ended the query
 };
 
 [[nodiscard]] constexpr const char* to_string(plan_status s) noexcept {
@@ -27,6 +28,8 @@ enum class plan_status {
         return "invalid start";
     case plan_status::invalid_goal:
         return "invalid goal";
+    case plan_status::stopped:
+        return "stopped";
     }
     return "unknown";
 }

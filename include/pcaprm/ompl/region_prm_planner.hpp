@@ -1,0 +1,240 @@
+#pragma once
+// pcaprm's region PRM (Algorithms 2 and 3 with a strategy in the V_S slot) as an
+// ompl::base::Planner named "RegionPRM", so that OMPL users, and everything that picks planners
+// through OMPL (SimpleSetup, Benchmark, MoveIt's OMPL interface), can select it like PRM.
+//
+//   auto planner = pcaprm::ompl::make_region_prm(si);                // identity projection
+//   auto planner = pcaprm::ompl::make_region_prm(si, my_regions);    // wrist projection + lifts
+//   ss.setPlanner(planner); ss.solve(10.0);
+//
+// The regions I_S, R_S, M_S are a pcaprm::region_family over Eigen::VectorXd (the projection
+// pos(c) and its lifts; ball_regions<Eigen::VectorXd> is the identity). The strategy defaults to
+// pca_sampling<>. Each solve() is one query from the first start to a goal state (the GoalState,
+// or a state sampled from a GoalSampleableRegion); it ends at the first solution, when the
+// termination condition fires (polled before every draw), or at parameters().max_samples
+// (default here: no sample budget, the termination condition decides). getPlannerData() exports
+// the last query's roadmap, start and goal tagged. The PRM's draws come from an engine seeded from
+// ompl::RNG, so ompl::RNG::setSeed makes runs repeat.
+#include <cstddef>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <random>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+#include <ompl/base/Planner.h>
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Console.h>
+
+#include "../planner/goal_sampling.hpp"
+#include "../planner/parameters.hpp"
+#include "../planner/region_family.hpp"
+#include "../planner/region_prm.hpp"
+#include "../planner/result.hpp"
+#include "pca_sampler.hpp"
+
+namespace pcaprm::ompl {
+
+namespace ob = ::ompl::base;
+namespace og = ::ompl::geometric;
+
+namespace detail {
+// OMPL's logging macros name ompl::msg unqualified, which pcaprm::ompl hides.
+inline void log(::ompl::msg::LogLevel level, const std::string& planner, const std::string& what) {
+    ::ompl::msg::log(__FILE__, __LINE__, level, "%s: %s", planner.c_str(), what.c_str());
+}
+} // namespace detail
+
+// The defaults of an OMPL-driven region PRM: the paper's, except that the termination condition,
+// not a sample count, ends a query.
+[[nodiscard]] inline region_prm_parameters ompl_region_prm_parameters() {
+    region_prm_parameters p;
+    p.max_samples = std::numeric_limits<std::size_t>::max();
+    return p;
+}
+
+template <class Regions = ball_regions<Eigen::VectorXd>, class Strategy = pca_sampling<>>
+requires region_family<Regions, Eigen::VectorXd>
+class region_prm_planner : public ob::Planner {
+public:
+    using configuration = Eigen::VectorXd;
+    using planner_type = region_prm<box_space<>, space_information_checker, Regions, Strategy>;
+
+    region_prm_planner(const ob::SpaceInformationPtr& si, Regions regions = Regions(),
+                       Strategy strategy = Strategy(),
+                       region_prm_parameters params = ompl_region_prm_parameters(),
+                       const std::string& name = "RegionPRM")
+        : ob::Planner(si, name), regions_(std::move(regions)), strategy_(std::move(strategy)),
+          settings_(params) {
+        (void)real_vector_dimension(*si->getStateSpace()); // refuses other spaces, by name
+        settings_.validate();
+        specs_.approximateSolutions = false;
+        specs_.multithreaded = false;
+        specs_.directed = false;
+        // The motion resolution is OMPL's (a fraction of the space's extent), in control units.
+        settings_.resolution =
+            si->getStateValidityCheckingResolution() * si->getStateSpace()->getMaximumExtent();
+        ob::Planner::params().declareParam<double>(
+            "delta_r", [this](double v) { set_parameter(&region_prm_parameters::delta_r, v); },
+            [this] { return settings_.delta_r; });
+        ob::Planner::params().declareParam<double>(
+            "delta_i", [this](double v) { set_parameter(&region_prm_parameters::delta_i, v); },
+            [this] { return settings_.delta_i; });
+        ob::Planner::params().declareParam<int>(
+            "k_vs", [this](int v) { set_parameter(&region_prm_parameters::k_vs, v); },
+            [this] { return settings_.k_vs; });
+        ob::Planner::params().declareParam<int>(
+            "k_ms", [this](int v) { set_parameter(&region_prm_parameters::k_ms, v); },
+            [this] { return settings_.k_ms; });
+    }
+
+    // The parameters of the next solve() (validated there).
+    [[nodiscard]] region_prm_parameters& parameters() noexcept { return settings_; }
+    // The counters of the last query (samples, nodes, checks, status and message).
+    [[nodiscard]] const plan_result<configuration>& last_result() const noexcept { return last_; }
+
+    void setup() override {
+        Planner::setup();
+        settings_.resolution =
+            si_->getStateValidityCheckingResolution() * si_->getStateSpace()->getMaximumExtent();
+    }
+
+    ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc) override {
+        checkValidity();
+        const ob::State* start = pis_.nextStart();
+        if (start == nullptr) {
+            detail::log(::ompl::msg::LOG_ERROR, getName(), "no valid start state");
+            return ob::PlannerStatus::INVALID_START;
+        }
+        const ob::State* goal_state = pis_.nextGoal(ptc);
+        if (goal_state == nullptr) {
+            detail::log(::ompl::msg::LOG_ERROR, getName(), "no valid goal state");
+            return ob::PlannerStatus::INVALID_GOAL;
+        }
+        const std::size_t dim = si_->getStateDimension();
+        const configuration init = to_eigen(start, dim), goal = to_eigen(goal_state, dim);
+        space_ = box_space_of(*si_->getStateSpace());
+        space_information_checker checker(si_.get());
+        std::mt19937_64 engine = engine_from_ompl();
+        try {
+            planner_type prm(*space_, checker, regions_, strategy_, settings_);
+            last_ = prm.solve(
+                init, goal, engine, [&ptc] { return static_cast<bool>(ptc()); },
+                [this](const auto& roadmap) { keep(roadmap); });
+        } catch (const error& e) {
+            detail::log(::ompl::msg::LOG_ERROR, getName(), e.what());
+            return ob::PlannerStatus::ABORT;
+        }
+        switch (last_.status) {
+        case plan_status::solved: {
+            auto path = std::make_shared<og::PathGeometric>(si_);
+            ob::State* s = si_->allocState();
+            for (const auto& q : last_.path) {
+                to_state(q, s);
+                path->append(s);
+            }
+            si_->freeState(s);
+            pdef_->addSolutionPath(path, false, 0.0, getName());
+            return ob::PlannerStatus::EXACT_SOLUTION;
+        }
+        case plan_status::invalid_start:
+            return ob::PlannerStatus::INVALID_START;
+        case plan_status::invalid_goal:
+            return ob::PlannerStatus::INVALID_GOAL;
+        case plan_status::stopped:
+        case plan_status::budget_exhausted:
+        case plan_status::sampling_stalled:
+            break;
+        }
+        detail::log(::ompl::msg::LOG_INFO, getName(), last_.message);
+        return ob::PlannerStatus::TIMEOUT;
+    }
+
+    void clear() override {
+        Planner::clear();
+        free_states();
+        last_ = {};
+    }
+
+    // The last query's roadmap: every vertex, every edge (weight: its length in the space's
+    // metric); the start tagged as start vertex, the goal as goal vertex. The states are the
+    // planner's (valid until the next solve() or clear()), as OMPL's own planners do.
+    void getPlannerData(ob::PlannerData& data) const override {
+        Planner::getPlannerData(data);
+        for (std::size_t i = 0; i < states_.size(); ++i) {
+            const ob::PlannerDataVertex v(states_[i], static_cast<int>(i));
+            if (i == 0)
+                data.addStartVertex(v);
+            else if (i == 1)
+                data.addGoalVertex(v);
+            else
+                data.addVertex(v);
+        }
+        for (const auto& [u, v] : edges_) {
+            const ob::Cost w(si_->distance(states_[u], states_[v]));
+            data.addEdge(ob::PlannerDataVertex(states_[u]), ob::PlannerDataVertex(states_[v]),
+                         ob::PlannerDataEdge(), w);
+            data.addEdge(ob::PlannerDataVertex(states_[v]), ob::PlannerDataVertex(states_[u]),
+                         ob::PlannerDataEdge(), w);
+        }
+    }
+
+    ~region_prm_planner() override { free_states(); }
+    region_prm_planner(const region_prm_planner&) = delete; // owns OMPL states
+    region_prm_planner& operator=(const region_prm_planner&) = delete;
+
+private:
+    template <class Field, class Value>
+    void set_parameter(Field region_prm_parameters::*field, Value v) {
+        region_prm_parameters p = settings_;
+        p.*field = static_cast<Field>(v);
+        try {
+            p.validate();
+            settings_ = p;
+        } catch (const error& e) { // OMPL's setters cannot fail: keep the old value, say why
+            detail::log(::ompl::msg::LOG_ERROR, getName(), e.what());
+        }
+    }
+
+    template <class Roadmap>
+    void keep(const Roadmap& r) {
+        free_states();
+        states_.reserve(r.num_vertices());
+        for (std::size_t i = 0; i < r.num_vertices(); ++i) {
+            states_.push_back(si_->allocState());
+            to_state(r[i], states_.back());
+        }
+        const auto& g = r.graph();
+        for (auto [e, end] = boost::edges(g); e != end; ++e)
+            edges_.emplace_back(boost::source(*e, g), boost::target(*e, g));
+    }
+
+    void free_states() noexcept {
+        for (ob::State* s : states_)
+            si_->freeState(s);
+        states_.clear();
+        edges_.clear();
+    }
+
+    Regions regions_;
+    Strategy strategy_;
+    region_prm_parameters settings_;
+    std::optional<box_space<>> space_; // the planner keeps a pointer to it during a query
+    plan_result<configuration> last_;
+    std::vector<ob::State*> states_; // the last roadmap's vertices, owned
+    std::vector<std::pair<std::size_t, std::size_t>> edges_;
+};
+
+// A RegionPRM over `regions` (identity projection by default) with the PCA strategy.
+template <class Regions = ball_regions<Eigen::VectorXd>>
+[[nodiscard]] std::shared_ptr<region_prm_planner<Regions>>
+make_region_prm(const ob::SpaceInformationPtr& si, Regions regions = Regions()) {
+    return std::make_shared<region_prm_planner<Regions>>(si, std::move(regions));
+}
+
+} // namespace pcaprm::ompl
