@@ -4,6 +4,8 @@
 // (0.005 control units, as a fraction of the space's extent), the same time budget per run.
 //
 //   bench_ompl_peer --runs 10 --time 5 --json peer.json --ompl-log peer.log
+//   bench_ompl_peer --probe 400      (no planning: the goal pocket as OMPL sees it)
+//   bench_ompl_peer --range 0.01 --stddev 0.02 ...   (OMPL parameters scaled to the pocket)
 //
 // OMPL's generators are seeded once from --seed (OMPL ignores later setSeed calls), ours per run.
 // Runs are interleaved (run-major: every planner does run i before any does run i + 1) so machine
@@ -69,7 +71,7 @@ private:
 
 struct ompl_planner {
     std::string name;
-    std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&)> make;
+    std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&, const pcaprm::tasks::task&)> make;
     std::function<ob::ValidStateSamplerPtr(const ob::SpaceInformation*)> sampler; // empty: default
 };
 
@@ -90,7 +92,7 @@ std::shared_ptr<Planner> with_range(std::shared_ptr<Planner> p, double range) {
 }
 
 std::vector<ompl_planner> ompl_planners(const ompl_tuning& tu) {
-    const auto prm = [](const ob::SpaceInformationPtr& si) {
+    const auto prm = [](const ob::SpaceInformationPtr& si, const pcaprm::tasks::task&) {
         return std::make_shared<og::PRM>(si);
     };
     const auto with_stddev = [tu](auto sampler) {
@@ -112,29 +114,47 @@ std::vector<ompl_planner> ompl_planners(const ompl_tuning& tu) {
          }},
         // LazyPRM: setRange before anything calls setMaxNearestNeighbors (that binds range 0).
         {"ompl_lazyprm",
-         [tu](const ob::SpaceInformationPtr& si) {
+         [tu](const ob::SpaceInformationPtr& si, const pcaprm::tasks::task&) {
              return with_range(std::make_shared<og::LazyPRM>(si), tu.range);
          },
          {}},
         {"ompl_rrtconnect",
-         [tu](const ob::SpaceInformationPtr& si) {
+         [tu](const ob::SpaceInformationPtr& si, const pcaprm::tasks::task&) {
              return with_range(std::make_shared<og::RRTConnect>(si), tu.range);
          },
          {}},
         // BiTRRT rejects "non-frontier" nodes (closer than the frontier threshold) once they
         // exceed a share of the frontier ones: with a range below the threshold it adds no node.
         {"ompl_bitrrt",
-         [tu](const ob::SpaceInformationPtr& si) {
+         [tu](const ob::SpaceInformationPtr& si, const pcaprm::tasks::task&) {
              auto p = with_range(std::make_shared<og::BiTRRT>(si), tu.range);
              if (tu.range > 0) p->setFrontierThreshold(0.5 * tu.range);
              return p;
          },
          {}},
         {"ompl_regionprm", // pcaprm's region PRM through OMPL's Planner interface (identity pos)
-         [](const ob::SpaceInformationPtr& si) { return pcaprm::ompl::make_region_prm(si); },
+         [](const ob::SpaceInformationPtr& si, const pcaprm::tasks::task&) {
+             return pcaprm::ompl::make_region_prm(si);
+         },
+         {}},
+        // The same, with the flagship's wrist regions, lifts and strict profile: what pcaprm_pca
+        // runs natively, behind OMPL's Planner interface (same 40,000-sample budget).
+        {"ompl_regionprm_wrist",
+         [](const ob::SpaceInformationPtr& si, const pcaprm::tasks::task& t) -> ob::PlannerPtr {
+             using namespace pcaprm::apps;
+             const auto o = profile_options(grasp_profile::strict, t, sampler_kind::pca);
+             using planner =
+                 pcaprm::ompl::region_prm_planner<grasp_regions, pcaprm::pca_sampling<11>, 11>;
+             return std::make_shared<planner>(
+                 si, make_grasp_regions(t, o),
+                 pcaprm::pca_sampling<11>(
+                     pcaprm::pca_box_options{o.half_width_sigmas, o.min_half_width}, 0,
+                     o.pca_window),
+                 o.prm, "RegionPRM-wrist");
+         },
          {}},
         {"ompl_kpiece1",
-         [tu](const ob::SpaceInformationPtr& si) {
+         [tu](const ob::SpaceInformationPtr& si, const pcaprm::tasks::task&) {
              return with_range(std::make_shared<og::KPIECE1>(si), tu.range);
          },
          {}},
@@ -159,7 +179,7 @@ bench::record run_ompl(const ompl_planner& p, const bench::job& j, double time_b
         goal[static_cast<unsigned>(i)] = task.goal(i);
     }
     ss.setStartAndGoalStates(start, goal);
-    ss.setPlanner(p.make(si));
+    ss.setPlanner(p.make(si, task));
     ss.setup();
     const auto t0 = bench::clock_type::now();
     const ob::PlannerStatus st = ss.solve(time_budget);
@@ -179,6 +199,66 @@ bench::record run_ompl(const ompl_planner& p, const bench::job& j, double time_b
         r.path_length = path.length();
     }
     return r;
+}
+
+// --probe: what the OMPL setup sees of a task, without planning. The motion resolution OMPL
+// derives, start and goal validity, the free share of uniform samples, and, at each distance r,
+// the share of `directions` random straight motions from the start (the goal) that are valid:
+// how far a planner's step can reach out of the grasp goal's pocket.
+void probe(const std::string& task_name, double resolution, std::size_t directions) {
+    const auto task = *pcaprm::tasks::task_by_name(task_name);
+    auto space = std::make_shared<ob::RealVectorStateSpace>(D);
+    space->setBounds(0.0, 1.0);
+    const auto si = std::make_shared<ob::SpaceInformation>(space);
+    si->setStateValidityChecker(std::make_shared<fcl_validity>(si, task));
+    si->setStateValidityCheckingResolution(resolution / space->getMaximumExtent());
+    si->setup();
+    ob::ScopedState<ob::RealVectorStateSpace> start(space), goal(space), q(space);
+    for (int i = 0; i < D; ++i) {
+        start[static_cast<unsigned>(i)] = task.init(i);
+        goal[static_cast<unsigned>(i)] = task.goal(i);
+    }
+    std::printf("\n%s: longest valid segment %.5f control units; start valid %d, goal valid %d, "
+                "straight start-goal motion valid %d\n",
+                task_name.c_str(), space->getLongestValidSegmentLength(), si->isValid(start.get()),
+                si->isValid(goal.get()), si->checkMotion(start.get(), goal.get()));
+    ompl::RNG rng;
+    std::size_t free = 0;
+    constexpr std::size_t uniform_draws = 4000;
+    const auto sampler = space->allocDefaultStateSampler();
+    for (std::size_t k = 0; k < uniform_draws; ++k) {
+        sampler->sampleUniform(q.get());
+        free += si->isValid(q.get()) ? 1 : 0;
+    }
+    std::printf("uniform samples free: %.1f%% of %zu\n",
+                100.0 * static_cast<double>(free) / static_cast<double>(uniform_draws),
+                uniform_draws);
+    std::printf("valid straight motions of length r (%zu random directions, clipped to the "
+                "bounds):\n%-6s",
+                directions, "r");
+    const double radii[] = {0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.66};
+    for (const double r : radii)
+        std::printf(" %7.3f", r);
+    std::printf("\n");
+    for (const auto* c : {&start, &goal}) {
+        std::printf("%-6s", c == &start ? "start" : "goal");
+        for (const double r : radii) {
+            std::size_t valid = 0;
+            for (std::size_t k = 0; k < directions; ++k) {
+                Eigen::VectorXd d(D);
+                for (int i = 0; i < D; ++i)
+                    d(i) = rng.gaussian01();
+                d.normalize();
+                for (int i = 0; i < D; ++i)
+                    q[static_cast<unsigned>(i)] =
+                        std::clamp((*c)[static_cast<unsigned>(i)] + r * d(i), 0.0, 1.0);
+                valid += si->isValid(q.get()) && si->checkMotion(c->get(), q.get()) ? 1 : 0;
+            }
+            std::printf(" %6.1f%%",
+                        100.0 * static_cast<double>(valid) / static_cast<double>(directions));
+        }
+        std::printf("\n");
+    }
 }
 
 // The side-by-side table: per task and planner, success, median and p90 time (failed runs
@@ -247,8 +327,25 @@ int main(int argc, char** argv) {
                    "Std dev of OMPL's Gaussian / bridge samplers [control units]; 0: OMPL's")
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
+    std::size_t probe_directions = 0;
+    app.add_option("--probe", probe_directions,
+                   "Do not plan: print what the OMPL setup sees of each task, with this many "
+                   "random directions per distance")
+        ->check(pcaprm::apps::count_in(1, 1'000'000));
     bench::add_run_options(app, ro, "OMPL benchmark log (FILE.<task>.log if several)");
     if (const auto code = bench::parse_command_line(app, argc, argv)) return *code;
+    if (probe_directions > 0) {
+        ompl::RNG::setSeed(static_cast<std::uint32_t>(bench::splitmix64(ex.seed) & 0xffffffffu) |
+                           1u);
+        try {
+            for (const auto& t : bench::task_list(ex.tasks))
+                probe(t, resolution, probe_directions);
+        } catch (const std::exception& e) {
+            std::cerr << "error: " << e.what() << "\n";
+            return 2;
+        }
+        return 0;
+    }
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     // OMPL seeds its generators once per process (setSeed after the first RNG is ignored), so
     // OMPL runs are reproducible as a sequence for a given --seed (and --threads 1), not one by

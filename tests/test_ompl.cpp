@@ -3,9 +3,9 @@
 #include <doctest/doctest.h>
 
 #include <atomic>
+#include <cstddef>
 #include <cstdint>
 #include <cstdlib>
-#include <cstddef>
 #include <memory>
 
 #include <ompl/base/PlannerData.h>
@@ -184,7 +184,7 @@ TEST_CASE("RegionPRM as an ompl::base::Planner: solves the 6-D slot, exports its
                 .norm() == 0.0);
     }
     MESSAGE("RegionPRM through OMPL, 6-D slot, 20,000 samples, OMPL seed " << seed << ": " << solved
-                                                                               << "/" << runs);
+                                                                           << "/" << runs);
     CHECK(solved >= 15); // measured 17-20 of 20 over OMPL seeds 1-8
 }
 
@@ -207,6 +207,11 @@ TEST_CASE("RegionPRM: the termination condition stops it; parameters; wrong spac
     const double delta_r = planner->parameters().delta_r;
     (void)planner->params().setParam("delta_r", "-1");
     CHECK(planner->parameters().delta_r == delta_r);
+    // A fixed-size planner on a space of another size.
+    CHECK_THROWS_WITH_AS((pcaprm::ompl::region_prm_planner<pcaprm::ball_regions<Eigen::Vector3d>,
+                                                           pcaprm::pca_sampling<3>, 3>(p.si)),
+                         doctest::Contains("OMPL bounds have dimension 6, expected 3"),
+                         pcaprm::error);
     // Only real-vector spaces.
     auto so2 = std::make_shared<ob::SpaceInformation>(std::make_shared<ob::SO2StateSpace>());
     CHECK_THROWS_WITH_AS(pcaprm::ompl::make_region_prm(so2),

@@ -55,3 +55,11 @@ if(TARGET bench_table1)
            COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:bench_table1>
                    -DWORK=${CMAKE_BINARY_DIR}/shard_merge -P ${CMAKE_CURRENT_LIST_DIR}/shard_merge.cmake)
 endif()
+
+# bench_ompl_peer: OMPL planner names are matched exactly; --probe reports the goal's pocket.
+if(TARGET bench_ompl_peer)
+  pcaprm_cli_error(peer_unknown_planner bench_ompl_peer "unknown OMPL planner prm" --ompl prm --runs 1)
+  add_test(NAME bench_ompl_peer_probe COMMAND bench_ompl_peer --probe 20 --tasks t-object)
+  set_tests_properties(bench_ompl_peer_probe PROPERTIES
+    PASS_REGULAR_EXPRESSION "goal valid 1.*\ngoal +[0-9.]+%")
+endif()

@@ -49,30 +49,45 @@ namespace ob = ::ompl::base;
     const double* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
     return Eigen::Map<const Eigen::VectorXd>(v, static_cast<Eigen::Index>(dim));
 }
-inline void to_state(const Eigen::VectorXd& q, ob::State* s) {
+// A fixed-size configuration (Dim values) from a real-vector state.
+template <int Dim>
+[[nodiscard]] Eigen::Matrix<double, Dim, 1> to_vector(const ob::State* s) {
+    static_assert(Dim > 0, "to_vector<Dim> needs a fixed dimension; to_eigen(s, dim) otherwise");
+    return Eigen::Map<const Eigen::Matrix<double, Dim, 1>>(
+        s->as<ob::RealVectorStateSpace::StateType>()->values);
+}
+template <class Derived>
+void to_state(const Eigen::MatrixBase<Derived>& q, ob::State* s) {
     double* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
     Eigen::Map<Eigen::VectorXd>(v, q.size()) = q;
 }
-// pcaprm's box space with OMPL's bounds.
-[[nodiscard]] inline box_space<> make_box_space(const ob::RealVectorBounds& b) {
+// pcaprm's box space with OMPL's bounds (Dim: the space's dimension, or Eigen::Dynamic).
+template <int Dim = Eigen::Dynamic>
+[[nodiscard]] box_space<Dim> make_box_space(const ob::RealVectorBounds& b) {
     const auto n = static_cast<Eigen::Index>(b.low.size());
-    return box_space<>(Eigen::Map<const Eigen::VectorXd>(b.low.data(), n),
-                       Eigen::Map<const Eigen::VectorXd>(b.high.data(), n));
+    if (Dim != Eigen::Dynamic && n != Dim)
+        throw error(errc::dimension_mismatch, "OMPL bounds have dimension " + std::to_string(n) +
+                                                  ", expected " + std::to_string(Dim));
+    using vector = Eigen::Matrix<double, Dim, 1>;
+    return box_space<Dim>(vector(Eigen::Map<const Eigen::VectorXd>(b.low.data(), n)),
+                          vector(Eigen::Map<const Eigen::VectorXd>(b.high.data(), n)));
 }
 
 // The box space of a real-vector state space (refuses any other kind, by name).
-[[nodiscard]] inline box_space<> box_space_of(const ob::StateSpace& space) {
+template <int Dim = Eigen::Dynamic>
+[[nodiscard]] box_space<Dim> box_space_of(const ob::StateSpace& space) {
     (void)real_vector_dimension(space);
-    return make_box_space(space.as<ob::RealVectorStateSpace>()->getBounds());
+    return make_box_space<Dim>(space.as<ob::RealVectorStateSpace>()->getBounds());
 }
 
-// A pcaprm validity checker over SpaceInformation::isValid (one scratch state, not shared
-// across threads).
+// A pcaprm validity checker over SpaceInformation::isValid, for configurations of any size (one
+// scratch state, not shared across threads).
 class space_information_checker {
 public:
     explicit space_information_checker(const ob::SpaceInformation* si)
         : si_(si), scratch_(si->allocState(), [si](ob::State* s) { si->freeState(s); }) {}
-    [[nodiscard]] bool is_valid(const Eigen::VectorXd& q) const {
+    template <class Derived>
+    [[nodiscard]] bool is_valid(const Eigen::MatrixBase<Derived>& q) const {
         to_state(q, scratch_.get());
         return si_->isValid(scratch_.get());
     }

@@ -58,12 +58,15 @@ inline void log(::ompl::msg::LogLevel level, const std::string& planner, const s
     return p;
 }
 
-template <class Regions = ball_regions<Eigen::VectorXd>, class Strategy = pca_sampling<>>
-requires region_family<Regions, Eigen::VectorXd>
+// Dim: the configuration size the regions and the strategy work on (Eigen::Dynamic, or the state
+// space's dimension for fixed-size configurations such as tx90_sah::configuration).
+template <class Regions = ball_regions<Eigen::VectorXd>, class Strategy = pca_sampling<>,
+          int Dim = Eigen::Dynamic>
+requires region_family<Regions, Eigen::Matrix<double, Dim, 1>>
 class region_prm_planner : public ob::Planner {
 public:
-    using configuration = Eigen::VectorXd;
-    using planner_type = region_prm<box_space<>, space_information_checker, Regions, Strategy>;
+    using configuration = Eigen::Matrix<double, Dim, 1>;
+    using planner_type = region_prm<box_space<Dim>, space_information_checker, Regions, Strategy>;
 
     region_prm_planner(const ob::SpaceInformationPtr& si, Regions regions = Regions(),
                        Strategy strategy = Strategy(),
@@ -71,7 +74,7 @@ public:
                        const std::string& name = "RegionPRM")
         : ob::Planner(si, name), regions_(std::move(regions)), strategy_(std::move(strategy)),
           settings_(params) {
-        (void)real_vector_dimension(*si->getStateSpace()); // refuses other spaces, by name
+        (void)box_space_of<Dim>(*si->getStateSpace()); // refuses other spaces and sizes, by name
         settings_.validate();
         specs_.approximateSolutions = false;
         specs_.multithreaded = false;
@@ -118,7 +121,7 @@ public:
         }
         const std::size_t dim = si_->getStateDimension();
         const configuration init = to_eigen(start, dim), goal = to_eigen(goal_state, dim);
-        space_ = box_space_of(*si_->getStateSpace());
+        space_ = box_space_of<Dim>(*si_->getStateSpace());
         space_information_checker checker(si_.get());
         std::mt19937_64 engine = engine_from_ompl();
         try {
@@ -224,7 +227,7 @@ private:
     Regions regions_;
     Strategy strategy_;
     region_prm_parameters settings_;
-    std::optional<box_space<>> space_; // the planner keeps a pointer to it during a query
+    std::optional<box_space<Dim>> space_; // the planner keeps a pointer to it during a query
     plan_result<configuration> last_;
     std::vector<ob::State*> states_; // the last roadmap's vertices, owned
     std::vector<std::pair<std::size_t, std::size_t>> edges_;
