@@ -24,7 +24,11 @@ if(PCAPRM_WITH_FCL)
 endif()
 
 if(TARGET pcaprm::ompl)
-  pcaprm_add_test(test_ompl SOURCES test_ompl.cpp LIBS pcaprm::ompl)
+  if(PCAPRM_WITH_FCL) # + RegionPRM with the flagship's wrist regions behind OMPL
+    pcaprm_add_test(test_ompl SOURCES test_ompl.cpp test_ompl_grasp.cpp LIBS pcaprm::ompl pcaprm::pcaprm)
+  else()
+    pcaprm_add_test(test_ompl SOURCES test_ompl.cpp LIBS pcaprm::ompl)
+  endif()
 endif()
 
 # A type that misses a concept requirement must fail with a message naming the requirement.
