@@ -14,6 +14,7 @@
 #include <pcaprm/apps/atomic_file.hpp>
 #include <pcaprm/apps/cli.hpp>
 #include <pcaprm/apps/grasp_cli.hpp>
+#include <pcaprm/apps/scene_file.hpp>
 
 #include <algorithm>
 #include <cstdint>
@@ -21,6 +22,7 @@
 #include <iostream>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -74,11 +76,12 @@ nlohmann::json path_json(const pcaprm::tasks::task& t, const path_type& path,
     j["base"] = {{"position", vec_json(t.base.position)}, {"yaw", t.base.yaw}};
     nlohmann::json obs = nlohmann::json::array();
     for (const auto& o : t.obstacles) {
-        obs.push_back({{"name", std::string(o.name)},
-                       {"kind", o.kind == pcaprm::tasks::obstacle_kind::box ? "box" : "cylinder"},
+        obs.push_back({{"name", o.name},
+                       {"kind", pcaprm::tasks::to_string(o.kind)},
                        {"dims", vec_json(o.dims)},
                        {"centre", vec_json(o.centre)},
-                       {"yaw", o.yaw}});
+                       {"axis", vec_json(o.axis)},
+                       {"angle", o.angle}});
     }
     j["scene"] = {{"obstacles", obs}};
     nlohmann::json wps = nlohmann::json::array();
@@ -102,24 +105,30 @@ int main(int argc, char** argv) {
     CLI::App app{"Plan a grasp for the TX90 + SAH hand with the adaptive PCA-based PRM "
                  "(Rosell et al. 2013) or a baseline sampler."};
     std::string task_name = "t-object", sampler_name = "pca", level_name = "full", out_file,
-                profile_name = "strict";
+                profile_name = "strict", scene_path;
     std::uint64_t seed = 1;
     int smooth = 0;
     std::vector<std::string> settings; // --set and the named planner flags, in order
     const auto names = [](const auto& list) {
         return std::vector<std::string>(std::begin(list), std::end(list));
     };
-    app.add_option("--task", task_name, "Task")
-        ->check(CLI::IsMember(names(pcaprm::tasks::task_names)))
-        ->capture_default_str();
+    auto* task_option = app.add_option("--task", task_name, "Built-in task")
+                            ->check(CLI::IsMember(names(pcaprm::tasks::task_names)))
+                            ->capture_default_str();
+    app.add_option("--scene", scene_path,
+                   "Plan the scene and query of this file (docs/scene-format.md) instead of a "
+                   "built-in task; its planner section applies before the flags")
+        ->excludes(task_option);
     app.add_option("--sampler", sampler_name, "Sampler in the V_S slot")
         ->check(CLI::IsMember(names(sampler_kind_names)))
         ->capture_default_str();
-    app.add_option("--profile", profile_name,
-                   "Parameter profile: strict (ours, best measured), paper (the text's values), "
-                   "kautham-2013 (the authors' files and local planner); flags override it")
-        ->check(CLI::IsMember(names(grasp_profile_names)))
-        ->capture_default_str();
+    auto* profile_option =
+        app.add_option(
+               "--profile", profile_name,
+               "Parameter profile: strict (ours, best measured), paper (the text's values), "
+               "kautham-2013 (the authors' files and local planner); flags override it")
+            ->check(CLI::IsMember(names(grasp_profile_names)))
+            ->capture_default_str();
     using pcaprm::apps::count_in;
     app.add_option("--seed", seed, "Seed of the std::mt19937_64 used for every draw")
         ->check(count_in(0))
@@ -133,13 +142,37 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     app.add_option("--out", out_file,
                    "Write the path (controls, joints, flange) and scene as JSON, if verified");
-    const auto task_of = [&] { return *pcaprm::tasks::task_by_name(task_name); };
+    pcaprm::tasks::task task;
     grasp_options opt;
     try {
         app.parse(argc, argv);
-        opt = pcaprm::apps::options_with_settings(*grasp_profile_from_name(profile_name), task_of(),
-                                                  *sampler_kind_from_name(sampler_name), settings);
+        std::vector<std::string> all_settings;
+        if (!scene_path.empty()) {
+            auto scene = pcaprm::apps::load_scene(scene_path);
+            task = std::move(scene.task);
+            task_name = task.name;
+            if (scene.profile && profile_option->count() == 0) profile_name = *scene.profile;
+            for (const auto& x : scene.settings)
+                all_settings.push_back(x);
+        } else {
+            task = *pcaprm::tasks::task_by_name(task_name);
+        }
+        all_settings.insert(all_settings.end(), settings.begin(), settings.end());
+        opt = pcaprm::apps::options_with_settings(*grasp_profile_from_name(profile_name), task,
+                                                  *sampler_kind_from_name(sampler_name),
+                                                  all_settings);
         opt.level = *self_collision_from_name(level_name);
+        // A colliding start or goal is named now, with what it collides with.
+        auto checker = make_tx90_sah_checker(task, opt.level);
+        for (const auto& [what, q] : {std::pair{"init", task.init}, std::pair{"goal", task.goal}}) {
+            if (checker.is_valid(q)) continue;
+            const auto c = checker.closest(q);
+            throw pcaprm::error(
+                pcaprm::errc::invalid_parameter,
+                (scene_path.empty() ? "task " + task_name : scene_path) + ": /query/" + what +
+                    ": in collision: robot shape '" + std::string(c.robot_shape) + "' with " +
+                    (c.self ? "robot shape '" : "obstacle '") + std::string(c.other_shape) + "'");
+        }
         // A missing or unwritable folder is found now, not after planning.
         if (!out_file.empty()) pcaprm::apps::check_output_file(out_file);
     } catch (const CLI::CallForHelp& e) {
@@ -152,7 +185,6 @@ int main(int argc, char** argv) {
         return 2;
     }
 
-    const auto task = task_of();
     const auto kind = *sampler_kind_from_name(sampler_name);
     std::mt19937_64 rng(seed);
     pcaprm::plan_result<configuration> r;

@@ -16,11 +16,14 @@ pcaprm_add_test(test_planner SOURCES test_prm.cpp test_errors.cpp test_baselines
 # The statistical narrow-passage tests (tens of seconds): not part of the sanitizer run.
 pcaprm_add_test(test_narrow_passage SOURCES test_narrow_passage.cpp LIBS pcaprm::core)
 if(PCAPRM_WITH_FCL)
-  foreach(t robot collision hand_arm profiles)
-    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.cpp)
-      pcaprm_add_test(test_${t} SOURCES test_${t}.cpp LIBS pcaprm::pcaprm)
-    endif()
+  foreach(t robot collision hand_arm)
+    pcaprm_add_test(test_${t} SOURCES test_${t}.cpp LIBS pcaprm::pcaprm)
   endforeach()
+  # The application layer: profiles, settings, scene files (reads data/tasks of the source tree).
+  find_package(nlohmann_json 3 REQUIRED)
+  pcaprm_add_test(test_profiles SOURCES test_profiles.cpp test_scene_file.cpp
+                  LIBS pcaprm::pcaprm nlohmann_json::nlohmann_json CLI11::CLI11)
+  target_compile_definitions(test_profiles PRIVATE PCAPRM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
 if(TARGET pcaprm::ompl)

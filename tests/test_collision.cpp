@@ -201,7 +201,8 @@ TEST_CASE("task scenes match the Kautham files") {
     CHECK(corner.y() == doctest::Approx(1.160).epsilon(1e-3));
     const auto y = tasks::yellow_can();
     CHECK(y.obstacles.size() == 10);
-    CHECK(find(y, "stick").yaw == doctest::Approx(35.0 * std::numbers::pi / 180.0));
+    CHECK(find(y, "stick").angle == doctest::Approx(35.0 * std::numbers::pi / 180.0));
+    CHECK(find(y, "stick").axis == Eigen::Vector3d::UnitZ());
     CHECK(find(y, "table").centre.z() + find(y, "table").dims.z() / 2 == doctest::Approx(0.5));
     CHECK(find(y, "yellow-can").dims.x() == doctest::Approx(0.0317));
     CHECK(y.paper.delta_r == doctest::Approx(0.150));

@@ -63,3 +63,61 @@ if(TARGET bench_ompl_peer)
   set_tests_properties(bench_ompl_peer_probe PROPERTIES
     PASS_REGULAR_EXPRESSION "goal valid 1.*\ngoal +[0-9.]+%")
 endif()
+
+# Bad scene files (tests/data/bad_scenes): one line naming the file, the JSON pointer of the field
+# and what is wrong; exit code 2; no output file (--out is given and must not be written).
+set(_bad ${PROJECT_SOURCE_DIR}/tests/data/bad_scenes)
+foreach(case
+    "not_json|not_json.json: not valid JSON: parse error at line 2, column 1: syntax error"
+    "nan_number|nan_number.json: not valid JSON: parse error at line 1, column [0-9]+: .*last read: '.yaw_deg.: N' .NaN and Inf are not JSON numbers"
+    "huge_number|huge_number.json: not valid JSON: number overflow parsing '1e999' .not a finite double"
+    "missing_format|missing_format.json: /: missing field 'format'"
+    "wrong_format|wrong_format.json: /format: must be .pcaprm-scene/1"
+    "missing_obstacles|missing_obstacles.json: /: missing field 'obstacles'"
+    "obstacles_not_array|obstacles_not_array.json: /obstacles: expected an array of obstacles"
+    "unknown_shape|unknown_shape.json: /obstacles/0/shape: unknown shape 'cone' .box, cylinder, sphere"
+    "negative_size|negative_size.json: /obstacles/0/size/1: must be a finite number > 0, got -0.1"
+    "zero_radius|zero_radius.json: /obstacles/1/radius: must be a finite number > 0, got 0"
+    "wrong_type|wrong_type.json: /obstacles/1/radius: expected a number, got string"
+    "controls_length|controls_length.json: /query/goal/controls: expected an array of 11 numbers, got 10"
+    "controls_out_of_range|controls_out_of_range.json: /query/goal/controls/3: 1.5 is outside the controls' range .0, 1."
+    "arm_deg_out_of_limits|arm_deg_out_of_limits.json: /query/init/arm_deg/1: 170 deg is outside joint 2's limits .-130, 147.5. deg"
+    "unknown_field|unknown_field.json: /obstacle: unknown field 'obstacle'"
+    "duplicate_name|duplicate_name.json: /obstacles/1/name: duplicate obstacle name 'floor'"
+    "zero_quaternion|zero_quaternion.json: /obstacles/0/pose/rotation/quaternion_xyzw: must not be zero"
+    "goal_in_collision|goal_in_collision.json: /query/goal: in collision: robot shape '[^']+' with obstacle 'intruder'"
+    "bad_setting|bad_setting.json: /planner/settings/k_vs: setting k_vs: '-1' is not an integer"
+    "unknown_profile|unknown_profile.json: /planner/profile: unknown profile 'fastest'"
+    "two_goal_forms|two_goal_forms.json: /query/goal: give either controls or arm_deg with hand"
+    "missing_file|no_such_scene.json: cannot read the file")
+  string(REPLACE "|" ";" _c "${case}")
+  list(GET _c 0 _name)
+  list(GET _c 1 _regex)
+  string(REGEX MATCH "^[a-z_]+\\.json" _file "${_regex}")
+  pcaprm_cli_error(scene_${_name} ${_demo} "${_regex}" --scene ${_bad}/${_file}
+                   --out ${CMAKE_BINARY_DIR}/bad_scene_out.json)
+  if(TEST cli_scene_${_name})
+    set_tests_properties(cli_scene_${_name} PROPERTIES FAIL_REGULAR_EXPRESSION "path written")
+  endif()
+endforeach()
+
+# A shipped task file plans exactly the built-in task's run (seed 3; every JSON field but time).
+if(TARGET ${_demo})
+  foreach(t t-object yellow-can)
+    add_test(NAME scene_file_plans_like_task_${t}
+             COMMAND ${CMAKE_COMMAND} -DDEMO=$<TARGET_FILE:${_demo}>
+                     -DSCENE=${PROJECT_SOURCE_DIR}/data/tasks/${t}.json -DTASK=${t}
+                     -P ${CMAKE_CURRENT_LIST_DIR}/scene_same_run.cmake)
+  endforeach()
+endif()
+
+# The shipped task files and the documented example follow data/scene.schema.json (Debian's
+# python3-jsonschema; skipped where it is missing).
+execute_process(COMMAND python3 -c "import jsonschema" RESULT_VARIABLE _no_jsonschema
+                OUTPUT_QUIET ERROR_QUIET)
+if(_no_jsonschema EQUAL 0)
+  add_test(NAME scene_files_follow_schema
+           COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/cmake/check_schema.py
+                   ${PROJECT_SOURCE_DIR}/data/scene.schema.json ${PROJECT_SOURCE_DIR}/data/tasks
+                   ${PROJECT_SOURCE_DIR}/docs/scene-format.md)
+endif()

@@ -310,7 +310,7 @@ public:
             scene_.push_back(make_placed(p));
             scene_.back().tf = p.pose;
             scene_.back().update_bounds();
-            scene_name_.push_back(p.name);
+            scene_name_.emplace_back(p.name);
         }
         // Shape-level pairs: robot x scene first (hand first), then self pairs in the given order.
         for (const auto& ex : exclusions)
@@ -446,7 +446,7 @@ private:
     std::vector<Eigen::Isometry3d> robot_offset_;
     std::vector<std::string_view> robot_name_;
     std::vector<detail::placed> scene_;
-    std::vector<std::string_view> scene_name_;
+    std::vector<std::string> scene_name_; // owned: scene names may come from a file
     std::vector<shape_pair> pairs_;
     fcl::CollisionRequestd request_;
     fcl::CollisionResultd result_;

@@ -249,10 +249,17 @@ using tx90_sah_checker = collision::fcl_checker<tx90_sah>;
 [[nodiscard]] inline std::vector<collision::primitive> task_scene(const tasks::task& t) {
     std::vector<collision::primitive> out;
     for (const auto& o : t.obstacles) {
-        if (o.kind == tasks::obstacle_kind::box)
+        switch (o.kind) {
+        case tasks::obstacle_kind::box:
             out.push_back(collision::primitive::box(o.dims, o.pose(), o.name));
-        else
+            break;
+        case tasks::obstacle_kind::cylinder:
             out.push_back(collision::primitive::cylinder(o.dims.x(), o.dims.z(), o.pose(), o.name));
+            break;
+        case tasks::obstacle_kind::sphere:
+            out.push_back(collision::primitive::sphere(o.dims.x(), o.centre, o.name));
+            break;
+        }
     }
     out.push_back(geometry_detail::base_obstacle(t.base.isometry()));
     return out;

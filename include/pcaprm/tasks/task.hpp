@@ -17,6 +17,7 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -25,22 +26,39 @@ namespace pcaprm::tasks {
 // ---------------------------------------------------------------------------------------------
 // Data types
 
-enum class obstacle_kind { box, cylinder };
+enum class obstacle_kind { box, cylinder, sphere };
+
+[[nodiscard]] constexpr const char* to_string(obstacle_kind k) noexcept {
+    switch (k) {
+    case obstacle_kind::box:
+        return "box";
+    case obstacle_kind::cylinder:
+        return "cylinder";
+    case obstacle_kind::sphere:
+        return "sphere";
+    }
+    return "unknown";
+}
 
 // A world-placed primitive. Box: `dims` are the full side lengths along its local x, y, z.
 // Cylinder: dims.x() is the radius, dims.z() the height, axis along local z (dims.y() unused).
-// Every obstacle of these scenes is upright: its pose is a translation plus a rotation about z.
+// Sphere: dims.x() is the radius. Orientation: `angle` [rad] about the unit `axis` (the paper's
+// scenes are upright: rotations about z).
 struct obstacle {
     obstacle_kind kind = obstacle_kind::box;
     Eigen::Vector3d dims = Eigen::Vector3d::Zero();
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-    double yaw = 0.0;
-    std::string_view name;
+    double angle = 0.0;
+    std::string name;
+    Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
 
+    [[nodiscard]] Eigen::Matrix3d rotation() const {
+        return Eigen::AngleAxisd(angle, axis).matrix();
+    }
     [[nodiscard]] Eigen::Isometry3d pose() const {
         Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
         t.translation() = centre;
-        t.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).matrix();
+        t.linear() = rotation();
         return t;
     }
 };
@@ -74,7 +92,7 @@ struct planner_params {
 using controls = Eigen::Matrix<double, 11, 1>;
 
 struct task {
-    std::string_view name;
+    std::string name;
     base_pose base;
     std::vector<obstacle> obstacles;
     controls init = controls::Constant(0.5);
@@ -176,12 +194,12 @@ inline constexpr std::array<double, 11> can_goal{0.271, 0.597, 0.81,  0.477, 0.3
 
 [[nodiscard]] inline obstacle make_box(const box_mm& b, double yaw = 0.0) {
     return {obstacle_kind::box, Eigen::Vector3d(b.sx, b.sy, b.sz) * mm,
-            Eigen::Vector3d(b.cx, b.cy, b.cz) * mm, yaw, b.name};
+            Eigen::Vector3d(b.cx, b.cy, b.cz) * mm, yaw, std::string(b.name)};
 }
 
 [[nodiscard]] inline obstacle make_can(const can_mm& c) {
     return {obstacle_kind::cylinder, Eigen::Vector3d(can_radius, can_radius, can_height) * mm,
-            Eigen::Vector3d(c.cx, c.cy, c.cz) * mm, 0.0, c.name};
+            Eigen::Vector3d(c.cx, c.cy, c.cz) * mm, 0.0, std::string(c.name)};
 }
 
 [[nodiscard]] inline controls make_controls(const std::array<double, 11>& a) {

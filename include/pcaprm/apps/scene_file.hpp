@@ -1,0 +1,377 @@
+#pragma once
+// Scene and query files of the hand-arm planner (docs/scene-format.md, data/scene.schema.json):
+// the robot base, the obstacles, the query and planner settings as JSON, read into a
+// tasks::task. Every error names the file, the JSON pointer of the field and what is wrong:
+//
+//   pcaprm: invalid parameter: shelf.json: /obstacles/3/size/1: must be a finite number > 0
+//
+// Needs nlohmann-json (not part of pcaprm::core).
+#include <cmath>
+#include <cstddef>
+#include <fstream>
+#include <numbers>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
+
+#include "pcaprm/apps/grasp_profiles.hpp"
+#include "pcaprm/error.hpp"
+#include "pcaprm/robots/tx90.hpp"
+#include "pcaprm/robots/tx90_sah.hpp"
+#include "pcaprm/tasks/task.hpp"
+
+namespace pcaprm::apps {
+
+inline constexpr const char* scene_format = "pcaprm-scene/1";
+
+// What a scene file describes: the task (base, obstacles, query) and the planner's profile and
+// settings (apply_setting keys, applied after the profile).
+struct scene_file {
+    tasks::task task;
+    std::optional<std::string> profile;
+    std::vector<std::string> settings; // "key=value"
+};
+
+namespace scene_detail {
+
+using json = nlohmann::json;
+
+// A number as people write it: 1.5, 170, -0.1 (6 significant digits).
+[[nodiscard]] inline std::string num(double x) {
+    std::ostringstream s;
+    s << x;
+    return s.str();
+}
+
+// The reader of one file: every check throws with the file and the JSON pointer.
+class reader {
+public:
+    explicit reader(std::string file) : file_(std::move(file)) {}
+
+    [[noreturn]] void fail(const std::string& at, const std::string& what) const {
+        throw error(errc::invalid_parameter, file_ + ": " + (at.empty() ? "/" : at) + ": " + what);
+    }
+
+    [[nodiscard]] const json& field(const json& obj, const std::string& at,
+                                    const std::string& key) const {
+        if (!obj.is_object()) fail(at, "expected an object");
+        const auto it = obj.find(key);
+        if (it == obj.end()) fail(at, "missing field '" + key + "'");
+        return *it;
+    }
+    // Refuses keys the format does not define (a typo would otherwise be ignored).
+    void only(const json& obj, const std::string& at,
+              std::initializer_list<const char*> keys) const {
+        if (!obj.is_object()) fail(at, "expected an object");
+        for (const auto& [k, v] : obj.items()) {
+            bool known = false;
+            for (const char* x : keys)
+                known = known || k == x;
+            if (!known) fail(at + "/" + k, "unknown field '" + k + "'");
+        }
+    }
+    [[nodiscard]] double number(const json& v, const std::string& at) const {
+        if (!v.is_number()) fail(at, "expected a number, got " + type_name(v));
+        const double x = v.get<double>();
+        if (!std::isfinite(x)) fail(at, "must be a finite number");
+        return x;
+    }
+    [[nodiscard]] double positive(const json& v, const std::string& at) const {
+        const double x = number(v, at);
+        if (!(x > 0.0)) fail(at, "must be a finite number > 0, got " + v.dump());
+        return x;
+    }
+    [[nodiscard]] std::string text(const json& v, const std::string& at) const {
+        if (!v.is_string()) fail(at, "expected a string, got " + type_name(v));
+        return v.get<std::string>();
+    }
+    template <int N>
+    [[nodiscard]] Eigen::Matrix<double, N, 1> vector(const json& v, const std::string& at) const {
+        if (!v.is_array() || v.size() != static_cast<std::size_t>(N))
+            fail(at, "expected an array of " + std::to_string(N) + " numbers" +
+                         (v.is_array() ? ", got " + std::to_string(v.size()) : ""));
+        Eigen::Matrix<double, N, 1> out;
+        for (int i = 0; i < N; ++i)
+            out(i) = number(v[static_cast<std::size_t>(i)], at + "/" + std::to_string(i));
+        return out;
+    }
+    // {"axis": [3], "angle": rad | "angle_deg": deg} or {"quaternion_xyzw": [4]}, as axis-angle.
+    [[nodiscard]] Eigen::AngleAxisd rotation(const json& v, const std::string& at) const {
+        only(v, at, {"axis", "angle", "angle_deg", "quaternion_xyzw"});
+        if (v.contains("quaternion_xyzw")) {
+            if (v.size() != 1) fail(at, "give either quaternion_xyzw or axis with angle");
+            const Eigen::Vector4d q = vector<4>(v["quaternion_xyzw"], at + "/quaternion_xyzw");
+            if (!(q.norm() > 1e-9)) fail(at + "/quaternion_xyzw", "must not be zero");
+            return Eigen::AngleAxisd(Eigen::Quaterniond(q(3), q(0), q(1), q(2)).normalized());
+        }
+        const Eigen::Vector3d axis = vector<3>(field(v, at, "axis"), at + "/axis");
+        if (!(axis.norm() > 1e-9)) fail(at + "/axis", "must not be zero");
+        if (v.contains("angle") == v.contains("angle_deg"))
+            fail(at, "give exactly one of angle [rad] and angle_deg");
+        // Degrees convert as the built-in tables do (deg * (pi / 180)).
+        const double angle = v.contains("angle") ? number(v["angle"], at + "/angle")
+                                                 : number(v["angle_deg"], at + "/angle_deg") *
+                                                       (std::numbers::pi / 180.0);
+        return Eigen::AngleAxisd(angle, axis.normalized());
+    }
+    [[nodiscard]] const std::string& file() const noexcept { return file_; }
+
+private:
+    [[nodiscard]] static std::string type_name(const json& v) { return v.type_name(); }
+    std::string file_;
+};
+
+// N controls, each in [0, 1].
+template <int N>
+[[nodiscard]] Eigen::Matrix<double, N, 1> unit_controls(const reader& r, const json& v,
+                                                        const std::string& at) {
+    const Eigen::Matrix<double, N, 1> c = r.vector<N>(v, at);
+    for (int i = 0; i < N; ++i)
+        if (c(i) < 0.0 || c(i) > 1.0)
+            r.fail(at + "/" + std::to_string(i),
+                   num(c(i)) + " is outside the controls' range [0, 1]");
+    return c;
+}
+
+// A configuration: {"controls": [11 in [0, 1]]} or {"arm_deg": [6 joint angles], "hand": [5]}.
+[[nodiscard]] inline tasks::controls query_configuration(const reader& r, const json& v,
+                                                         const std::string& at) {
+    r.only(v, at, {"controls", "arm_deg", "hand"});
+    if (v.contains("controls")) {
+        if (v.size() != 1) r.fail(at, "give either controls or arm_deg with hand");
+        return unit_controls<11>(r, v["controls"], at + "/controls");
+    }
+    const Eigen::Matrix<double, 6, 1> deg = r.vector<6>(r.field(v, at, "arm_deg"), at + "/arm_deg");
+    robots::tx90::vector6 q;
+    for (int i = 0; i < 6; ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        q(i) = deg(i) * (std::numbers::pi / 180.0);
+        if (q(i) < robots::tx90::lower[k] || q(i) > robots::tx90::upper[k])
+            r.fail(at + "/arm_deg/" + std::to_string(i),
+                   num(deg(i)) + " deg is outside joint " + std::to_string(i + 1) + "'s limits [" +
+                       num(robots::tx90::lower[k] * 180.0 / std::numbers::pi) + ", " +
+                       num(robots::tx90::upper[k] * 180.0 / std::numbers::pi) + "] deg");
+    }
+    tasks::controls c;
+    c.head<6>() = robots::tx90_sah::arm_controls(q);
+    c.tail<5>() = unit_controls<5>(r, r.field(v, at, "hand"), at + "/hand");
+    return c;
+}
+
+[[nodiscard]] inline tasks::obstacle obstacle(const reader& r, const json& v,
+                                              const std::string& at) {
+    tasks::obstacle o;
+    o.name = r.text(r.field(v, at, "name"), at + "/name");
+    if (o.name.empty()) r.fail(at + "/name", "must not be empty");
+    const std::string shape = r.text(r.field(v, at, "shape"), at + "/shape");
+    const json& pose = r.field(v, at, "pose");
+    r.only(pose, at + "/pose", {"position", "rotation"});
+    o.centre = r.vector<3>(r.field(pose, at + "/pose", "position"), at + "/pose/position");
+    if (pose.contains("rotation")) {
+        const Eigen::AngleAxisd aa = r.rotation(pose["rotation"], at + "/pose/rotation");
+        o.axis = aa.axis();
+        o.angle = aa.angle();
+    }
+    if (shape == "box") {
+        r.only(v, at, {"name", "shape", "size", "pose"});
+        o.kind = tasks::obstacle_kind::box;
+        const json& size = r.field(v, at, "size");
+        (void)r.vector<3>(size, at + "/size");
+        for (int i = 0; i < 3; ++i)
+            o.dims(i) =
+                r.positive(size[static_cast<std::size_t>(i)], at + "/size/" + std::to_string(i));
+    } else if (shape == "cylinder") {
+        r.only(v, at, {"name", "shape", "radius", "height", "pose"});
+        o.kind = tasks::obstacle_kind::cylinder;
+        const double radius = r.positive(r.field(v, at, "radius"), at + "/radius");
+        o.dims =
+            Eigen::Vector3d(radius, radius, r.positive(r.field(v, at, "height"), at + "/height"));
+    } else if (shape == "sphere") {
+        r.only(v, at, {"name", "shape", "radius", "pose"});
+        o.kind = tasks::obstacle_kind::sphere;
+        const double radius = r.positive(r.field(v, at, "radius"), at + "/radius");
+        o.dims = Eigen::Vector3d(radius, radius, radius);
+    } else {
+        r.fail(at + "/shape", "unknown shape '" + shape + "' (box, cylinder, sphere)");
+    }
+    return o;
+}
+
+// A setting's value as apply_setting text: numbers in full precision, booleans, strings.
+[[nodiscard]] inline std::string setting_text(const reader& r, const json& v,
+                                              const std::string& at) {
+    if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
+    if (v.is_string()) return v.get<std::string>();
+    if (v.is_number_integer()) return v.dump();
+    if (v.is_number()) {
+        std::ostringstream s;
+        s.precision(17);
+        s << r.number(v, at);
+        return s.str();
+    }
+    r.fail(at, "expected a number, a boolean or a string, got " + std::string(v.type_name()));
+}
+
+} // namespace scene_detail
+
+// Reads a parsed scene file; `file` names it in errors.
+[[nodiscard]] inline scene_file parse_scene(const nlohmann::json& j, const std::string& file) {
+    using namespace scene_detail;
+    const reader r(file);
+    r.only(j, "", {"format", "name", "robot", "obstacles", "query", "planner"});
+    if (r.text(r.field(j, "", "format"), "/format") != scene_format)
+        r.fail("/format", "must be \"" + std::string(scene_format) + "\"");
+    scene_file s;
+    s.task.name = r.text(r.field(j, "", "name"), "/name");
+    if (s.task.name.empty()) r.fail("/name", "must not be empty");
+
+    const json& robot = r.field(j, "", "robot");
+    r.only(robot, "/robot", {"model", "base"});
+    if (r.text(r.field(robot, "/robot", "model"), "/robot/model") != "tx90-sah")
+        r.fail("/robot/model", "unknown robot (tx90-sah)");
+    const json& base = r.field(robot, "/robot", "base");
+    r.only(base, "/robot/base", {"position", "yaw", "yaw_deg"});
+    s.task.base.position =
+        r.vector<3>(r.field(base, "/robot/base", "position"), "/robot/base/position");
+    if (base.contains("yaw") == base.contains("yaw_deg"))
+        r.fail("/robot/base", "give exactly one of yaw [rad] and yaw_deg");
+    s.task.base.yaw = base.contains("yaw") ? r.number(base["yaw"], "/robot/base/yaw")
+                                           : r.number(base["yaw_deg"], "/robot/base/yaw_deg") *
+                                                 (std::numbers::pi / 180.0);
+
+    const json& obstacles = r.field(j, "", "obstacles");
+    if (!obstacles.is_array()) r.fail("/obstacles", "expected an array of obstacles");
+    std::set<std::string> names;
+    for (std::size_t i = 0; i < obstacles.size(); ++i) {
+        const std::string at = "/obstacles/" + std::to_string(i);
+        s.task.obstacles.push_back(obstacle(r, obstacles[i], at));
+        if (!names.insert(s.task.obstacles.back().name).second)
+            r.fail(at + "/name", "duplicate obstacle name '" + s.task.obstacles.back().name + "'");
+    }
+
+    const json& query = r.field(j, "", "query");
+    r.only(query, "/query", {"init", "goal"});
+    s.task.init = query_configuration(r, r.field(query, "/query", "init"), "/query/init");
+    s.task.goal = query_configuration(r, r.field(query, "/query", "goal"), "/query/goal");
+
+    if (j.contains("planner")) {
+        const json& p = j["planner"];
+        r.only(p, "/planner", {"profile", "settings"});
+        if (p.contains("profile")) {
+            s.profile = r.text(p["profile"], "/planner/profile");
+            if (!grasp_profile_from_name(*s.profile))
+                r.fail("/planner/profile",
+                       "unknown profile '" + *s.profile + "' (strict, paper, kautham-2013)");
+        }
+        if (p.contains("settings")) {
+            const json& set = p["settings"];
+            if (!set.is_object()) r.fail("/planner/settings", "expected an object of key: value");
+            grasp_options scratch; // each setting is checked where it is written
+            for (const auto& [k, v] : set.items()) {
+                const std::string at = "/planner/settings/" + k;
+                s.settings.push_back(k + "=" + setting_text(r, v, at));
+                try {
+                    apply_setting(s.settings.back(), scratch);
+                } catch (const error& e) {
+                    const std::string prefix =
+                        std::string("pcaprm: ") + pcaprm::to_string(e.code()) + ": ";
+                    const std::string what = e.what();
+                    r.fail(at, what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what);
+                }
+            }
+        }
+    }
+    // The paper's parameters (Table 1) for the planner's defaults; profiles override them.
+    s.task.paper = tasks::detail::paper_params;
+    s.task.original_file = tasks::detail::paper_params;
+    return s;
+}
+
+// Reads a scene file from disk.
+[[nodiscard]] inline scene_file load_scene(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw error(errc::io_error, path + ": cannot read the file");
+    nlohmann::json j;
+    try {
+        j = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::parse_error& e) {
+        std::string why = e.what(); // "[json.exception.parse_error.101] parse error at line ..."
+        if (const auto end = why.find("] "); end != std::string::npos) why = why.substr(end + 2);
+        throw error(errc::invalid_parameter,
+                    path + ": not valid JSON: " + why + " (NaN and Inf are not JSON numbers)");
+    } catch (const nlohmann::json::out_of_range& e) { // 1e999: no double holds it
+        const std::string what = e.what();
+        const auto number = what.find("number overflow");
+        throw error(errc::invalid_parameter,
+                    path + ": not valid JSON: " +
+                        (number == std::string::npos ? what : what.substr(number)) +
+                        " (not a finite double)");
+    }
+    return parse_scene(j, path);
+}
+
+// A task as a scene file (the writer of data/tasks/; parse_scene(to_scene_json(t)) == t), fields
+// in the documented order, numbers in round-trip precision.
+[[nodiscard]] inline nlohmann::ordered_json to_scene_json(const tasks::task& t) {
+    using json = nlohmann::ordered_json;
+    const auto vec = [](const auto& v) {
+        json a = json::array();
+        for (Eigen::Index i = 0; i < v.size(); ++i)
+            a.push_back(v(i));
+        return a;
+    };
+    json obs = json::array();
+    for (const auto& o : t.obstacles) {
+        json x = {{"name", o.name}, {"shape", tasks::to_string(o.kind)}};
+        switch (o.kind) {
+        case tasks::obstacle_kind::box:
+            x["size"] = vec(o.dims);
+            break;
+        case tasks::obstacle_kind::cylinder:
+            x["radius"] = o.dims.x();
+            x["height"] = o.dims.z();
+            break;
+        case tasks::obstacle_kind::sphere:
+            x["radius"] = o.dims.x();
+            break;
+        }
+        json pose = {{"position", vec(o.centre)}};
+        if (o.angle != 0.0) pose["rotation"] = {{"axis", vec(o.axis)}, {"angle", o.angle}};
+        x["pose"] = pose;
+        obs.push_back(x);
+    }
+    return {
+        {"format", scene_format},
+        {"name", t.name},
+        {"robot",
+         {{"model", "tx90-sah"},
+          {"base", {{"position", vec(t.base.position)}, {"yaw", t.base.yaw}}}}},
+        {"obstacles", obs},
+        {"query", {{"init", {{"controls", vec(t.init)}}}, {"goal", {{"controls", vec(t.goal)}}}}}};
+}
+
+// The text of a scene file: one line per top-level field, per obstacle and per configuration.
+[[nodiscard]] inline std::string scene_text(const tasks::task& t) {
+    const auto j = to_scene_json(t);
+    std::string out = "{\n";
+    const auto field = [&](const char* key, const std::string& value, bool last = false) {
+        out += " \"" + std::string(key) + "\": " + value + (last ? "\n" : ",\n");
+    };
+    field("format", j["format"].dump());
+    field("name", j["name"].dump());
+    field("robot", j["robot"].dump());
+    out += " \"obstacles\": [\n";
+    for (std::size_t i = 0; i < j["obstacles"].size(); ++i)
+        out += "  " + j["obstacles"][i].dump() + (i + 1 < j["obstacles"].size() ? ",\n" : "\n");
+    out += " ],\n \"query\": {\n  \"init\": " + j["query"]["init"].dump() +
+           ",\n  \"goal\": " + j["query"]["goal"].dump() + "\n }\n}\n";
+    return out;
+}
+
+} // namespace pcaprm::apps

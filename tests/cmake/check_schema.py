@@ -1,0 +1,31 @@
+"""Validates the shipped task files and the first JSON example of docs/scene-format.md against
+data/scene.schema.json, and checks that the schema refuses a few files the reader refuses.
+Usage: check_schema.py SCHEMA TASKS_DIR SCENE_FORMAT_MD"""
+import copy
+import json
+import pathlib
+import re
+import sys
+
+import jsonschema
+
+schema = json.loads(pathlib.Path(sys.argv[1]).read_text())
+validator = jsonschema.Draft202012Validator(schema)
+files = sorted(pathlib.Path(sys.argv[2]).glob("*.json"))
+assert files, "no task files"
+docs = pathlib.Path(sys.argv[3]).read_text()
+example = json.loads(re.search(r"```json\n(.*?)```", docs, re.S).group(1))
+good = [(str(f), json.loads(f.read_text())) for f in files] + [("docs example", example)]
+for name, scene in good:
+    errors = list(validator.iter_errors(scene))
+    assert not errors, f"{name}: {errors[0].message} at {list(errors[0].path)}"
+# The schema refuses what the reader refuses.
+bad = []
+s = copy.deepcopy(example); s["obstacles"][0]["shape"] = "cone"; bad.append(("unknown shape", s))
+s = copy.deepcopy(example); s["obstacles"][0]["size"][1] = -0.1; bad.append(("negative size", s))
+s = copy.deepcopy(example); s["query"]["goal"]["controls"][3] = 1.5; bad.append(("control > 1", s))
+s = copy.deepcopy(example); s["obstacle"] = s.pop("obstacles"); bad.append(("unknown field", s))
+s = copy.deepcopy(example); s["robot"]["base"]["yaw"] = 1.0; bad.append(("yaw and yaw_deg", s))
+for name, scene in bad:
+    assert list(validator.iter_errors(scene)), f"the schema accepts a scene with a {name}"
+print(f"{len(good)} scene files follow the schema; {len(bad)} bad ones are refused")
