@@ -213,11 +213,7 @@ template <class T>
     if (!task) throw std::invalid_argument("unknown task " + j.task);
     if (!kind) throw std::invalid_argument("unknown sampler " + j.sampler);
     if (!profile) throw std::invalid_argument("unknown profile " + j.profile);
-    grasp_options o = profile_options(*profile, *task, *kind);
-    for (const auto& s : j.settings)
-        apply_setting(s, o);
-    o.prm.validate();
-    return o;
+    return options_with_settings(*profile, *task, *kind, j.settings);
 }
 
 // A job with its effective k_VS, k_MS and budget filled in from its options; explicit values

@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <random>
 #include <string>
 #include <utility>
@@ -144,6 +145,7 @@ int main(int argc, char** argv) {
                    "Write the path (controls, joints, flange) and scene as JSON, if verified");
     pcaprm::tasks::task task;
     grasp_options opt;
+    std::optional<tx90_sah_checker> checker; // built once: the start/goal check, then planning
     try {
         app.parse(argc, argv);
         std::vector<std::string> all_settings;
@@ -163,10 +165,10 @@ int main(int argc, char** argv) {
                                                   all_settings);
         opt.level = *self_collision_from_name(level_name);
         // A colliding start or goal is named now, with what it collides with.
-        auto checker = make_tx90_sah_checker(task, opt.level);
+        checker.emplace(make_tx90_sah_checker(task, opt.level));
         for (const auto& [what, q] : {std::pair{"init", task.init}, std::pair{"goal", task.goal}}) {
-            if (checker.is_valid(q)) continue;
-            const auto c = checker.closest(q);
+            if (checker->is_valid(q)) continue;
+            const auto c = checker->closest(q);
             throw pcaprm::error(
                 pcaprm::errc::invalid_parameter,
                 (scene_path.empty() ? "task " + task_name : scene_path) + ": /query/" + what +
@@ -189,7 +191,7 @@ int main(int argc, char** argv) {
     std::mt19937_64 rng(seed);
     pcaprm::plan_result<configuration> r;
     try {
-        r = plan_grasp(task, kind, rng, opt);
+        r = plan_grasp(*checker, task, kind, rng, opt);
     } catch (const std::exception& e) {
         std::cerr << "error: " << e.what() << "\n";
         return 2;

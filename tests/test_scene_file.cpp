@@ -3,7 +3,6 @@
 // format allows (degrees, quaternions, joint angles) mean what they say.
 #include <doctest/doctest.h>
 
-#include <pcaprm/apps/grasp_cli.hpp>
 #include <pcaprm/apps/scene_file.hpp>
 
 #include <numbers>

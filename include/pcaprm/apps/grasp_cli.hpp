@@ -82,15 +82,4 @@ inline void add_setting_flags(CLI::App& app, std::vector<std::string>& settings)
     detail::add_setting_flags(app, settings, {}, true);
 }
 
-// The profile's options for (task, sampler), then the settings in order, validated.
-[[nodiscard]] inline grasp_options options_with_settings(grasp_profile p, const tasks::task& t,
-                                                         sampler_kind k,
-                                                         const std::vector<std::string>& settings) {
-    grasp_options o = profile_options(p, t, k);
-    for (const auto& s : settings)
-        apply_setting(s, o);
-    o.prm.validate();
-    return o;
-}
-
 } // namespace pcaprm::apps
