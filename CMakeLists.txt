@@ -52,6 +52,12 @@ if(PCAPRM_WITH_FCL)
   add_library(pcaprm::fcl ALIAS pcaprm_fcl)
   set_target_properties(pcaprm_fcl PROPERTIES EXPORT_NAME fcl)
   target_link_libraries(pcaprm_fcl INTERFACE pcaprm_core fcl)
+  # Where apps::load_task finds the shipped tasks (data/tasks/*.json): the source tree's data/ in
+  # a build tree or add_subdirectory, <prefix>/share/pcaprm when installed. $PCAPRM_DATA_DIR
+  # overrides it at run time.
+  target_compile_definitions(pcaprm_fcl INTERFACE
+    "$<BUILD_INTERFACE:PCAPRM_DATA_DIR=\"${PROJECT_SOURCE_DIR}/data\">"
+    "$<INSTALL_INTERFACE:PCAPRM_DATA_DIR=\"$<INSTALL_PREFIX>/${CMAKE_INSTALL_DATADIR}/pcaprm\">")
   target_link_libraries(pcaprm_all INTERFACE pcaprm_fcl)
   set(_pcaprm_fcl_targets pcaprm_fcl pcaprm_all)
   set(_pcaprm_targets pcaprm_core)
@@ -91,6 +97,7 @@ endif()
 
 # --- install + package ---------------------------------------------------------------------------
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/pcaprm PATTERN tools EXCLUDE)
 install(TARGETS ${_pcaprm_targets} EXPORT pcaprmTargets)
 install(EXPORT pcaprmTargets NAMESPACE pcaprm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pcaprm)
 if(PCAPRM_WITH_FCL)

@@ -11,6 +11,7 @@
 #include <pcaprm/apps/atomic_file.hpp>
 #include <pcaprm/apps/cli.hpp>
 #include <pcaprm/apps/grasp_cli.hpp>
+#include <pcaprm/apps/task_files.hpp>
 
 #include <algorithm>
 #include <atomic>
@@ -207,13 +208,12 @@ template <class T>
 // the effective k_VS, k_MS and budget it records.
 [[nodiscard]] inline pcaprm::apps::grasp_options job_options(const job& j) {
     using namespace pcaprm::apps;
-    const auto task = pcaprm::tasks::task_by_name(j.task);
+    const auto task = load_task(j.task);
     const auto kind = sampler_kind_from_name(j.sampler);
     const auto profile = grasp_profile_from_name(j.profile);
-    if (!task) throw std::invalid_argument("unknown task " + j.task);
     if (!kind) throw std::invalid_argument("unknown sampler " + j.sampler);
     if (!profile) throw std::invalid_argument("unknown profile " + j.profile);
-    return options_with_settings(*profile, *task, *kind, j.settings);
+    return options_with_settings(*profile, task, *kind, j.settings);
 }
 
 // A job with its effective k_VS, k_MS and budget filled in from its options; explicit values
@@ -237,7 +237,7 @@ template <class T>
 // (collision_time_s = 0), for cross-checking.
 [[nodiscard]] inline record run_job(const job& j, bool timed) {
     using namespace pcaprm::apps;
-    const auto task = *pcaprm::tasks::task_by_name(j.task);
+    const auto task = pcaprm::apps::load_task(j.task);
     const auto kind = *sampler_kind_from_name(j.sampler);
     grasp_options opt = job_options(j);
     opt.prm.k_vs = j.k_vs;
@@ -636,7 +636,7 @@ inline void add_run_options(CLI::App& app, run_options& o, const char* ompl_log_
     const auto tasks = split(arg);
     if (tasks.empty()) throw std::invalid_argument("--tasks is empty");
     for (const auto& t : tasks)
-        if (!pcaprm::tasks::task_by_name(t)) throw std::invalid_argument("unknown task " + t);
+        (void)pcaprm::apps::task_file(t); // throws naming the task and the shipped ones
     return tasks;
 }
 

@@ -7,6 +7,7 @@
 #include <benchmark/benchmark.h>
 
 #include <pcaprm/apps/grasp.hpp>
+#include <pcaprm/apps/task_files.hpp>
 #include <pcaprm/neighbors/brute_force_index.hpp>
 #include <pcaprm/neighbors/nanoflann_index.hpp>
 #include <pcaprm/pca/incremental_covariance.hpp>
@@ -63,7 +64,7 @@ std::vector<vec> anisotropic_points(std::size_t n, std::uint64_t seed = 7) {
 
 pcaprm::tasks::task task_of(int i) {
     static const char* names[] = {"t-object", "yellow-can", "t-object-three-cans"};
-    return *pcaprm::tasks::task_by_name(names[i]);
+    return pcaprm::apps::load_task(names[i]);
 }
 
 // --------------------------------------------------------------------------------------------

@@ -163,7 +163,7 @@ std::vector<ompl_planner> ompl_planners(const ompl_tuning& tu) {
 
 bench::record run_ompl(const ompl_planner& p, const bench::job& j, double time_budget,
                        double resolution) {
-    const auto task = *pcaprm::tasks::task_by_name(j.task);
+    const auto task = pcaprm::apps::load_task(j.task);
     auto space = std::make_shared<ob::RealVectorStateSpace>(D);
     space->setBounds(0.0, 1.0);
     og::SimpleSetup ss(space);
@@ -206,7 +206,7 @@ bench::record run_ompl(const ompl_planner& p, const bench::job& j, double time_b
 // the share of `directions` random straight motions from the start (the goal) that are valid:
 // how far a planner's step can reach out of the grasp goal's pocket.
 void probe(const std::string& task_name, double resolution, std::size_t directions) {
-    const auto task = *pcaprm::tasks::task_by_name(task_name);
+    const auto task = pcaprm::apps::load_task(task_name);
     auto space = std::make_shared<ob::RealVectorStateSpace>(D);
     space->setBounds(0.0, 1.0);
     const auto si = std::make_shared<ob::SpaceInformation>(space);

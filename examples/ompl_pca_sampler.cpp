@@ -22,6 +22,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <pcaprm/apps/task_files.hpp>
 #include <pcaprm/ompl/pca_sampler.hpp>
 #include <pcaprm/ompl/region_prm_planner.hpp>
 #include <pcaprm/robots/tx90_sah_geometry.hpp>
@@ -132,7 +133,7 @@ int main(int argc, char** argv) {
                             world->start(), world->goal(), 0.005});
     }
     if (tasks.find("t-object") != std::string::npos) {
-        const auto t = *pcaprm::tasks::task_by_name("t-object");
+        const auto t = pcaprm::apps::load_task("t-object");
         auto checker = std::make_shared<decltype(pcaprm::robots::make_tx90_sah_checker(
             t, pcaprm::robots::self_collision::full))>(
             pcaprm::robots::make_tx90_sah_checker(t, pcaprm::robots::self_collision::full));

@@ -15,6 +15,8 @@
 #include <pcaprm/apps/cli.hpp>
 #include <pcaprm/apps/grasp_cli.hpp>
 #include <pcaprm/apps/scene_file.hpp>
+#include <pcaprm/apps/task_files.hpp>
+#include <pcaprm/apps/view_file.hpp>
 
 #include <algorithm>
 #include <cstdint>
@@ -90,9 +92,13 @@ nlohmann::json path_json(const pcaprm::tasks::task& t, const path_type& path,
         nlohmann::json joints = vec_json(tx90_sah::arm_joints(c), rad2deg);
         for (const auto& x : vec_json(tx90_sah::hand_joints(c), rad2deg))
             joints.push_back(x);
+        // The flange pose: what a scene file's "wrist" goal takes (docs/scene-format.md, Goal).
+        const Eigen::Quaterniond q(model.flange_pose(c).linear());
         wps.push_back({{"controls", vec_json(c)},
                        {"joints_deg", joints},
-                       {"flange_position", vec_json(model.flange_position(c))}});
+                       {"flange_position", vec_json(model.flange_position(c))},
+                       {"flange_quaternion_xyzw", {q.x(), q.y(), q.z(), q.w()}},
+                       {"branch", model.branch_of(c).index()}});
     }
     j["path"] = wps;
     return j;
@@ -113,9 +119,10 @@ int main(int argc, char** argv) {
     const auto names = [](const auto& list) {
         return std::vector<std::string>(std::begin(list), std::end(list));
     };
-    auto* task_option = app.add_option("--task", task_name, "Built-in task")
-                            ->check(CLI::IsMember(names(pcaprm::tasks::task_names)))
-                            ->capture_default_str();
+    auto* task_option =
+        app.add_option("--task", task_name,
+                       "A shipped task: data/tasks/NAME.json (t-object, yellow-can, ...)")
+            ->capture_default_str();
     app.add_option("--scene", scene_path,
                    "Plan the scene and query of this file (docs/scene-format.md) instead of a "
                    "built-in task; its planner section applies before the flags")
@@ -143,22 +150,30 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     app.add_option("--out", out_file,
                    "Write the path (controls, joints, flange) and scene as JSON, if verified");
+    std::string viewer_file;
+    double viewer_step = pcaprm::apps::default_view_step;
+    app.add_option(
+        "--viewer-out", viewer_file,
+        "Write the browser viewer's file (viewer/, docs/viewer.md): world poses of every "
+        "shape along the path, the roadmap, V_S; also when not solved");
+    app.add_option("--viewer-step", viewer_step,
+                   "Control-space distance between the viewer file's frames")
+        ->check(pcaprm::apps::positive_number())
+        ->capture_default_str();
     pcaprm::tasks::task task;
     grasp_options opt;
     std::optional<tx90_sah_checker> checker; // built once: the start/goal check, then planning
     try {
         app.parse(argc, argv);
         std::vector<std::string> all_settings;
-        if (!scene_path.empty()) {
-            auto scene = pcaprm::apps::load_scene(scene_path);
-            task = std::move(scene.task);
-            task_name = task.name;
-            if (scene.profile && profile_option->count() == 0) profile_name = *scene.profile;
-            for (const auto& x : scene.settings)
-                all_settings.push_back(x);
-        } else {
-            task = *pcaprm::tasks::task_by_name(task_name);
-        }
+        // A shipped task is a scene file too: one code path.
+        auto scene = scene_path.empty() ? pcaprm::apps::load_task_scene(task_name)
+                                        : pcaprm::apps::load_scene(scene_path);
+        task = std::move(scene.task);
+        task_name = task.name;
+        if (scene.profile && profile_option->count() == 0) profile_name = *scene.profile;
+        for (const auto& x : scene.settings)
+            all_settings.push_back(x);
         all_settings.insert(all_settings.end(), settings.begin(), settings.end());
         opt = pcaprm::apps::options_with_settings(*grasp_profile_from_name(profile_name), task,
                                                   *sampler_kind_from_name(sampler_name),
@@ -177,6 +192,7 @@ int main(int argc, char** argv) {
         }
         // A missing or unwritable folder is found now, not after planning.
         if (!out_file.empty()) pcaprm::apps::check_output_file(out_file);
+        if (!viewer_file.empty()) pcaprm::apps::check_output_file(viewer_file);
     } catch (const CLI::CallForHelp& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
@@ -190,8 +206,9 @@ int main(int argc, char** argv) {
     const auto kind = *sampler_kind_from_name(sampler_name);
     std::mt19937_64 rng(seed);
     pcaprm::plan_result<configuration> r;
+    grasp_trace trace; // recorded for --viewer-out only; it draws nothing
     try {
-        r = plan_grasp(*checker, task, kind, rng, opt);
+        r = plan_grasp(*checker, task, kind, rng, opt, viewer_file.empty() ? nullptr : &trace);
     } catch (const std::exception& e) {
         std::cerr << "error: " << e.what() << "\n";
         return 2;
@@ -246,6 +263,22 @@ int main(int argc, char** argv) {
             }
             std::printf("path written to %s\n", out_file.c_str());
         }
+    }
+
+    if (!viewer_file.empty()) {
+        view_run run{task_name, sampler_name, profile_name, level_name, pcaprm::to_string(r.status),
+                     seed,      r.solved(),   verified};
+        std::size_t frames = 0;
+        try {
+            const auto view =
+                view_json(task, run, r.solved() ? path : path_type{}, &trace, viewer_step);
+            frames = view["path"]["frames"].get<std::size_t>();
+            pcaprm::apps::write_file_atomically(viewer_file, view.dump() + "\n");
+        } catch (const std::exception& e) {
+            std::cerr << "error: " << e.what() << "\n";
+            return 2;
+        }
+        std::printf("viewer file written to %s (%zu frames)\n", viewer_file.c_str(), frames);
     }
 
     nlohmann::json j;

@@ -16,12 +16,13 @@ pcaprm_add_test(test_planner SOURCES test_prm.cpp test_errors.cpp test_baselines
 # The statistical narrow-passage tests (tens of seconds): not part of the sanitizer run.
 pcaprm_add_test(test_narrow_passage SOURCES test_narrow_passage.cpp LIBS pcaprm::core)
 if(PCAPRM_WITH_FCL)
-  foreach(t robot collision hand_arm)
+  foreach(t robot hand_arm)
     pcaprm_add_test(test_${t} SOURCES test_${t}.cpp LIBS pcaprm::pcaprm)
   endforeach()
+  pcaprm_add_test(test_collision SOURCES test_collision.cpp test_meshes.cpp LIBS pcaprm::pcaprm)
   # The application layer: profiles, settings, scene files (reads data/tasks of the source tree).
   find_package(nlohmann_json 3 REQUIRED)
-  pcaprm_add_test(test_profiles SOURCES test_profiles.cpp test_scene_file.cpp
+  pcaprm_add_test(test_profiles SOURCES test_profiles.cpp test_scene_file.cpp test_view_file.cpp
                   LIBS pcaprm::pcaprm nlohmann_json::nlohmann_json)
   target_compile_definitions(test_profiles PRIVATE PCAPRM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -2,6 +2,7 @@
 // TX90 + SAH primitives and the paper's task scenes.
 #include <doctest/doctest.h>
 
+#include "pcaprm/apps/task_files.hpp"
 #include "pcaprm/collision/fcl_checker.hpp"
 #include "pcaprm/robots/tx90_sah_geometry.hpp"
 #include "pcaprm/tasks/task.hpp"
@@ -168,15 +169,23 @@ TEST_CASE("checker rejects bad construction input") {
 
 // ---------------------------------------------------------------------------------------------
 
-TEST_CASE("task_by_name: the three paper tasks, nothing else") {
-    for (auto name : tasks::task_names) {
-        const auto t = tasks::task_by_name(name);
-        REQUIRE(t.has_value());
-        CHECK(t->name == name);
+TEST_CASE("load_task: the shipped task files by name, a clear error for any other name") {
+    const auto names = apps::shipped_task_names();
+    for (const char* paper : {"t-object", "t-object-three-cans", "yellow-can"})
+        CHECK(std::find(names.begin(), names.end(), paper) != names.end());
+    for (const auto& name : names)
+        CHECK(apps::load_task(name).name == name);
+    for (const char* bad : {"t_object", "", "yellow-can ", "../tasks/t-object", "T-OBJECT"}) {
+        std::string message;
+        try {
+            (void)apps::load_task(bad);
+        } catch (const pcaprm::error& e) {
+            message = e.what();
+        }
+        CAPTURE(message);
+        CHECK(message.find("unknown task '" + std::string(bad) + "'") != std::string::npos);
+        CHECK(message.find("(shipped: t-object, ") != std::string::npos);
     }
-    CHECK_FALSE(tasks::task_by_name("t_object").has_value());
-    CHECK_FALSE(tasks::task_by_name("").has_value());
-    CHECK_FALSE(tasks::task_by_name("yellow-can ").has_value());
 }
 
 TEST_CASE("task scenes match the Kautham files") {
@@ -186,9 +195,9 @@ TEST_CASE("task scenes match the Kautham files") {
         REQUIRE(it != t.obstacles.end());
         return *it;
     };
-    const auto t = tasks::t_object();
+    const auto t = apps::load_task("t-object");
     CHECK(t.obstacles.size() == 12);
-    CHECK(tasks::t_object_three_cans().obstacles.size() == 13);
+    CHECK(apps::load_task("t-object-three-cans").obstacles.size() == 13);
     const auto stem = find(t, "t-stem"), bar = find(t, "t-bar"), board = find(t, "shelf-board-1");
     CHECK(stem.kind == tasks::obstacle_kind::cylinder);
     // The stem (z 520..820) reaches into the bar (z 790..830) and stands on board 1 (top 517.5).
@@ -199,7 +208,7 @@ TEST_CASE("task scenes match the Kautham files") {
     const Eigen::Vector3d corner = board.pose() * (0.5 * Eigen::Vector3d(1.05, -0.38, 0.0));
     CHECK(corner.x() == doctest::Approx(-0.050).epsilon(1e-3));
     CHECK(corner.y() == doctest::Approx(1.160).epsilon(1e-3));
-    const auto y = tasks::yellow_can();
+    const auto y = apps::load_task("yellow-can");
     CHECK(y.obstacles.size() == 10);
     CHECK(find(y, "stick").angle == doctest::Approx(35.0 * std::numbers::pi / 180.0));
     CHECK(find(y, "stick").axis == Eigen::Vector3d::UnitZ());
@@ -210,8 +219,12 @@ TEST_CASE("task scenes match the Kautham files") {
 }
 
 TEST_CASE("task flange positions agree with the kinematic model (0.1 mm)") {
-    for (auto name : tasks::task_names) {
-        const auto t = *tasks::task_by_name(name);
+    for (const auto& name : apps::shipped_task_names()) {
+        const auto t = apps::load_task(name);
+        CAPTURE(name);
+        const bool paper =
+            name == "t-object" || name == "t-object-three-cans" || name == "yellow-can";
+        if (!paper && t.goal_flange.isZero()) continue; // a file without reference wrists
         const auto robot = robots::make_tx90_sah(t);
         CHECK((robot.flange_position(t.init) - t.init_flange).norm() < 1e-4);
         CHECK((robot.flange_position(t.goal) - t.goal_flange).norm() < 1e-4);
@@ -219,8 +232,8 @@ TEST_CASE("task flange positions agree with the kinematic model (0.1 mm)") {
 }
 
 TEST_CASE("reference init and goal are free; the goal has a low clearance") {
-    for (auto name : tasks::task_names) {
-        const auto t = *tasks::task_by_name(name);
+    for (const auto& name : apps::shipped_task_names()) {
+        const auto t = apps::load_task(name);
         auto checker = robots::make_tx90_sah_checker(t);
         CAPTURE(name);
         CHECK(checker.is_valid(t.init));
@@ -244,7 +257,7 @@ TEST_CASE("reference init and goal are free; the goal has a low clearance") {
 }
 
 TEST_CASE("obvious collisions with the scene are found") {
-    const auto t = tasks::t_object();
+    const auto t = apps::load_task("t-object");
     auto checker = robots::make_tx90_sah_checker(t);
     // The hand closed further around the T: PMD C1 (control 7) to 1 drives the fingers into the
     // stem; PMD C3 (control 9) to 0 swings the thumb into it.
@@ -277,7 +290,7 @@ TEST_CASE("obvious collisions with the scene are found") {
 }
 
 TEST_CASE("self-collisions are found: hand folded onto the forearm, thumb into the fingers") {
-    auto checker = robots::make_tx90_sah_checker(tasks::t_object());
+    auto checker = robots::make_tx90_sah_checker(apps::load_task("t-object"));
     config up = arm_straight_up();
     up.tail<5>() << 0.708, 0.5, 0.0, 0.5, 0.5; // the t-object init hand: free
     REQUIRE(checker.is_valid(up));
@@ -292,11 +305,12 @@ TEST_CASE("self-collisions are found: hand folded onto the forearm, thumb into t
         CHECK(cp.self);
         CHECK(std::string(cp.other_shape).find("forearm") == 0);
         // Without hand-hand pairs the fold is still a self-collision (hand vs arm)...
-        auto arm_only =
-            robots::make_tx90_sah_checker(tasks::t_object(), robots::self_collision::arm_only);
+        auto arm_only = robots::make_tx90_sah_checker(apps::load_task("t-object"),
+                                                      robots::self_collision::arm_only);
         CHECK_FALSE(arm_only.is_valid(folded));
         // ...and without self pairs it is not a collision at all.
-        auto none = robots::make_tx90_sah_checker(tasks::t_object(), robots::self_collision::none);
+        auto none = robots::make_tx90_sah_checker(apps::load_task("t-object"),
+                                                  robots::self_collision::none);
         CHECK(none.is_valid(folded));
     }
     // All PMDs at 0 with the thumb fully opposed: thumb through the index finger.
@@ -306,12 +320,13 @@ TEST_CASE("self-collisions are found: hand folded onto the forearm, thumb into t
     const auto cp = checker.closest(fist);
     CHECK(cp.self);
     CHECK(std::string(cp.robot_shape).find("thumb") == 0);
-    auto none = robots::make_tx90_sah_checker(tasks::t_object(), robots::self_collision::none);
+    auto none =
+        robots::make_tx90_sah_checker(apps::load_task("t-object"), robots::self_collision::none);
     CHECK(none.is_valid(fist));
 }
 
 TEST_CASE("clearance sign matches is_valid on random configurations") {
-    const auto t = tasks::yellow_can();
+    const auto t = apps::load_task("yellow-can");
     auto checker = robots::make_tx90_sah_checker(t);
     std::mt19937_64 rng(7);
     std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -337,7 +352,7 @@ TEST_CASE("clearance sign matches is_valid on random configurations") {
 }
 
 TEST_CASE("copies of the checker give the same answers on their own threads") {
-    const auto t = tasks::t_object();
+    const auto t = apps::load_task("t-object");
     const auto prototype = robots::make_tx90_sah_checker(t);
     std::vector<config> cs(400);
     std::mt19937_64 rng(11);

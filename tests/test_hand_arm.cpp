@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <pcaprm/apps/grasp.hpp>
+#include <pcaprm/apps/task_files.hpp>
 #include <pcaprm/robots/hand_arm_regions.hpp>
 
 #include <cstdint>
@@ -34,7 +35,7 @@ TEST_CASE("Kuffner coordinates round-trip a rotation (up to the quaternion sign)
 TEST_CASE("hand-arm lifts: wrist on the sampled point, goal branch, hand ranges") {
     for (const char* name : {"t-object", "yellow-can"}) {
         CAPTURE(name);
-        const auto t = *pcaprm::tasks::task_by_name(name);
+        const auto t = pcaprm::apps::load_task(name);
         const tx90_sah model = make_tx90_sah(t);
         const auto regions = make_hand_arm_regions(model, t.goal);
         const auto goal_branch = model.branch_of(t.goal);
@@ -74,7 +75,7 @@ TEST_CASE("hand-arm lifts: wrist on the sampled point, goal branch, hand ranges"
 }
 
 TEST_CASE("hand-arm lift: the hand range is a parameter; IK failure gives nullopt") {
-    const auto t = *pcaprm::tasks::task_by_name("t-object");
+    const auto t = pcaprm::apps::load_task("t-object");
     const tx90_sah model = make_tx90_sah(t);
     std::mt19937_64 rng(5);
     const hand_arm_lift narrow{model, model.branch_of(t.goal), 0.02, hand_sampling::around_centre,
@@ -96,7 +97,7 @@ TEST_CASE("baseline sigma: the authors' values") {
 }
 
 TEST_CASE("acceptance: PCA-based PRM solves t-object for >= 9 of 10 seeds, paths re-verify") {
-    const auto t = *pcaprm::tasks::task_by_name("t-object");
+    const auto t = pcaprm::apps::load_task("t-object");
     const grasp_options o = grasp_options_for(t);
     REQUIRE(o.prm.max_samples == 40000);
     int solved = 0;

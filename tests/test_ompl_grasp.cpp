@@ -15,6 +15,7 @@
 #include <ompl/util/Console.h>
 
 #include <pcaprm/apps/grasp_profiles.hpp>
+#include <pcaprm/apps/task_files.hpp>
 #include <pcaprm/ompl/region_prm_planner.hpp>
 
 namespace ob = ompl::base;
@@ -25,7 +26,7 @@ TEST_CASE("RegionPRM with the wrist regions solves t-object and yellow-can throu
     using planner_type =
         pcaprm::ompl::region_prm_planner<grasp_regions, pcaprm::pca_sampling<dimension>, dimension>;
     for (const auto* name : {"t-object", "yellow-can"}) {
-        const auto t = *pcaprm::tasks::task_by_name(name);
+        const auto t = pcaprm::apps::load_task(name);
         const auto o = profile_options(grasp_profile::strict, t, sampler_kind::pca);
         constexpr int runs = 5;
         int solved = 0;
@@ -67,7 +68,8 @@ TEST_CASE("RegionPRM with the wrist regions solves t-object and yellow-can throu
             CHECK(path.back() == t.goal);
             CHECK(verify_path(t, self_collision::full, path, strict_verification_resolution).valid);
         }
-        MESSAGE(std::string(name) << ": RegionPRM-wrist through OMPL solved " << solved << "/" << runs);
+        MESSAGE(std::string(name) << ": RegionPRM-wrist through OMPL solved " << solved << "/"
+                                  << runs);
         CHECK(solved >= 4);
     }
 }

@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <pcaprm/apps/grasp_profiles.hpp>
+#include <pcaprm/apps/task_files.hpp>
 
 #include <cstdint>
 #include <memory>
@@ -15,7 +16,7 @@ using configuration = tx90_sah::configuration;
 
 namespace {
 pcaprm::tasks::task task(const char* name) {
-    return *pcaprm::tasks::task_by_name(name);
+    return pcaprm::apps::load_task(name);
 }
 } // namespace
 

@@ -4,6 +4,12 @@
 #include <doctest/doctest.h>
 
 #include <pcaprm/apps/scene_file.hpp>
+#include <pcaprm/apps/task_files.hpp>
+#include <pcaprm/robots/tx90_sah_geometry.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include <numbers>
 #include <string>
@@ -49,24 +55,30 @@ nlohmann::json minimal_scene() {
 }
 } // namespace
 
-TEST_CASE("the shipped task files are the built-in tasks, bit for bit") {
-    for (const auto name : tasks::task_names) {
-        CAPTURE(std::string(name));
-        const auto file =
-            std::string(PCAPRM_SOURCE_DIR) + "/data/tasks/" + std::string(name) + ".json";
-        const auto scene = apps::load_scene(file);
-        check_same_task(scene.task, *tasks::task_by_name(name));
+TEST_CASE("the shipped task files read back as themselves through the writer") {
+    const auto names = apps::shipped_task_names();
+    CHECK(names.size() >= 4);
+    for (const auto& name : names) {
+        CAPTURE(name);
+        const auto scene = apps::load_task_scene(name);
+        CHECK(scene.task.name == name);
         CHECK_FALSE(scene.profile);
         CHECK(scene.settings.empty());
+        const auto text = apps::scene_text(scene.task);
+        check_same_task(apps::parse_scene(nlohmann::json::parse(text), "written").task, scene.task);
     }
 }
 
-TEST_CASE("a task written as a scene file reads back as itself") {
-    for (const auto name : tasks::task_names) {
+TEST_CASE("the paper's task files are in the writer's form, and carry their reference") {
+    for (const char* name : {"t-object", "t-object-three-cans", "yellow-can"}) {
         CAPTURE(std::string(name));
-        const auto t = *tasks::task_by_name(name);
-        const auto text = apps::scene_text(t);
-        check_same_task(apps::parse_scene(nlohmann::json::parse(text), "written").task, t);
+        std::ifstream in(apps::task_file(name));
+        const std::string file((std::istreambuf_iterator<char>(in)), {});
+        const auto t = apps::load_task(name);
+        CHECK(apps::scene_text(t) == file); // regenerating them changes nothing
+        CHECK_FALSE(t.source.empty());
+        CHECK_FALSE(t.goal_flange.isZero());
+        CHECK(t.original_file.max_samples > 0);
     }
 }
 
@@ -121,4 +133,115 @@ TEST_CASE("scene errors name the file, the JSON pointer and the problem") {
     j = minimal_scene();
     j["planner"]["settings"]["k_vs"] = nlohmann::json::array();
     fails_with(j, "x.json: /planner/settings/k_vs: expected a number, a boolean or a string");
+}
+
+TEST_CASE("a goal given as a wrist pose: the TX90 IK on the given branch or the nearest one") {
+    const auto t = apps::load_task("yellow-can");
+    const auto model = robots::make_tx90_sah(t);
+    const Eigen::Isometry3d flange = model.flange_pose(t.goal);
+    const Eigen::Quaterniond q(flange.linear());
+    auto j = apps::to_scene_json(t);
+    const auto wrist_goal = [&](nlohmann::ordered_json branch) {
+        nlohmann::ordered_json w = {
+            {"position",
+             {flange.translation().x(), flange.translation().y(), flange.translation().z()}},
+            {"rotation", {{"quaternion_xyzw", {q.x(), q.y(), q.z(), q.w()}}}}};
+        if (!branch.is_null()) w["branch"] = branch;
+        nlohmann::ordered_json hand = nlohmann::ordered_json::array();
+        for (int i = 6; i < 11; ++i)
+            hand.push_back(t.goal(i));
+        j["query"]["goal"] = {{"wrist", w}, {"hand", hand}};
+        return apps::parse_scene(nlohmann::json::parse(j.dump()), "wrist.json").task.goal;
+    };
+    const int branch = model.branch_of(t.goal).index();
+    const auto given = wrist_goal(branch);
+    CHECK((given - t.goal).cwiseAbs().maxCoeff() < 1e-9);
+    // "nearest" (the default): the valid branch whose joints are nearest init's.
+    const auto nearest = wrist_goal("nearest");
+    CHECK(wrist_goal(nullptr) == nearest);
+    CHECK((model.flange_pose(nearest).matrix() - flange.matrix()).cwiseAbs().maxCoeff() < 1e-9);
+    const auto qi = robots::tx90_sah::arm_joints(t.init);
+    const double d = (robots::tx90_sah::arm_joints(nearest) - qi).norm();
+    const auto ik = robots::tx90::inverse_kinematics(flange, model.base);
+    int valid = 0;
+    for (int b = 0; b < robots::tx90::branch_count; ++b) {
+        const auto br = robots::tx90::branch::from_index(b);
+        if (!ik.valid(br)) continue;
+        ++valid;
+        const auto other = robots::tx90::solve_branch(flange, model.base, br, qi);
+        REQUIRE(other.has_value());
+        CHECK(d <= (*other - qi).norm() + 1e-12);
+    }
+    CHECK(valid >= 2); // a real choice
+    // A branch without a solution within the limits is refused, naming the valid ones: at the
+    // start's wrist pose, branch 3 puts joint 3 out of its limits.
+    {
+        const Eigen::Isometry3d at_init = model.flange_pose(t.init);
+        const auto init_ik = robots::tx90::inverse_kinematics(at_init, model.base);
+        REQUIRE_FALSE(init_ik.valid(robots::tx90::branch::from_index(3)));
+        auto k = apps::to_scene_json(t);
+        const Eigen::Quaterniond qi(at_init.linear());
+        k["query"]["goal"] = {
+            {"wrist",
+             {{"position",
+               {at_init.translation().x(), at_init.translation().y(), at_init.translation().z()}},
+              {"rotation", {{"quaternion_xyzw", {qi.x(), qi.y(), qi.z(), qi.w()}}}},
+              {"branch", 3}}},
+            {"hand", {0.5, 0.5, 0.5, 0.5, 0.5}}};
+        CHECK_THROWS_WITH_AS(apps::parse_scene(nlohmann::json::parse(k.dump()), "b3.json"),
+                             "pcaprm: invalid parameter: b3.json: /query/goal/wrist/branch: branch "
+                             "3 (shoulder front, q3 < 0, q5 < 0) has no solution within the joint "
+                             "limits; valid branches: 0, 1, 2, 4, 5, 6, 7",
+                             error);
+    }
+    // Errors: out of reach, a branch out of limits, "nearest" for init.
+    j["query"]["goal"] = {{"wrist", {{"position", {5.0, 0.0, 0.5}}}},
+                          {"hand", {0.5, 0.5, 0.5, 0.5, 0.5}}};
+    CHECK_THROWS_WITH_AS(apps::parse_scene(nlohmann::json::parse(j.dump()), "far.json"),
+                         "pcaprm: invalid parameter: far.json: /query/goal/wrist: pose "
+                         "unreachable by the TX90 IK: the wrist centre is out of the arm's reach",
+                         error);
+    j["query"]["init"] = j["query"]["goal"];
+    j["query"]["init"]["wrist"]["position"] = {-0.4, 0.9, 0.7};
+    CHECK_THROWS_WITH_AS(
+        apps::parse_scene(nlohmann::json::parse(j.dump()), "init.json"),
+        doctest::Contains("init.json: /query/init/wrist/branch: \"nearest\" means nearest init"),
+        error);
+}
+
+TEST_CASE("mesh obstacles: OBJ next to the scene, scaled, written back as given") {
+    const auto dir = std::filesystem::temp_directory_path() / "pcaprm_test_scene_mesh";
+    std::filesystem::create_directories(dir / "meshes");
+    std::ofstream(dir / "meshes" / "wedge.obj")
+        << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+    auto j = minimal_scene();
+    j["obstacles"].push_back({{"name", "wedge"},
+                              {"shape", "mesh"},
+                              {"file", "meshes/wedge.obj"},
+                              {"scale", 0.1},
+                              {"pose", {{"position", {0.5, 0.5, 0.0}}}}});
+    const auto file = (dir / "scene.json").string();
+    std::ofstream(file) << j.dump();
+    const auto s = apps::load_scene(file);
+    const auto& o = s.task.obstacles.back();
+    CHECK(o.kind == tasks::obstacle_kind::mesh);
+    REQUIRE(o.mesh);
+    CHECK(o.mesh->triangles.size() == 4);
+    CHECK(o.mesh->upper() == Eigen::Vector3d(0.1, 0.1, 0.1));
+    const auto back = apps::to_scene_json(s.task);
+    CHECK(back["obstacles"].back()["file"] == "meshes/wedge.obj");
+    CHECK(back["obstacles"].back()["scale"] == nlohmann::json({0.1, 0.1, 0.1}));
+    // The checker sees it: a robot far away is free; the scene has one more shape.
+    auto checker = robots::make_tx90_sah_checker(s.task);
+    CHECK(checker.obstacle_count() == s.task.obstacles.size() + 1);
+    // Missing, unreadable and malformed mesh files are named with the JSON pointer.
+    j["obstacles"].back()["file"] = "meshes/none.obj";
+    std::string message;
+    try {
+        (void)apps::parse_scene(j, file);
+    } catch (const error& e) {
+        message = e.what();
+    }
+    CHECK(message == "pcaprm: invalid parameter: " + file + ": /obstacles/3/file: " +
+                         (dir / "meshes/none.obj").string() + ": mesh file missing or not a file");
 }

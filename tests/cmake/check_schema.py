@@ -1,6 +1,6 @@
 """Validates the shipped task files and the first JSON example of docs/scene-format.md against
 data/scene.schema.json, and checks that the schema refuses a few files the reader refuses.
-Usage: check_schema.py SCHEMA TASKS_DIR SCENE_FORMAT_MD"""
+Usage: check_schema.py SCHEMA DATA_DIR SCENE_FORMAT_MD (DATA_DIR/tasks/*.json, DATA_DIR/examples/*.json)"""
 import copy
 import json
 import pathlib
@@ -11,7 +11,8 @@ import jsonschema
 
 schema = json.loads(pathlib.Path(sys.argv[1]).read_text())
 validator = jsonschema.Draft202012Validator(schema)
-files = sorted(pathlib.Path(sys.argv[2]).glob("*.json"))
+data = pathlib.Path(sys.argv[2])
+files = sorted(data.glob("tasks/*.json")) + sorted(data.glob("examples/*.json"))
 assert files, "no task files"
 docs = pathlib.Path(sys.argv[3]).read_text()
 example = json.loads(re.search(r"```json\n(.*?)```", docs, re.S).group(1))
@@ -26,6 +27,10 @@ s = copy.deepcopy(example); s["obstacles"][0]["size"][1] = -0.1; bad.append(("ne
 s = copy.deepcopy(example); s["query"]["goal"]["controls"][3] = 1.5; bad.append(("control > 1", s))
 s = copy.deepcopy(example); s["obstacle"] = s.pop("obstacles"); bad.append(("unknown field", s))
 s = copy.deepcopy(example); s["robot"]["base"]["yaw"] = 1.0; bad.append(("yaw and yaw_deg", s))
+s = copy.deepcopy(example); s["obstacles"][0] = {"name": "m", "shape": "mesh", "pose": {"position": [0, 0, 0]}}
+bad.append(("mesh without a file", s))
+s = copy.deepcopy(example); s["query"]["goal"] = {"wrist": {"position": [0, 0, 1], "branch": 9}, "hand": [0.5] * 5}
+bad.append(("wrist branch 9", s))
 for name, scene in bad:
     assert list(validator.iter_errors(scene)), f"the schema accepts a scene with a {name}"
 print(f"{len(good)} scene files follow the schema; {len(bad)} bad ones are refused")

@@ -28,14 +28,21 @@ pcaprm_cli_error(delta_r_negative ${_demo} "delta-r" --delta-r -1)
 pcaprm_cli_error(half_width_zero ${_demo} "half-width-sigmas" --half-width-sigmas 0)
 pcaprm_cli_error(setting_inf ${_demo} "delta_r" --set delta_r=inf)
 pcaprm_cli_error(setting_unknown_value ${_demo} "baseline" --set baseline=sideways)
-pcaprm_cli_error(task_unknown ${_demo} "--task" --task shelf-of-doom)
+pcaprm_cli_error(task_unknown ${_demo} "unknown task 'shelf-of-doom': no [^ ]*/data/tasks/shelf-of-doom.json \\(shipped: t-object, " --task shelf-of-doom)
 pcaprm_cli_error(profile_unknown ${_demo} "--profile" --profile fast)
 pcaprm_cli_error(out_folder_missing ${_demo} "folder [^ ]*no_such_folder does not exist"
                  --out ${CMAKE_BINARY_DIR}/no_such_folder/path.json)
+pcaprm_cli_error(viewer_out_folder_missing ${_demo} "folder [^ ]*no_such_folder does not exist"
+                 --viewer-out ${CMAKE_BINARY_DIR}/no_such_folder/view.json)
+pcaprm_cli_error(viewer_step_zero ${_demo} "--viewer-step: '0' must be > 0" --viewer-step 0)
+pcaprm_cli_error(viewer_step_nan ${_demo} "--viewer-step: 'nan' is not a finite number"
+                 --viewer-step nan)
 # The missing folder is found before planning: no status line is printed.
-if(TEST cli_out_folder_missing)
-  set_tests_properties(cli_out_folder_missing PROPERTIES FAIL_REGULAR_EXPRESSION "status:")
-endif()
+foreach(t out_folder_missing viewer_out_folder_missing)
+  if(TEST cli_${t})
+    set_tests_properties(cli_${t} PROPERTIES FAIL_REGULAR_EXPRESSION "status:")
+  endif()
+endforeach()
 
 set(_t1 bench_table1)
 pcaprm_cli_error(bench_runs_zero ${_t1} "'0' is out of range" --runs 0)
@@ -86,6 +93,12 @@ foreach(case
     "duplicate_name|duplicate_name.json: /obstacles/1/name: duplicate obstacle name 'floor'"
     "zero_quaternion|zero_quaternion.json: /obstacles/0/pose/rotation/quaternion_xyzw: must not be zero"
     "goal_in_collision|goal_in_collision.json: /query/goal: in collision: robot shape '[^']+' with obstacle 'intruder'"
+    "mesh_missing|mesh_missing.json: /obstacles/1/file: [^ ]*/meshes/no_such_bowl.obj: mesh file missing or not a file"
+    "mesh_bad_index|mesh_bad_index.json: /obstacles/1/file: [^ ]*/meshes/bad_index.obj:5: face index 4 out of range .3 vertices."
+    "mesh_unknown_format|mesh_unknown_format.json: /obstacles/1/file: [^ ]*/meshes/bowl.ply: unknown mesh format '.ply' ..obj or .stl."
+    "mesh_zero_scale|mesh_zero_scale.json: /obstacles/1/scale/1: must be a finite number > 0, got 0"
+    "goal_unreachable|goal_unreachable.json: /query/goal/wrist: pose unreachable by the TX90 IK: the wrist centre is out of the arm's reach"
+    "init_wrist_nearest|init_wrist_nearest.json: /query/init/wrist/branch: .nearest. means nearest init: give init's branch, 0..7"
     "bad_setting|bad_setting.json: /planner/settings/k_vs: setting k_vs: '-1' is not an integer"
     "unknown_profile|unknown_profile.json: /planner/profile: unknown profile 'fastest'"
     "two_goal_forms|two_goal_forms.json: /query/goal: give either controls or arm_deg with hand"
@@ -111,6 +124,47 @@ if(TARGET ${_demo})
   endforeach()
 endif()
 
+# --viewer-out: a consistent pcaprm-view/1 file, the same run; the browser test's input.
+if(TARGET ${_demo})
+  foreach(t t-object yellow-can)
+    add_test(NAME viewer_file_${t}
+             COMMAND ${CMAKE_COMMAND} -DDEMO=$<TARGET_FILE:${_demo}> -DTASK=${t}
+                     -DOUT=${CMAKE_BINARY_DIR}/viewer-data/${t}-view.json
+                     -P ${CMAKE_CURRENT_LIST_DIR}/viewer_file.cmake)
+    set_tests_properties(viewer_file_${t} PROPERTIES FIXTURES_SETUP viewer_file_${t})
+  endforeach()
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/viewer-data)
+endif()
+
+# A triangle-mesh obstacle: the T-object as one OBJ file (data/examples) plans and verifies.
+if(TARGET ${_demo})
+  add_test(NAME scene_mesh_t_object_plans
+           COMMAND ${_demo} --scene ${PROJECT_SOURCE_DIR}/data/examples/t-object-mesh.json --seed 1
+                   --viewer-out ${CMAKE_BINARY_DIR}/viewer-data/t-object-mesh-view.json)
+  set_tests_properties(scene_mesh_t_object_plans PROPERTIES
+    PASS_REGULAR_EXPRESSION "\"verified\":true" FIXTURES_SETUP viewer_file_t-object-mesh)
+endif()
+
+# The browser viewer (viewer/) on real planner output, in Debian's chromium driven by
+# playwright-core (viewer/test/browser-test.mjs). Needs node, chromium and `npm ci` in viewer/
+# (.ci/deps does all three); skipped with a note where one is missing.
+find_program(PCAPRM_NODE node)
+find_program(PCAPRM_CHROMIUM NAMES chromium chromium-browser)
+if(PCAPRM_NODE AND PCAPRM_CHROMIUM AND EXISTS ${PROJECT_SOURCE_DIR}/viewer/node_modules/playwright-core
+   AND TARGET ${_demo})
+  foreach(t t-object yellow-can t-object-mesh)
+    add_test(NAME viewer_browser_${t}
+             COMMAND ${PCAPRM_NODE} ${PROJECT_SOURCE_DIR}/viewer/test/browser-test.mjs
+                     --view ${CMAKE_BINARY_DIR}/viewer-data/${t}-view.json
+                     --screenshot ${CMAKE_BINARY_DIR}/viewer-data/${t}.png)
+    set_tests_properties(viewer_browser_${t} PROPERTIES FIXTURES_REQUIRED viewer_file_${t}
+      ENVIRONMENT "CHROMIUM=${PCAPRM_CHROMIUM}" TIMEOUT 300)
+  endforeach()
+else()
+  message(STATUS "viewer browser tests skipped: needs node (${PCAPRM_NODE}), chromium "
+                 "(${PCAPRM_CHROMIUM}) and viewer/node_modules (cd viewer && npm ci)")
+endif()
+
 # The shipped task files and the documented example follow data/scene.schema.json (Debian's
 # python3-jsonschema; skipped where it is missing).
 execute_process(COMMAND python3 -c "import jsonschema" RESULT_VARIABLE _no_jsonschema
@@ -118,6 +172,6 @@ execute_process(COMMAND python3 -c "import jsonschema" RESULT_VARIABLE _no_jsons
 if(_no_jsonschema EQUAL 0)
   add_test(NAME scene_files_follow_schema
            COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/cmake/check_schema.py
-                   ${PROJECT_SOURCE_DIR}/data/scene.schema.json ${PROJECT_SOURCE_DIR}/data/tasks
+                   ${PROJECT_SOURCE_DIR}/data/scene.schema.json ${PROJECT_SOURCE_DIR}/data
                    ${PROJECT_SOURCE_DIR}/docs/scene-format.md)
 endif()

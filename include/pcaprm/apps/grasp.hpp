@@ -7,7 +7,9 @@
 //   plan_grasp(my_checker, task, kind, rng, options)                      // any checker
 //   verify_path(task, self_collision::full, path, strict_verification_resolution)
 #include <Eigen/Core>
+#include <boost/graph/adjacency_list.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -24,6 +26,7 @@
 #include "pcaprm/planner/region_prm.hpp"
 #include "pcaprm/planner/result.hpp"
 #include "pcaprm/random.hpp"
+#include "pcaprm/region/pca_box.hpp"
 #include "pcaprm/robots/hand_arm_regions.hpp"
 #include "pcaprm/robots/tx90_sah.hpp"
 #include "pcaprm/robots/tx90_sah_geometry.hpp"
@@ -178,14 +181,45 @@ using grasp_regions = robots::hand_arm_regions<hand_self_checker>;
                                          make_hand_self_checker(model, o));
 }
 
+// What a query leaves besides its result, for a viewer (apps/view_file.hpp): the final roadmap
+// and, with the PCA sampler, the final V_S. Recording it draws nothing: the run is the same.
+struct grasp_trace {
+    std::vector<configuration> nodes; // vertex order: 0 the start, 1 the goal
+    std::vector<std::pair<std::size_t, std::size_t>> edges;
+    std::vector<std::size_t> goal_component;         // vertices connected to the goal
+    std::optional<pca_box<dimension>> final_pca_box; // V_S of the final S (pca, |S| ready)
+    std::size_t pca_set_size = 0;                    // |S|
+};
+
+namespace detail {
+template <class Roadmap>
+void record_roadmap(const Roadmap& g, grasp_trace& trace) {
+    const std::size_t n = g.num_vertices();
+    trace.nodes.clear();
+    trace.nodes.reserve(n);
+    for (std::size_t v = 0; v < n; ++v)
+        trace.nodes.push_back(g[v]);
+    trace.edges.clear();
+    for (auto [e, end] = boost::edges(g.graph()); e != end; ++e)
+        trace.edges.emplace_back(boost::source(*e, g.graph()), boost::target(*e, g.graph()));
+    trace.goal_component.clear();
+    if (n >= 2) {
+        const auto& members = g.component_members(1);
+        trace.goal_component.assign(members.begin(), members.end());
+        std::sort(trace.goal_component.begin(), trace.goal_component.end());
+    }
+}
+} // namespace detail
+
 // Plans the task's query with the given sampler in the V_S slot, checking with `checker` (any
 // checker of the task's scene: the FCL one of make_tx90_sah_checker, or a wrapper around it that
-// times or counts) and drawing from rng only.
+// times or counts) and drawing from rng only. With `trace`, also records the roadmap and V_S.
 template <class Checker, random_engine Rng>
 requires state_validity_checker<Checker, configuration>
 [[nodiscard]] plan_result<configuration> plan_grasp(Checker& checker, const tasks::task& t,
                                                     sampler_kind kind, Rng& rng,
-                                                    const grasp_options& o) {
+                                                    const grasp_options& o,
+                                                    grasp_trace* trace = nullptr) {
     const auto space = box_space<dimension>::unit_cube();
     auto regions = make_grasp_regions(t, o);
     const tx90_sah_edge_metric metric{o.metric};
@@ -193,7 +227,19 @@ requires state_validity_checker<Checker, configuration>
         region_prm<box_space<dimension>, Checker, grasp_regions, decltype(strategy),
                    nanoflann_index<configuration>, tx90_sah_edge_metric>
             prm(space, checker, regions, std::move(strategy), o.prm, metric);
-        return prm.solve(t.init, t.goal, rng);
+        if (!trace) return prm.solve(t.init, t.goal, rng);
+        auto r = prm.solve(t.init, t.goal, rng, never_stop{},
+                           [trace](const auto& g) { detail::record_roadmap(g, *trace); });
+        trace->final_pca_box.reset();
+        trace->pca_set_size = 0;
+        if constexpr (requires { prm.strategy().sampler(); }) {
+            trace->pca_set_size = prm.strategy().set_size();
+            if (trace->pca_set_size > 0 && prm.strategy().sampler().ready()) {
+                auto sampler = prm.strategy().sampler(); // box() recomputes lazily: a copy
+                trace->final_pca_box = sampler.box();
+            }
+        }
+        return r;
     };
     switch (kind) {
     case sampler_kind::gaussian:

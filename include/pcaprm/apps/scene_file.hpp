@@ -8,7 +8,9 @@
 // Needs nlohmann-json (not part of pcaprm::core).
 #include <cmath>
 #include <cstddef>
+#include <filesystem>
 #include <fstream>
+#include <memory>
 #include <numbers>
 #include <optional>
 #include <set>
@@ -21,6 +23,7 @@
 #include <nlohmann/json.hpp>
 
 #include "pcaprm/apps/grasp_profiles.hpp"
+#include "pcaprm/collision/triangle_mesh.hpp"
 #include "pcaprm/error.hpp"
 #include "pcaprm/robots/tx90.hpp"
 #include "pcaprm/robots/tx90_sah.hpp"
@@ -121,11 +124,44 @@ public:
         return Eigen::AngleAxisd(angle, axis.normalized());
     }
     [[nodiscard]] const std::string& file() const noexcept { return file_; }
+    // The folder a scene's relative paths (mesh files) start from.
+    [[nodiscard]] std::filesystem::path folder() const {
+        return std::filesystem::path(file_).parent_path();
+    }
 
 private:
     [[nodiscard]] static std::string type_name(const json& v) { return v.type_name(); }
     std::string file_;
 };
+
+// "reference": where the task comes from and the numbers to cross-check it with (optional).
+inline void reference(const reader& r, const json& v, tasks::task& t) {
+    r.only(v, "/reference", {"source", "init_wrist", "goal_wrist", "authors_file"});
+    if (v.contains("source")) t.source = r.text(v["source"], "/reference/source");
+    if (v.contains("init_wrist"))
+        t.init_flange = r.vector<3>(v["init_wrist"], "/reference/init_wrist");
+    if (v.contains("goal_wrist"))
+        t.goal_flange = r.vector<3>(v["goal_wrist"], "/reference/goal_wrist");
+    if (!v.contains("authors_file")) return;
+    const json& f = v["authors_file"];
+    const std::string at = "/reference/authors_file";
+    r.only(f, at,
+           {"delta_r", "delta_i", "k_vs", "k_ms", "max_samples", "neighbours", "lambda_sigma"});
+    const auto count = [&](const char* key) {
+        const double x = r.number(r.field(f, at, key), at + "/" + key);
+        if (!(x >= 0.0 && x <= 1e9 && std::floor(x) == x))
+            r.fail(at + "/" + key, "must be a whole number >= 0, got " + f[key].dump());
+        return static_cast<int>(x);
+    };
+    auto& p = t.original_file;
+    p.delta_r = r.positive(r.field(f, at, "delta_r"), at + "/delta_r");
+    p.delta_i = r.positive(r.field(f, at, "delta_i"), at + "/delta_i");
+    p.k_vs = count("k_vs");
+    p.k_ms = count("k_ms");
+    p.max_samples = count("max_samples");
+    p.neighbours = count("neighbours");
+    p.lambda_sigma = r.positive(r.field(f, at, "lambda_sigma"), at + "/lambda_sigma");
+}
 
 // N controls, each in [0, 1].
 template <int N>
@@ -140,9 +176,74 @@ template <int N>
 }
 
 // A configuration: {"controls": [11 in [0, 1]]} or {"arm_deg": [6 joint angles], "hand": [5]}.
+// TX90 IK branch index: 4 * shoulder + 2 * elbow + wrist, with shoulder = the wrist centre
+// behind joint 1's axis, elbow = q3 < 0, wrist = q5 < 0 (robots::tx90::branch).
+[[nodiscard]] inline std::string branch_text(robots::tx90::branch b) {
+    return std::to_string(b.index()) + " (shoulder " + (b.shoulder ? "back" : "front") +
+           (b.elbow ? ", q3 < 0" : ", q3 >= 0") + (b.wrist ? ", q5 < 0)" : ", q5 >= 0)");
+}
+
+// {"wrist": {"position", "rotation", "branch"}, "hand": [5]}: the flange pose in the world,
+// solved by the TX90's closed-form IK on the given branch, or on the valid branch nearest
+// (joint space) to `nearest_to` (the goal's default: the branch nearest init).
+[[nodiscard]] inline tasks::controls wrist_configuration(const reader& r, const json& v,
+                                                         const std::string& at,
+                                                         const Eigen::Isometry3d& base,
+                                                         const tasks::controls* nearest_to) {
+    r.only(v, at, {"wrist", "hand"});
+    const json& w = r.field(v, at, "wrist");
+    const std::string wat = at + "/wrist";
+    r.only(w, wat, {"position", "rotation", "branch"});
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation() = r.vector<3>(r.field(w, wat, "position"), wat + "/position");
+    if (w.contains("rotation"))
+        pose.linear() = r.rotation(w["rotation"], wat + "/rotation").matrix();
+    std::optional<robots::tx90::branch> branch;
+    if (w.contains("branch") && !(w["branch"].is_string() && w["branch"] == "nearest")) {
+        const double b = r.number(w["branch"], wat + "/branch");
+        if (!(b >= 0 && b <= 7 && std::floor(b) == b))
+            r.fail(wat + "/branch",
+                   "expected \"nearest\" or a branch number 0..7, got " + w["branch"].dump());
+        branch = robots::tx90::branch::from_index(static_cast<int>(b));
+    } else if (!nearest_to) {
+        r.fail(wat + "/branch", "\"nearest\" means nearest init: give init's branch, 0..7");
+    }
+    const auto ik = robots::tx90::inverse_kinematics(pose, base);
+    if (ik.status == robots::tx90::ik_status::unreachable)
+        r.fail(wat, "pose unreachable by the TX90 IK: the wrist centre is out of the arm's reach");
+    if (ik.status == robots::tx90::ik_status::all_out_of_limits)
+        r.fail(wat, "pose unreachable by the TX90 IK: every branch's solution violates a joint "
+                    "limit");
+    std::string valid;
+    for (int i = 0; i < robots::tx90::branch_count; ++i)
+        if (ik.valid(robots::tx90::branch::from_index(i)))
+            valid += (valid.empty() ? "" : ", ") + std::to_string(i);
+    tasks::controls c;
+    c.tail<5>() = unit_controls<5>(r, r.field(v, at, "hand"), at + "/hand");
+    const robots::tx90::vector6 reference =
+        nearest_to ? robots::tx90_sah::arm_joints(*nearest_to) : robots::tx90::vector6::Zero();
+    std::optional<robots::tx90::vector6> best;
+    for (int i = 0; i < robots::tx90::branch_count; ++i) {
+        const auto b = robots::tx90::branch::from_index(i);
+        if ((branch && b != *branch) || !ik.valid(b)) continue;
+        const auto q = robots::tx90::solve_branch(pose, base, b, reference);
+        if (q && (!best || (*q - reference).norm() < (*best - reference).norm())) best = q;
+    }
+    if (!best)
+        r.fail(wat + "/branch",
+               "branch " + branch_text(*branch) +
+                   " has no solution within the joint limits; valid branches: " + valid);
+    c.head<6>() = robots::tx90_sah::arm_controls(*best);
+    return c;
+}
+
 [[nodiscard]] inline tasks::controls query_configuration(const reader& r, const json& v,
-                                                         const std::string& at) {
-    r.only(v, at, {"controls", "arm_deg", "hand"});
+                                                         const std::string& at,
+                                                         const Eigen::Isometry3d& base,
+                                                         const tasks::controls* nearest_to) {
+    if (v.is_object() && v.contains("wrist"))
+        return wrist_configuration(r, v, at, base, nearest_to);
+    r.only(v, at, {"controls", "arm_deg", "hand", "wrist"});
     if (v.contains("controls")) {
         if (v.size() != 1) r.fail(at, "give either controls or arm_deg with hand");
         return unit_controls<11>(r, v["controls"], at + "/controls");
@@ -197,8 +298,36 @@ template <int N>
         o.kind = tasks::obstacle_kind::sphere;
         const double radius = r.positive(r.field(v, at, "radius"), at + "/radius");
         o.dims = Eigen::Vector3d(radius, radius, radius);
+    } else if (shape == "mesh") {
+        r.only(v, at, {"name", "shape", "file", "scale", "pose"});
+        o.kind = tasks::obstacle_kind::mesh;
+        const std::string file = r.text(r.field(v, at, "file"), at + "/file");
+        if (file.empty()) r.fail(at + "/file", "must not be empty");
+        Eigen::Vector3d scale = Eigen::Vector3d::Ones();
+        if (v.contains("scale")) {
+            if (v["scale"].is_array()) {
+                scale = r.vector<3>(v["scale"], at + "/scale");
+                for (int i = 0; i < 3; ++i)
+                    (void)r.positive(v["scale"][static_cast<std::size_t>(i)],
+                                     at + "/scale/" + std::to_string(i));
+            } else {
+                scale.setConstant(r.positive(v["scale"], at + "/scale"));
+            }
+        }
+        const std::filesystem::path path = std::filesystem::path(file).is_absolute()
+                                               ? std::filesystem::path(file)
+                                               : r.folder() / file;
+        try {
+            auto mesh = collision::load_mesh(path, scale);
+            mesh.file = file;
+            o.mesh = std::make_shared<const collision::triangle_mesh>(std::move(mesh));
+        } catch (const error& e) {
+            const std::string what = e.what(), prefix = "pcaprm: ";
+            const auto colon = what.find(": ", prefix.size()); // after "pcaprm: <code>"
+            r.fail(at + "/file", colon == std::string::npos ? what : what.substr(colon + 2));
+        }
     } else {
-        r.fail(at + "/shape", "unknown shape '" + shape + "' (box, cylinder, sphere)");
+        r.fail(at + "/shape", "unknown shape '" + shape + "' (box, cylinder, sphere, mesh)");
     }
     return o;
 }
@@ -224,7 +353,7 @@ template <int N>
 [[nodiscard]] inline scene_file parse_scene(const nlohmann::json& j, const std::string& file) {
     using namespace scene_detail;
     const reader r(file);
-    r.only(j, "", {"format", "name", "robot", "obstacles", "query", "planner"});
+    r.only(j, "", {"format", "name", "robot", "obstacles", "query", "planner", "reference"});
     if (r.text(r.field(j, "", "format"), "/format") != scene_format)
         r.fail("/format", "must be \"" + std::string(scene_format) + "\"");
     scene_file s;
@@ -257,8 +386,11 @@ template <int N>
 
     const json& query = r.field(j, "", "query");
     r.only(query, "/query", {"init", "goal"});
-    s.task.init = query_configuration(r, r.field(query, "/query", "init"), "/query/init");
-    s.task.goal = query_configuration(r, r.field(query, "/query", "goal"), "/query/goal");
+    const Eigen::Isometry3d base_pose = s.task.base.isometry();
+    s.task.init =
+        query_configuration(r, r.field(query, "/query", "init"), "/query/init", base_pose, nullptr);
+    s.task.goal = query_configuration(r, r.field(query, "/query", "goal"), "/query/goal", base_pose,
+                                      &s.task.init);
 
     if (j.contains("planner")) {
         const json& p = j["planner"];
@@ -288,8 +420,9 @@ template <int N>
         }
     }
     // The paper's parameters (Table 1) for the planner's defaults; profiles override them.
-    s.task.paper = tasks::detail::paper_params;
-    s.task.original_file = tasks::detail::paper_params;
+    s.task.paper = tasks::paper_params;
+    s.task.original_file = tasks::paper_params;
+    if (j.contains("reference")) scene_detail::reference(r, j["reference"], s.task);
     return s;
 }
 
@@ -316,6 +449,25 @@ template <int N>
     return parse_scene(j, path);
 }
 
+// The "reference" section of a task (empty fields left out).
+[[nodiscard]] inline nlohmann::ordered_json reference_json(const tasks::task& t) {
+    using json = nlohmann::ordered_json;
+    json ref = json::object();
+    if (!t.source.empty()) ref["source"] = t.source;
+    const auto vec3 = [](const Eigen::Vector3d& v) { return json{v.x(), v.y(), v.z()}; };
+    if (!t.init_flange.isZero()) ref["init_wrist"] = vec3(t.init_flange);
+    if (!t.goal_flange.isZero()) ref["goal_wrist"] = vec3(t.goal_flange);
+    const auto& p = t.original_file;
+    ref["authors_file"] = {{"delta_r", p.delta_r},
+                           {"delta_i", p.delta_i},
+                           {"k_vs", p.k_vs},
+                           {"k_ms", p.k_ms},
+                           {"max_samples", p.max_samples},
+                           {"neighbours", p.neighbours},
+                           {"lambda_sigma", p.lambda_sigma}};
+    return ref;
+}
+
 // A task as a scene file (the writer of data/tasks/; parse_scene(to_scene_json(t)) == t), fields
 // in the documented order, numbers in round-trip precision.
 [[nodiscard]] inline nlohmann::ordered_json to_scene_json(const tasks::task& t) {
@@ -340,6 +492,10 @@ template <int N>
         case tasks::obstacle_kind::sphere:
             x["radius"] = o.dims.x();
             break;
+        case tasks::obstacle_kind::mesh:
+            x["file"] = o.mesh->file;
+            if (o.mesh->scale != Eigen::Vector3d::Ones()) x["scale"] = vec(o.mesh->scale);
+            break;
         }
         json pose = {{"position", vec(o.centre)}};
         if (o.angle != 0.0) pose["rotation"] = {{"axis", vec(o.axis)}, {"angle", o.angle}};
@@ -353,7 +509,8 @@ template <int N>
          {{"model", "tx90-sah"},
           {"base", {{"position", vec(t.base.position)}, {"yaw", t.base.yaw}}}}},
         {"obstacles", obs},
-        {"query", {{"init", {{"controls", vec(t.init)}}}, {"goal", {{"controls", vec(t.goal)}}}}}};
+        {"query", {{"init", {{"controls", vec(t.init)}}}, {"goal", {{"controls", vec(t.goal)}}}}},
+        {"reference", reference_json(t)}};
 }
 
 // The text of a scene file: one line per top-level field, per obstacle and per configuration.
@@ -370,7 +527,8 @@ template <int N>
     for (std::size_t i = 0; i < j["obstacles"].size(); ++i)
         out += "  " + j["obstacles"][i].dump() + (i + 1 < j["obstacles"].size() ? ",\n" : "\n");
     out += " ],\n \"query\": {\n  \"init\": " + j["query"]["init"].dump() +
-           ",\n  \"goal\": " + j["query"]["goal"].dump() + "\n }\n}\n";
+           ",\n  \"goal\": " + j["query"]["goal"].dump() +
+           "\n },\n \"reference\": " + j["reference"].dump() + "\n}\n";
     return out;
 }
 

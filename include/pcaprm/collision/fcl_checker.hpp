@@ -15,12 +15,15 @@
 // sphere-*) news two small support objects per call, and a colliding box-box pair fills a contact
 // vector; the filters keep those calls to the few pairs that are really close.
 
+#include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
+
+#include "triangle_mesh.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -81,7 +84,7 @@ concept link_model = has_configuration_type<M> && has_link_count<M> && frames_ar
 // ---------------------------------------------------------------------------------------------
 // Shapes
 
-enum class shape_kind : std::uint8_t { box, capsule, cylinder, sphere };
+enum class shape_kind : std::uint8_t { box, capsule, cylinder, sphere, mesh };
 
 // A primitive with a pose: link-local for robot shapes, world for obstacles.
 // Box: size = full side lengths. Capsule, cylinder: size = (radius, length, -), axis along local z,
@@ -91,6 +94,10 @@ struct primitive {
     Eigen::Vector3d size = Eigen::Vector3d::Zero();
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     std::string_view name;
+    // Mesh: the triangles (an OBBRSS BVH in FCL); size = the local bounds' sides, offset = their
+    // centre in the shape's frame.
+    std::shared_ptr<const triangle_mesh> mesh{};
+    Eigen::Vector3d offset = Eigen::Vector3d::Zero();
 
     [[nodiscard]] static primitive box(const Eigen::Vector3d& sides, const Eigen::Isometry3d& pose,
                                        std::string_view name = {}) {
@@ -111,6 +118,18 @@ struct primitive {
         Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
         t.translation() = centre;
         return {shape_kind::sphere, Eigen::Vector3d(radius, 0.0, 0.0), t, name};
+    }
+    [[nodiscard]] static primitive triangles(std::shared_ptr<const triangle_mesh> m,
+                                             const Eigen::Isometry3d& pose,
+                                             std::string_view name = {}) {
+        if (!m || m->triangles.empty())
+            throw error(errc::invalid_parameter,
+                        "collision shape '" + std::string(name) + "' has no triangles");
+        const Eigen::Vector3d lo = m->lower(), hi = m->upper();
+        primitive p{shape_kind::mesh, hi - lo, pose, name};
+        p.offset = 0.5 * (lo + hi);
+        p.mesh = std::move(m);
+        return p;
     }
 };
 
@@ -149,6 +168,20 @@ namespace detail {
         return std::make_shared<fcl::Cylinderd>(s.x(), s.y());
     case shape_kind::sphere:
         return std::make_shared<fcl::Sphered>(s.x());
+    case shape_kind::mesh: {
+        if (!p.mesh)
+            throw error(errc::invalid_parameter,
+                        "collision shape '" + std::string(p.name) + "' has no triangles");
+        auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+        std::vector<fcl::Triangle> tris;
+        tris.reserve(p.mesh->triangles.size());
+        for (const auto& t : p.mesh->triangles)
+            tris.emplace_back(t[0], t[1], t[2]);
+        bvh->beginModel(static_cast<int>(tris.size()), static_cast<int>(p.mesh->vertices.size()));
+        bvh->addSubModel(p.mesh->vertices, tris);
+        bvh->endModel();
+        return bvh;
+    }
     }
     throw error(errc::invalid_parameter,
                 "collision shape '" + std::string(p.name) + "' has an unknown kind");
@@ -164,6 +197,7 @@ struct placed {
     Eigen::Vector3d lo = Eigen::Vector3d::Zero(), hi = Eigen::Vector3d::Zero();
     Eigen::Vector3d p0 = Eigen::Vector3d::Zero(), p1 = Eigen::Vector3d::Zero();
     double r = 0.0;
+    Eigen::Vector3d offset = Eigen::Vector3d::Zero(); // a mesh's bounds centre (local)
     // Local bounding capsule: half-segment along local axis `axis`, radius r (set once).
     int axis = 2;
     double half = 0.0;
@@ -171,7 +205,8 @@ struct placed {
     void init_bounds() noexcept {
         const auto& s = size;
         switch (kind) {
-        case shape_kind::box: {
+        case shape_kind::box:
+        case shape_kind::mesh: { // a mesh: its local bounding box
             const Eigen::Vector3d h = 0.5 * s;
             Eigen::Index i = 0;
             h.maxCoeff(&i);
@@ -197,10 +232,11 @@ struct placed {
 
     void update_bounds() noexcept {
         const Eigen::Matrix3d& R = tf.linear();
-        const Eigen::Vector3d c = tf.translation();
+        const Eigen::Vector3d c = kind == shape_kind::mesh ? tf * offset : tf.translation();
         Eigen::Vector3d e = Eigen::Vector3d::Zero();
         switch (kind) {
         case shape_kind::box:
+        case shape_kind::mesh:
             e = R.cwiseAbs() * (0.5 * size);
             break;
         case shape_kind::capsule:
@@ -419,6 +455,7 @@ private:
         s.geometry = detail::make_geometry(p);
         s.kind = p.kind;
         s.size = p.size;
+        s.offset = p.offset;
         s.init_bounds();
         return s;
     }

@@ -104,6 +104,13 @@ public:
     [[nodiscard]] const std::vector<vertex>& component_members(vertex v) {
         return members_[components_.find_set(v)];
     }
+    // The same through a const roadmap (e.g. a visitor's): follows the parents without path
+    // compression.
+    [[nodiscard]] const std::vector<vertex>& component_members(vertex v) const {
+        while (graph_[v].parent != v)
+            v = graph_[v].parent;
+        return members_[v];
+    }
 
     // PRM-SOLVE: the vertices of the shortest roadmap path from a to b, if one exists.
     [[nodiscard]] std::optional<std::vector<vertex>> solve(vertex a, vertex b) {

@@ -259,6 +259,9 @@ using tx90_sah_checker = collision::fcl_checker<tx90_sah>;
         case tasks::obstacle_kind::sphere:
             out.push_back(collision::primitive::sphere(o.dims.x(), o.centre, o.name));
             break;
+        case tasks::obstacle_kind::mesh:
+            out.push_back(collision::primitive::triangles(o.mesh, o.pose(), o.name));
+            break;
         }
     }
     out.push_back(geometry_detail::base_obstacle(t.base.isometry()));

@@ -1,0 +1,311 @@
+#pragma once
+// The viewer's file, format pcaprm-view/1 (docs/viewer.md): everything viewer/ draws, in world
+// coordinates, so that the page needs no kinematics of its own:
+//  * robot.shapes and scene.shapes: every collision primitive (the FCL checker's), sizes in m;
+//  * path: the path interpolated every `step` control units, with the world pose of every robot
+//    shape at every frame, and the wrist (flange) position;
+//  * init and goal: the same poses at the query's ends (the goal is drawn as a ghost);
+//  * roadmap: the wrist position of every node, the edges, the goal's component;
+//  * pca_box: the final V_S, and its image on the wrist position (see wrist_box).
+// Poses are [x, y, z, qx, qy, qz, qw]; positions are rounded to 1e-6 m and quaternions to 1e-7,
+// far below the strict check's resolution, to keep the file small.
+#include <nlohmann/json.hpp>
+
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "pcaprm/apps/grasp.hpp"
+#include "pcaprm/error.hpp"
+#include "pcaprm/robots/tx90_sah_geometry.hpp"
+#include "pcaprm/tasks/task.hpp"
+
+namespace pcaprm::apps {
+
+inline constexpr const char* view_format = "pcaprm-view/1";
+inline constexpr double default_view_step = 0.01; // control units between frames
+
+// The run a view file shows (its "run" object).
+struct view_run {
+    std::string task, sampler, profile, self_collision, status;
+    std::uint64_t seed = 0;
+    bool solved = false, verified = false;
+};
+
+// A path sampled every `step` control units: each segment cut into ceil(length / step) equal
+// parts, every waypoint kept. s: arc length at each frame; segment: the waypoint a frame's
+// segment starts at.
+struct interpolated_path {
+    std::vector<configuration> frames;
+    std::vector<double> s;
+    std::vector<std::size_t> segment;
+};
+
+[[nodiscard]] inline interpolated_path interpolate(const std::vector<configuration>& path,
+                                                   double step) {
+    if (!(step > 0.0) || !std::isfinite(step))
+        throw error(errc::invalid_parameter,
+                    "viewer step must be a finite number > 0, got " + std::to_string(step));
+    interpolated_path out;
+    double s = 0.0;
+    for (std::size_t i = 0; i < path.size(); ++i) {
+        if (i + 1 == path.size()) {
+            out.frames.push_back(path[i]);
+            out.s.push_back(s);
+            out.segment.push_back(i);
+            break;
+        }
+        const double length = (path[i + 1] - path[i]).norm();
+        const auto parts = static_cast<std::size_t>(std::max(1.0, std::ceil(length / step)));
+        for (std::size_t k = 0; k < parts; ++k) {
+            const double t = double(k) / double(parts);
+            out.frames.push_back(path[i] + t * (path[i + 1] - path[i]));
+            out.s.push_back(s + t * length);
+            out.segment.push_back(i);
+        }
+        s += length;
+    }
+    return out;
+}
+
+// The image of V_S on the wrist position, linearised at its centre: with J = d pos / dc there,
+// the box {centre + A u : |u_i| <= h_i} maps to the zonotope with generators J a_i h_i. Returned
+// is that zonotope's oriented bounding box along the principal axes of sum_i g_i g_i^T (the
+// zonotope's support along each axis gives the half-width), axes sorted by decreasing extent.
+struct wrist_box {
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d axes = Eigen::Matrix3d::Identity(); // columns, unit length
+    Eigen::Vector3d half_widths = Eigen::Vector3d::Zero();
+};
+
+[[nodiscard]] inline wrist_box project_on_wrist(const tx90_sah& model,
+                                                const pca_box<dimension>& box) {
+    const configuration& c = box.centre();
+    Eigen::Matrix<double, 3, dimension> jacobian;
+    constexpr double h = 1e-6;
+    for (int i = 0; i < dimension; ++i) {
+        // One-sided at the bounds: arm_joints clamps controls to [0, 1].
+        configuration lo = c, hi = c;
+        lo(i) = std::max(0.0, c(i) - h);
+        hi(i) = std::min(1.0, c(i) + h);
+        jacobian.col(i) = (model.flange_position(hi) - model.flange_position(lo)) / (hi(i) - lo(i));
+    }
+    const Eigen::Matrix<double, 3, dimension> g =
+        jacobian * box.axes() * box.half_widths().asDiagonal();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(g * g.transpose());
+    wrist_box w;
+    w.centre = model.flange_position(c);
+    for (int k = 0; k < 3; ++k) {
+        const Eigen::Vector3d u = eig.eigenvectors().col(2 - k); // decreasing eigenvalue
+        w.axes.col(k) = u;
+        w.half_widths(k) = (u.transpose() * g).cwiseAbs().sum();
+    }
+    if (w.axes.determinant() < 0.0) w.axes.col(2) = -w.axes.col(2); // right-handed
+    return w;
+}
+
+namespace view_detail {
+
+[[nodiscard]] inline double rounded(double x, double scale) {
+    return std::round(x * scale) / scale;
+}
+
+[[nodiscard]] inline nlohmann::json position(const Eigen::Vector3d& p) {
+    return {rounded(p.x(), 1e6), rounded(p.y(), 1e6), rounded(p.z(), 1e6)};
+}
+
+[[nodiscard]] inline nlohmann::json pose(const Eigen::Isometry3d& t) {
+    Eigen::Quaterniond q(t.linear());
+    q.normalize();
+    if (q.w() < 0.0) q.coeffs() = -q.coeffs(); // one of the two: w >= 0
+    const Eigen::Vector3d p = t.translation();
+    return {rounded(p.x(), 1e6), rounded(p.y(), 1e6), rounded(p.z(), 1e6), rounded(q.x(), 1e7),
+            rounded(q.y(), 1e7), rounded(q.z(), 1e7), rounded(q.w(), 1e7)};
+}
+
+template <class Vector>
+[[nodiscard]] nlohmann::json numbers(const Vector& v) {
+    nlohmann::json a = nlohmann::json::array();
+    for (Eigen::Index i = 0; i < v.size(); ++i)
+        a.push_back(v(i));
+    return a;
+}
+
+[[nodiscard]] inline const char* shape_name(collision::shape_kind k) noexcept {
+    switch (k) {
+    case collision::shape_kind::box:
+        return "box";
+    case collision::shape_kind::capsule:
+        return "capsule";
+    case collision::shape_kind::cylinder:
+        return "cylinder";
+    case collision::shape_kind::sphere:
+        return "sphere";
+    case collision::shape_kind::mesh:
+        return "mesh";
+    }
+    return "unknown";
+}
+
+// The shape's fields without its pose.
+[[nodiscard]] inline nlohmann::json shape(const collision::primitive& p) {
+    nlohmann::json j;
+    j["name"] = std::string(p.name);
+    j["shape"] = shape_name(p.kind);
+    switch (p.kind) {
+    case collision::shape_kind::box:
+        j["size"] = position(p.size);
+        break;
+    case collision::shape_kind::capsule:
+    case collision::shape_kind::cylinder:
+        j["radius"] = rounded(p.size.x(), 1e6);
+        j["height"] = rounded(p.size.y(), 1e6); // along local z; a capsule's excludes the caps
+        break;
+    case collision::shape_kind::sphere:
+        j["radius"] = rounded(p.size.x(), 1e6);
+        break;
+    case collision::shape_kind::mesh: { // the triangles themselves: the viewer draws them
+        nlohmann::json v = nlohmann::json::array(), t = nlohmann::json::array();
+        for (const auto& x : p.mesh->vertices)
+            v.push_back(position(x));
+        for (const auto& x : p.mesh->triangles)
+            t.push_back({x[0], x[1], x[2]});
+        j["vertices"] = std::move(v);
+        j["triangles"] = std::move(t);
+        break;
+    }
+    }
+    return j;
+}
+
+// Which part a robot link belongs to (the viewer colours by it).
+[[nodiscard]] inline const char* link_group(std::size_t link) noexcept {
+    using namespace robots::tx90_sah_links;
+    if (link < palm) return "arm";
+    if (link == palm) return "palm";
+    if (link == thumb_module) return "thumb";
+    constexpr const char* fingers[] = {"thumb", "index", "mid", "ring"};
+    return fingers[((link - finger_link(0, 0)) / 4) % 4];
+}
+
+// World poses of every robot shape at c.
+[[nodiscard]] inline nlohmann::json robot_poses(const tx90_sah& model,
+                                                const std::vector<collision::link_shape>& shapes,
+                                                const configuration& c) {
+    tx90_sah::frames_type frames;
+    model.link_frames(c, frames);
+    nlohmann::json a = nlohmann::json::array();
+    for (const auto& s : shapes)
+        a.push_back(pose(frames[s.link] * s.shape.pose));
+    return a;
+}
+
+[[nodiscard]] inline nlohmann::json
+configuration_view(const tx90_sah& model, const std::vector<collision::link_shape>& shapes,
+                   const configuration& c) {
+    return {{"controls", numbers(c)},
+            {"poses", robot_poses(model, shapes, c)},
+            {"wrist", position(model.flange_position(c))}};
+}
+
+} // namespace view_detail
+
+// The whole view file of a run. `path` may be empty (not solved): then the path is the start
+// alone. `trace` may be null: then there is no roadmap and no pca_box.
+[[nodiscard]] inline nlohmann::json view_json(const tasks::task& t, const view_run& run,
+                                              const std::vector<configuration>& path,
+                                              const grasp_trace* trace,
+                                              double step = default_view_step) {
+    using namespace view_detail;
+    const tx90_sah model = robots::make_tx90_sah(t);
+    const auto shapes = robots::tx90_sah_shapes();
+    nlohmann::json j;
+    j["format"] = view_format;
+    j["run"] = {{"task", run.task},         {"sampler", run.sampler},
+                {"profile", run.profile},   {"seed", run.seed},
+                {"status", run.status},     {"solved", run.solved},
+                {"verified", run.verified}, {"self_collision", run.self_collision}};
+    j["units"] = {{"length", "m"}, {"pose", "[x, y, z, qx, qy, qz, qw]"}, {"controls", "[0, 1]"}};
+
+    nlohmann::json robot = nlohmann::json::array();
+    for (const auto& s : shapes) {
+        auto o = shape(s.shape);
+        o["link"] = s.link;
+        o["group"] = link_group(s.link);
+        robot.push_back(std::move(o));
+    }
+    j["robot"] = {{"model", "tx90-sah"}, {"shapes", std::move(robot)}};
+
+    nlohmann::json scene = nlohmann::json::array();
+    for (const auto& p : robots::task_scene(t)) {
+        auto o = shape(p);
+        o["pose"] = pose(p.pose);
+        scene.push_back(std::move(o));
+    }
+    j["scene"] = {{"shapes", std::move(scene)}};
+
+    const std::vector<configuration> shown = path.empty() ? std::vector{t.init} : path;
+    const auto ip = interpolate(shown, step);
+    nlohmann::json controls = nlohmann::json::array(), poses = nlohmann::json::array(),
+                   wrist = nlohmann::json::array(), s = nlohmann::json::array();
+    for (std::size_t f = 0; f < ip.frames.size(); ++f) {
+        controls.push_back(numbers(ip.frames[f]));
+        poses.push_back(robot_poses(model, shapes, ip.frames[f]));
+        wrist.push_back(position(model.flange_position(ip.frames[f])));
+        s.push_back(rounded(ip.s[f], 1e9));
+    }
+    nlohmann::json waypoints = nlohmann::json::array();
+    for (const auto& c : shown)
+        waypoints.push_back(numbers(c));
+    j["path"] = {{"step", step},
+                 {"frames", ip.frames.size()},
+                 {"s", std::move(s)},
+                 {"segment", ip.segment},
+                 {"controls", std::move(controls)},
+                 {"poses", std::move(poses)},
+                 {"wrist", std::move(wrist)},
+                 {"waypoints", std::move(waypoints)}};
+    j["init"] = configuration_view(model, shapes, t.init);
+    j["goal"] = configuration_view(model, shapes, t.goal);
+
+    if (trace) {
+        nlohmann::json nodes = nlohmann::json::array();
+        for (const auto& q : trace->nodes)
+            nodes.push_back(position(model.flange_position(q)));
+        nlohmann::json edges = nlohmann::json::array();
+        for (const auto& [a, b] : trace->edges)
+            edges.push_back({a, b});
+        j["roadmap"] = {{"wrist", std::move(nodes)},
+                        {"edges", std::move(edges)},
+                        {"goal_component", trace->goal_component}};
+        if (trace->final_pca_box) {
+            const auto& box = *trace->final_pca_box;
+            const wrist_box w = project_on_wrist(model, box);
+            nlohmann::json axes = nlohmann::json::array();
+            for (int k = 0; k < 3; ++k)
+                axes.push_back({rounded(w.axes(0, k), 1e9), rounded(w.axes(1, k), 1e9),
+                                rounded(w.axes(2, k), 1e9)});
+            j["pca_box"] = {
+                {"set_size", trace->pca_set_size},
+                {"centre", position(w.centre)},
+                {"axes", std::move(axes)},
+                {"half_widths", position(w.half_widths)},
+                {"controls",
+                 {{"centre", numbers(box.centre())}, {"half_widths", numbers(box.half_widths())}}}};
+        } else {
+            j["pca_box"] = nullptr;
+        }
+    } else {
+        j["roadmap"] = nullptr;
+        j["pca_box"] = nullptr;
+    }
+    return j;
+}
+
+} // namespace pcaprm::apps

@@ -1,0 +1,151 @@
+// Triangle-mesh obstacles (collision/triangle_mesh.hpp, the FCL checker's BVH models): OBJ and
+// STL read as written, errors that name the file and line, and a mesh box that collides exactly
+// where the primitive box does.
+#include <doctest/doctest.h>
+
+#include "pcaprm/apps/task_files.hpp"
+#include "pcaprm/collision/triangle_mesh.hpp"
+#include "pcaprm/robots/tx90_sah_geometry.hpp"
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+using namespace pcaprm;
+
+namespace {
+// A w x d x h box centred at the origin: 8 vertices, 6 quads.
+std::string box_obj(double w, double d, double h) {
+    std::ostringstream s;
+    s.precision(17);
+    s << "# a box\no box\n";
+    for (int i = 0; i < 8; ++i)
+        s << "v " << ((i & 1) ? 0.5 : -0.5) * w << ' ' << ((i & 2) ? 0.5 : -0.5) * d << ' '
+          << ((i & 4) ? 0.5 : -0.5) * h << "\n";
+    s << "vn 0 0 1\n"
+         "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2/1/1 4/1/1 8/1/1 6/1/1\n";
+    return s.str();
+}
+
+std::string binary_stl(const std::vector<std::array<float, 9>>& tris) {
+    std::string b(80, ' ');
+    const auto n = static_cast<std::uint32_t>(tris.size());
+    b.append(reinterpret_cast<const char*>(&n), 4);
+    for (const auto& t : tris) {
+        const float normal[3] = {0, 0, 0};
+        b.append(reinterpret_cast<const char*>(normal), 12);
+        b.append(reinterpret_cast<const char*>(t.data()), 36);
+        b.append(2, '\0');
+    }
+    return b;
+}
+
+std::string error_of(auto&& f) {
+    try {
+        f();
+    } catch (const pcaprm::error& e) {
+        return e.what();
+    }
+    return "no error";
+}
+} // namespace
+
+TEST_CASE("read_obj: vertices, polygons fanned into triangles, v/vt/vn and negative indices") {
+    std::istringstream in(box_obj(0.2, 0.04, 0.04));
+    const auto m = collision::read_obj(in, "box.obj");
+    CHECK(m.vertices.size() == 8);
+    CHECK(m.triangles.size() == 12);
+    CHECK(m.lower().isApprox(Eigen::Vector3d(-0.1, -0.02, -0.02)));
+    CHECK(m.upper().isApprox(Eigen::Vector3d(0.1, 0.02, 0.02)));
+    std::istringstream neg("v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\n");
+    const auto t = collision::read_obj(neg, "neg.obj");
+    REQUIRE(t.triangles.size() == 1);
+    CHECK(t.triangles[0] == std::array<std::uint32_t, 3>{0, 1, 2});
+}
+
+TEST_CASE("read_obj / read_stl errors name the file and the line") {
+    const auto obj = [](const char* text) {
+        return error_of([&] {
+            std::istringstream in(text);
+            (void)collision::read_obj(in, "m.obj");
+        });
+    };
+    CHECK(obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n") ==
+          "pcaprm: invalid parameter: m.obj:4: face index 9 out of range (3 vertices)");
+    CHECK(obj("v 0 0 0\nv 1 0 0\nf 1 2\n") ==
+          "pcaprm: invalid parameter: m.obj:3: a face needs 3 or more vertices, got 2");
+    CHECK(obj("v 0 0\n") == "pcaprm: invalid parameter: m.obj:1: a vertex needs 3 numbers");
+    CHECK(obj("v 0 0 0\nf 1 x 1\n") == "pcaprm: invalid parameter: m.obj:2: bad face index 'x'");
+    CHECK(obj("v 0 0 0\nv 1 0 0\nv 0 1 0\n") == "pcaprm: invalid parameter: m.obj: no triangles");
+    CHECK(obj("v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n") ==
+          "pcaprm: invalid parameter: m.obj: every triangle has zero area");
+    CHECK(error_of([] {
+              (void)collision::read_stl("hello", "m.stl");
+          }).find("m.stl: not an STL file") != std::string::npos);
+    CHECK(error_of([] {
+              (void)collision::read_stl("solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n"
+                                        "vertex 1 0 0\nendloop\n",
+                                        "m.stl");
+          }) == "pcaprm: invalid parameter: m.stl:6: a facet needs 3 vertices, got 2");
+    CHECK(error_of([] {
+              (void)collision::load_mesh("shape.ply");
+          }).find("unknown mesh format '.ply' (.obj or .stl)") != std::string::npos);
+    CHECK(error_of([] {
+              (void)collision::load_mesh("/no/such/mesh.obj");
+          }).find("/no/such/mesh.obj: mesh file missing") != std::string::npos);
+}
+
+TEST_CASE("read_stl: binary and ASCII give the same triangles; load_mesh scales") {
+    const std::vector<std::array<float, 9>> tris{{0, 0, 0, 1, 0, 0, 0, 1, 0},
+                                                 {0, 0, 0, 0, 1, 0, 0, 0, 1}};
+    const auto bin = collision::read_stl(binary_stl(tris), "b.stl");
+    const auto ascii = collision::read_stl("solid t\n facet normal 0 0 1\n  outer loop\n"
+                                           "   vertex 0 0 0\n   vertex 1 0 0\n   vertex 0 1 0\n"
+                                           "  endloop\n endfacet\n facet normal 1 0 0\n"
+                                           "  outer loop\n   vertex 0 0 0\n   vertex 0 1 0\n"
+                                           "   vertex 0 0 1\n  endloop\n endfacet\nendsolid t\n",
+                                           "a.stl");
+    REQUIRE(bin.triangles.size() == 2);
+    REQUIRE(ascii.triangles.size() == 2);
+    for (std::size_t i = 0; i < bin.vertices.size(); ++i)
+        CHECK(bin.vertices[i] == ascii.vertices[i]);
+    const auto dir = std::filesystem::temp_directory_path() / "pcaprm_test_meshes";
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / "t.STL", std::ios::binary) << binary_stl(tris);
+    const auto scaled = collision::load_mesh(dir / "t.STL", Eigen::Vector3d(2, 3, 4));
+    CHECK(scaled.upper() == Eigen::Vector3d(2, 3, 4));
+    CHECK(scaled.scale == Eigen::Vector3d(2, 3, 4));
+}
+
+TEST_CASE("a mesh box collides exactly where the primitive box does (t-object, near the goal)") {
+    auto t = apps::load_task("t-object");
+    auto bar = std::find_if(t.obstacles.begin(), t.obstacles.end(),
+                            [](const auto& o) { return o.name == "t-bar"; });
+    REQUIRE(bar != t.obstacles.end());
+    auto meshed = t;
+    auto& o = meshed.obstacles[static_cast<std::size_t>(bar - t.obstacles.begin())];
+    std::istringstream in(box_obj(o.dims.x(), o.dims.y(), o.dims.z()));
+    o.kind = tasks::obstacle_kind::mesh;
+    o.mesh = std::make_shared<const collision::triangle_mesh>(collision::read_obj(in, "bar.obj"));
+    auto boxes = robots::make_tx90_sah_checker(t);
+    auto mesh = robots::make_tx90_sah_checker(meshed);
+    std::mt19937_64 rng(11);
+    std::normal_distribution<double> n01;
+    int collisions = 0, disagreements = 0;
+    for (int k = 0; k < 3000; ++k) {
+        // Around the goal, where the fingers wrap the T's stem under the bar.
+        apps::configuration c = t.goal;
+        for (Eigen::Index i = 0; i < c.size(); ++i)
+            c(i) = std::clamp(c(i) + 0.03 * n01(rng), 0.0, 1.0);
+        const bool a = boxes.is_valid(c), b = mesh.is_valid(c);
+        collisions += !a;
+        disagreements += a != b;
+    }
+    MESSAGE("t-bar as 12 triangles: " << collisions << " of 3000 near-goal configurations collide");
+    CHECK(collisions > 300); // the test reaches contacts
+    CHECK(disagreements == 0);
+    // The named obstacle in a contact report.
+    CHECK(mesh.is_valid(t.goal));
+}

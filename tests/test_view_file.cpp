@@ -1,0 +1,207 @@
+// The viewer's file (pcaprm/apps/view_file.hpp, docs/viewer.md): frames every `step` through
+// every waypoint, the world poses the checker uses, a trace that leaves the run unchanged, and
+// the V_S-on-wrist box that bounds the linearised image of V_S.
+#include <doctest/doctest.h>
+
+#include <pcaprm/apps/task_files.hpp>
+#include <pcaprm/apps/view_file.hpp>
+
+#include <random>
+
+using namespace pcaprm;
+using apps::configuration;
+
+namespace {
+Eigen::Isometry3d pose_of(const nlohmann::json& p) {
+    REQUIRE(p.size() == 7);
+    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+    t.translation() = Eigen::Vector3d(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
+    t.linear() = Eigen::Quaterniond(p[6].get<double>(), p[3].get<double>(), p[4].get<double>(),
+                                    p[5].get<double>())
+                     .toRotationMatrix();
+    return t;
+}
+
+// The world pose of every robot shape at c, as the FCL checker places them.
+std::vector<Eigen::Isometry3d> world_poses(const tasks::task& t, const configuration& c) {
+    const auto model = robots::make_tx90_sah(t);
+    robots::tx90_sah::frames_type frames;
+    model.link_frames(c, frames);
+    std::vector<Eigen::Isometry3d> out;
+    for (const auto& s : robots::tx90_sah_shapes())
+        out.push_back(frames[s.link] * s.shape.pose);
+    return out;
+}
+
+void check_poses(const nlohmann::json& poses, const std::vector<Eigen::Isometry3d>& expected) {
+    REQUIRE(poses.size() == expected.size());
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+        const auto got = pose_of(poses[i]);
+        CHECK((got.translation() - expected[i].translation()).norm() < 2e-6);
+        CHECK((got.linear() - expected[i].linear()).cwiseAbs().maxCoeff() < 1e-6);
+    }
+}
+} // namespace
+
+TEST_CASE("interpolate: frames at most `step` apart, every waypoint kept, arc length") {
+    const std::vector<configuration> path{configuration::Constant(0.2),
+                                          configuration::Constant(0.5),
+                                          configuration::Constant(0.5), // a zero-length segment
+                                          configuration::Constant(0.3)};
+    const double step = 0.01;
+    const auto ip = apps::interpolate(path, step);
+    REQUIRE(ip.frames.size() == ip.s.size());
+    REQUIRE(ip.frames.size() == ip.segment.size());
+    // ceil(0.3 sqrt(11) / 0.01) + 1 (zero-length) + ceil(0.2 sqrt(11) / 0.01) + the end
+    CHECK(ip.frames.size() == 100 + 1 + 67 + 1);
+    for (std::size_t k = 0; k + 1 < ip.frames.size(); ++k) {
+        CHECK((ip.frames[k + 1] - ip.frames[k]).norm() <= step + 1e-12);
+        CHECK(ip.s[k + 1] >= ip.s[k]);
+    }
+    for (const auto& w : path) {
+        bool found = false;
+        for (const auto& f : ip.frames)
+            found = found || f == w;
+        CHECK(found);
+    }
+    CHECK(ip.frames.front() == path.front());
+    CHECK(ip.frames.back() == path.back());
+    CHECK(ip.s.back() == doctest::Approx(apps::path_length(path)).epsilon(1e-12));
+    CHECK(ip.segment.back() == 3);
+    CHECK(apps::interpolate({path[0]}, step).frames.size() == 1);
+    CHECK_THROWS_WITH_AS(apps::interpolate(path, 0.0),
+                         doctest::Contains("viewer step must be a finite number > 0"), error);
+    CHECK_THROWS_AS(apps::interpolate(path, std::nan("")), error);
+}
+
+TEST_CASE("view_json: every shape, the checker's world poses along the path, init and goal") {
+    const auto t = apps::load_task("t-object");
+    const std::vector<configuration> path{t.init, t.goal};
+    const apps::view_run run{"t-object", "pca", "strict", "full", "solved", 7, true, true};
+    const auto j = apps::view_json(t, run, path, nullptr, 0.05);
+    CHECK(j["format"] == "pcaprm-view/1");
+    CHECK(j["run"]["seed"] == 7);
+    const auto shapes = robots::tx90_sah_shapes();
+    REQUIRE(j["robot"]["shapes"].size() == shapes.size());
+    for (std::size_t i = 0; i < shapes.size(); ++i) {
+        CHECK(j["robot"]["shapes"][i]["name"] == std::string(shapes[i].shape.name));
+        CHECK(j["robot"]["shapes"][i]["link"] == shapes[i].link);
+    }
+    CHECK(j["robot"]["shapes"][0]["group"] == "arm");
+    CHECK(j["robot"]["shapes"].back()["group"] == "ring");
+    // The task's obstacles and the fixed TX90 base, with their world poses.
+    const auto scene = robots::task_scene(t);
+    REQUIRE(j["scene"]["shapes"].size() == t.obstacles.size() + 1);
+    for (std::size_t i = 0; i < scene.size(); ++i) {
+        CHECK(j["scene"]["shapes"][i]["name"] == std::string(scene[i].name));
+        CHECK((pose_of(j["scene"]["shapes"][i]["pose"]).translation() - scene[i].pose.translation())
+                  .norm() < 2e-6);
+    }
+    const auto& p = j["path"];
+    const std::size_t frames = p["frames"].get<std::size_t>();
+    CHECK(frames == static_cast<std::size_t>(std::ceil((t.goal - t.init).norm() / 0.05)) + 1);
+    REQUIRE(p["poses"].size() == frames);
+    REQUIRE(p["controls"].size() == frames);
+    REQUIRE(p["wrist"].size() == frames);
+    check_poses(p["poses"][0], world_poses(t, t.init));
+    check_poses(p["poses"][frames - 1], world_poses(t, t.goal));
+    const std::size_t mid = frames / 2;
+    configuration c;
+    for (Eigen::Index i = 0; i < c.size(); ++i)
+        c(i) = p["controls"][mid][static_cast<std::size_t>(i)].get<double>();
+    check_poses(p["poses"][mid], world_poses(t, c));
+    check_poses(j["goal"]["poses"], world_poses(t, t.goal));
+    const auto wrist = robots::make_tx90_sah(t).flange_position(t.goal);
+    CHECK(std::abs(j["goal"]["wrist"][2].get<double>() - wrist.z()) < 1e-6);
+    CHECK(j["roadmap"].is_null());
+    CHECK(j["pca_box"].is_null());
+    // Not solved: the start alone.
+    const auto unsolved = apps::view_json(t, run, {}, nullptr);
+    CHECK(unsolved["path"]["frames"] == 1);
+    check_poses(unsolved["path"]["poses"][0], world_poses(t, t.init));
+}
+
+TEST_CASE("plan_grasp with a trace: the same run, the roadmap and the final V_S recorded") {
+    const auto t = apps::load_task("yellow-can");
+    auto o = apps::grasp_options_for(t);
+    o.prm.max_samples = 20000;
+    const auto plain = apps::plan_grasp(t, apps::sampler_kind::pca, std::uint64_t{1}, o);
+    auto checker = robots::make_tx90_sah_checker(t, o.level);
+    std::mt19937_64 rng(1);
+    apps::grasp_trace trace;
+    const auto traced = apps::plan_grasp(checker, t, apps::sampler_kind::pca, rng, o, &trace);
+    REQUIRE(plain.solved());
+    CHECK(traced.samples == plain.samples);
+    CHECK(traced.path == plain.path);
+    REQUIRE(trace.nodes.size() == traced.nodes);
+    CHECK(trace.edges.size() == traced.edges);
+    CHECK(trace.nodes[0] == t.init);
+    CHECK(trace.nodes[1] == t.goal);
+    // Solved: the start is in the goal's component.
+    CHECK(std::binary_search(trace.goal_component.begin(), trace.goal_component.end(), 0u));
+    CHECK(std::binary_search(trace.goal_component.begin(), trace.goal_component.end(), 1u));
+    CHECK(trace.pca_set_size == traced.pca_set_size);
+    REQUIRE(trace.final_pca_box.has_value()); // |S| >= 11 on this run
+    CHECK(trace.final_pca_box->centre().allFinite());
+    const apps::view_run run{"yellow-can", "pca", "strict", "full", "solved", 1, true, true};
+    const auto j = apps::view_json(t, run, traced.path, &trace);
+    CHECK(j["roadmap"]["wrist"].size() == traced.nodes);
+    CHECK(j["roadmap"]["edges"].size() == traced.edges);
+    CHECK(j["pca_box"]["set_size"] == traced.pca_set_size);
+    // A baseline has no V_S.
+    apps::grasp_trace gauss;
+    std::mt19937_64 rng2(1);
+    o.prm.max_samples = 2000;
+    (void)apps::plan_grasp(checker, t, apps::sampler_kind::gaussian, rng2, o, &gauss);
+    CHECK_FALSE(gauss.final_pca_box.has_value());
+    CHECK(gauss.nodes.size() >= 2);
+}
+
+TEST_CASE("project_on_wrist: the box bounds the image of V_S, tight at the supporting corners") {
+    const auto t = apps::load_task("yellow-can");
+    const auto model = robots::make_tx90_sah(t);
+    // A small, tilted V_S around the goal: small enough for the linearisation to hold.
+    using matrix = Eigen::Matrix<double, apps::dimension, apps::dimension>;
+    std::mt19937_64 rng(5);
+    std::normal_distribution<double> n01;
+    matrix m;
+    for (Eigen::Index i = 0; i < m.size(); ++i)
+        m(i) = n01(rng);
+    const matrix axes = Eigen::HouseholderQR<matrix>(m).householderQ();
+    configuration h;
+    for (Eigen::Index i = 0; i < h.size(); ++i)
+        h(i) = 0.002 + 0.001 * double(i);
+    const pca_box<apps::dimension> box(t.goal, axes, h);
+    const auto w = apps::project_on_wrist(model, box);
+    CHECK((w.centre - model.flange_position(t.goal)).norm() < 1e-12);
+    CHECK((w.axes.transpose() * w.axes - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-9);
+    CHECK(w.axes.determinant() > 0.0);
+    CHECK(w.half_widths(0) >= w.half_widths(1));
+    CHECK(w.half_widths(1) >= w.half_widths(2));
+    CHECK(w.half_widths(2) > 0.0);
+    // Random points of V_S map inside the box (1% slack for the curvature).
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int k = 0; k < 2000; ++k) {
+        configuration x;
+        for (Eigen::Index i = 0; i < x.size(); ++i)
+            x(i) = u(rng) * h(i);
+        const Eigen::Vector3d local =
+            w.axes.transpose() * (model.flange_position(t.goal + axes * x) - w.centre);
+        for (int a = 0; a < 3; ++a)
+            CHECK(std::abs(local(a)) <= 1.01 * w.half_widths(a));
+    }
+    // The corner that supports each axis reaches its half-width (within 1%).
+    for (int a = 0; a < 3; ++a) {
+        configuration corner;
+        for (Eigen::Index i = 0; i < corner.size(); ++i) {
+            configuration e = configuration::Zero();
+            e(i) = 1e-6;
+            const double slope =
+                w.axes.col(a).dot(model.flange_position(t.goal + axes * e) - w.centre);
+            corner(i) = slope >= 0.0 ? h(i) : -h(i);
+        }
+        const double reach =
+            w.axes.col(a).dot(model.flange_position(t.goal + axes * corner) - w.centre);
+        CHECK(reach == doctest::Approx(w.half_widths(a)).epsilon(0.01));
+    }
+}
