@@ -136,13 +136,16 @@ if(TARGET ${_demo})
   file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/viewer-data)
 endif()
 
-# A triangle-mesh obstacle: the T-object as one OBJ file (data/examples) plans and verifies.
+# The examples plan and verify: the T-object as one OBJ mesh, and the README's T-object moved
+# 10 cm along the shelf with its goal given as the moved wrist pose (IK, nearest branch).
 if(TARGET ${_demo})
-  add_test(NAME scene_mesh_t_object_plans
-           COMMAND ${_demo} --scene ${PROJECT_SOURCE_DIR}/data/examples/t-object-mesh.json --seed 1
-                   --viewer-out ${CMAKE_BINARY_DIR}/viewer-data/t-object-mesh-view.json)
-  set_tests_properties(scene_mesh_t_object_plans PROPERTIES
-    PASS_REGULAR_EXPRESSION "\"verified\":true" FIXTURES_SETUP viewer_file_t-object-mesh)
+  foreach(x t-object-mesh t-object-moved)
+    add_test(NAME scene_example_${x}_plans
+             COMMAND ${_demo} --scene ${PROJECT_SOURCE_DIR}/data/examples/${x}.json --seed 1
+                     --smooth 200 --viewer-out ${CMAKE_BINARY_DIR}/viewer-data/${x}-view.json)
+    set_tests_properties(scene_example_${x}_plans PROPERTIES
+      PASS_REGULAR_EXPRESSION "\"verified\":true" FIXTURES_SETUP viewer_file_${x})
+  endforeach()
 endif()
 
 # The browser viewer (viewer/) on real planner output, in Debian's chromium driven by
