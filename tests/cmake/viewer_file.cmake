@@ -1,20 +1,10 @@
 # CTest: --viewer-out writes a pcaprm-view/1 file whose arrays agree with each other, and the run
 # is the same as without it (same JSON line but the time).
 # cmake -DDEMO=<tx90_sah_grasp> -DTASK=t-object -DOUT=<file.json> -P viewer_file.cmake
-function(last_line out)
-  execute_process(COMMAND ${DEMO} --task ${TASK} --seed 1 --smooth 200 ${ARGN}
-                  RESULT_VARIABLE rc OUTPUT_VARIABLE text ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "tx90_sah_grasp --task ${TASK} ${ARGN} failed (${rc}): ${err}")
-  endif()
-  string(STRIP "${text}" text)
-  string(REGEX REPLACE ".*\n" "" line "${text}")
-  string(REGEX REPLACE "\"time_s\":[^,}]*" "" line "${line}")
-  set(${out} "${line}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/demo_line.cmake)
 file(REMOVE ${OUT})
-last_line(plain)
-last_line(viewed --viewer-out ${OUT})
+demo_line(plain --task ${TASK} --seed 1 --smooth 200)
+demo_line(viewed --task ${TASK} --seed 1 --smooth 200 --viewer-out ${OUT})
 if(NOT plain STREQUAL viewed)
   message(FATAL_ERROR "--viewer-out changed the run:\n  ${plain}\n  ${viewed}")
 endif()
