@@ -155,14 +155,18 @@ find_program(PCAPRM_NODE node)
 find_program(PCAPRM_CHROMIUM NAMES chromium chromium-browser)
 if(PCAPRM_NODE AND PCAPRM_CHROMIUM AND EXISTS ${PROJECT_SOURCE_DIR}/viewer/node_modules/playwright-core
    AND TARGET ${_demo})
+  # One browser for the three files; the file-independent checks (malformed variants, ...) run
+  # on the first.
+  set(_views "")
   foreach(t t-object yellow-can t-object-mesh)
-    add_test(NAME viewer_browser_${t}
-             COMMAND ${PCAPRM_NODE} ${PROJECT_SOURCE_DIR}/viewer/test/browser-test.mjs
-                     --view ${CMAKE_BINARY_DIR}/viewer-data/${t}-view.json
-                     --screenshot ${CMAKE_BINARY_DIR}/viewer-data/${t}.png)
-    set_tests_properties(viewer_browser_${t} PROPERTIES FIXTURES_REQUIRED viewer_file_${t}
-      ENVIRONMENT "CHROMIUM=${PCAPRM_CHROMIUM}" TIMEOUT 300)
+    list(APPEND _views --view ${CMAKE_BINARY_DIR}/viewer-data/${t}-view.json
+                       --screenshot ${CMAKE_BINARY_DIR}/viewer-data/${t}.png)
   endforeach()
+  add_test(NAME viewer_browser
+           COMMAND ${PCAPRM_NODE} ${PROJECT_SOURCE_DIR}/viewer/test/browser-test.mjs ${_views})
+  set_tests_properties(viewer_browser PROPERTIES
+    FIXTURES_REQUIRED "viewer_file_t-object;viewer_file_yellow-can;viewer_file_t-object-mesh"
+    ENVIRONMENT "CHROMIUM=${PCAPRM_CHROMIUM}" TIMEOUT 300)
 else()
   message(STATUS "viewer browser tests skipped: needs node (${PCAPRM_NODE}), chromium "
                  "(${PCAPRM_CHROMIUM}) and viewer/node_modules (cd viewer && npm ci)")

@@ -131,7 +131,10 @@ function malformedFiles(text, view) {
   return out;
 }
 
-async function testFile(browser, server, file, screenshot) {
+// extended: also the checks that do not depend on the file's content beyond its shape (malformed
+// variants, the other ways in, missing three.js, a mesh obstacle): run for the first file only,
+// since each costs a page load.
+async function testFile(browser, server, file, screenshot, extended) {
   const name = path.basename(file);
   const text = readFileSync(file, 'utf8');
   const view = JSON.parse(text);
@@ -259,6 +262,8 @@ async function testFile(browser, server, file, screenshot) {
       return `frame ${mid}, canvas ${canvas.width}x${canvas.height}, ${canvas.colours} colours, largest ${(100 * canvas.dominant).toFixed(1)}%${saved}`;
     });
     await page.close();
+
+    if (!extended) return;
 
     // Malformed files, served from memory: the error element must name the problem.
     const cases = malformedFiles(text, view);
@@ -424,7 +429,7 @@ async function main() {
       return r;
     })();
     console.log(`# ${browser.version()}, WebGL 2: ${webgl ?? 'none'}`);
-    for (const [i, file] of views.entries()) await testFile(browser, server, file, shots[i]);
+    for (const [i, file] of views.entries()) await testFile(browser, server, file, shots[i], i === 0);
   } finally {
     await browser.close();
     await server.close();
