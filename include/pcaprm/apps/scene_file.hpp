@@ -229,10 +229,13 @@ template <int N>
         const auto q = robots::tx90::solve_branch(pose, base, b, reference);
         if (q && (!best || (*q - reference).norm() < (*best - reference).norm())) best = q;
     }
-    if (!best)
+    if (!best && branch)
         r.fail(wat + "/branch",
                "branch " + branch_text(*branch) +
                    " has no solution within the joint limits; valid branches: " + valid);
+    if (!best) // joints 4 and 6 near the start's left every valid branch out of the limits
+        r.fail(wat, "pose unreachable by the TX90 IK: no branch has a solution within the joint "
+                    "limits near the start's joints 4 and 6");
     c.head<6>() = robots::tx90_sah::arm_controls(*best);
     return c;
 }
