@@ -65,6 +65,19 @@ else()
   set(_pcaprm_targets pcaprm_core pcaprm_all)
 endif()
 
+# Robots from URDF + SRDF files (include/pcaprm/urdf: robots::urdf_robot, its IK and regions):
+# urdfdom reads the kinematics, tinyxml2 the XML. No FCL: the checker is pcaprm::fcl's. Exported
+# in its own set; find_package(pcaprm COMPONENTS urdf) looks for urdfdom and tinyxml2.
+option(PCAPRM_WITH_URDF "Provide robots from URDF + SRDF files (pcaprm::urdf: urdfdom, tinyxml2)" ON)
+if(PCAPRM_WITH_URDF)
+  find_package(urdfdom REQUIRED)   # Debian: liburdfdom-dev
+  find_package(tinyxml2 REQUIRED)  # Debian: libtinyxml2-dev
+  add_library(pcaprm_urdf INTERFACE)
+  add_library(pcaprm::urdf ALIAS pcaprm_urdf)
+  set_target_properties(pcaprm_urdf PROPERTIES EXPORT_NAME urdf)
+  target_link_libraries(pcaprm_urdf INTERFACE pcaprm_core urdfdom::urdfdom_model tinyxml2::tinyxml2)
+endif()
+
 # OMPL adapters (include/pcaprm/ompl): built and tested when OMPL 1.5 is found. Not part of the
 # exported targets: find_package(pcaprm COMPONENTS ompl) creates pcaprm::ompl (see the config).
 option(PCAPRM_WITH_OMPL "Provide pcaprm::ompl if OMPL is found" ON)
@@ -104,7 +117,12 @@ if(PCAPRM_WITH_FCL)
   install(TARGETS ${_pcaprm_fcl_targets} EXPORT pcaprmFclTargets)
   install(EXPORT pcaprmFclTargets NAMESPACE pcaprm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pcaprm)
 endif()
+if(PCAPRM_WITH_URDF)
+  install(TARGETS pcaprm_urdf EXPORT pcaprmUrdfTargets)
+  install(EXPORT pcaprmUrdfTargets NAMESPACE pcaprm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pcaprm)
+endif()
 set(PCAPRM_WITH_FCL_VALUE ${PCAPRM_WITH_FCL})
+set(PCAPRM_WITH_URDF_VALUE ${PCAPRM_WITH_URDF})
 configure_package_config_file(cmake/pcaprmConfig.cmake.in
   ${PROJECT_BINARY_DIR}/pcaprmConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pcaprm)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/pcaprmConfigVersion.cmake

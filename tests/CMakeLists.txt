@@ -27,6 +27,12 @@ if(PCAPRM_WITH_FCL)
   target_compile_definitions(test_profiles PRIVATE PCAPRM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
+# Robots from URDF + SRDF (the planar arm of tests/data/urdf, the shipped Panda), checked with FCL.
+if(TARGET pcaprm::urdf AND PCAPRM_WITH_FCL)
+  pcaprm_add_test(test_urdf SOURCES test_urdf.cpp LIBS pcaprm::urdf pcaprm::fcl)
+  target_compile_definitions(test_urdf PRIVATE PCAPRM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
+
 if(TARGET pcaprm::ompl)
   if(PCAPRM_WITH_FCL) # + RegionPRM with the flagship's wrist regions behind OMPL
     pcaprm_add_test(test_ompl SOURCES test_ompl.cpp test_ompl_grasp.cpp LIBS pcaprm::ompl pcaprm::pcaprm)

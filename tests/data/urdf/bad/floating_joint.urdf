@@ -1,0 +1,9 @@
+<?xml version="1.0"?>
+<robot name="bad">
+  <link name="a"></link>
+  <link name="b"></link>
+  <joint name="free" type="floating">
+    <parent link="a"/>
+    <child link="b"/>
+  </joint>
+</robot>

@@ -1,0 +1,20 @@
+<?xml version="1.0"?>
+<robot name="bad">
+  <link name="a"></link>
+  <link name="b"></link>
+  <link name="c"></link>
+  <joint name="j1" type="revolute">
+    <parent link="a"/>
+    <child link="c"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/>
+  </joint>
+  <joint name="j2" type="revolute">
+    <parent link="b"/>
+    <child link="c"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/>
+  </joint>
+  <joint name="j3" type="fixed">
+    <parent link="a"/>
+    <child link="b"/>
+  </joint>
+</robot>

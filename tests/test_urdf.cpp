@@ -1,0 +1,574 @@
+// Robots from URDF + SRDF (pcaprm/urdf/): the planar arm of examples/custom_sampler.cpp against its
+// closed form, every joint type and mimic joints, the shipped Panda (limits, bodies, self pairs,
+// FK against the URDF origins composed by hand, the FCL checker), the tip IK and the region lift,
+// and every bad input with its message.
+#include <doctest/doctest.h>
+
+#include "pcaprm/collision/robot_checker.hpp"
+#include "pcaprm/urdf/srdf.hpp"
+#include "pcaprm/urdf/tip_ik.hpp"
+#include "pcaprm/urdf/urdf_robot.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <numbers>
+#include <random>
+#include <set>
+#include <string>
+
+using namespace pcaprm;
+using robots::load_urdf_robot;
+using robots::urdf_robot;
+using robots::urdf_robot_options;
+
+namespace {
+
+const std::filesystem::path source_dir = PCAPRM_SOURCE_DIR;
+const std::filesystem::path data_dir = source_dir / "tests" / "data" / "urdf";
+const std::filesystem::path panda_dir = source_dir / "data" / "robots" / "panda";
+constexpr double pi = std::numbers::pi;
+
+std::string error_of(auto&& f) {
+    try {
+        f();
+    } catch (const pcaprm::error& e) {
+        return e.what();
+    }
+    return "no error";
+}
+
+urdf_robot planar(urdf_robot_options o = {}) {
+    o.urdf = data_dir / "planar_arm.urdf";
+    return load_urdf_robot(o);
+}
+
+urdf_robot panda(urdf_robot_options o = {}) {
+    o.urdf = panda_dir / "panda.urdf";
+    o.srdf = panda_dir / "panda.srdf";
+    if (o.group.empty() && o.joints.empty()) o.group = "panda_arm";
+    return load_urdf_robot(o);
+}
+
+Eigen::VectorXd random_in(const urdf_robot& r, std::mt19937_64& rng) {
+    Eigen::VectorXd q(static_cast<Eigen::Index>(r.dimension()));
+    for (Eigen::Index k = 0; k < q.size(); ++k)
+        q[k] = std::uniform_real_distribution<double>(r.lower()[k], r.upper()[k])(rng);
+    return q;
+}
+
+Eigen::Isometry3d tf(const Eigen::Vector3d& xyz,
+                     const Eigen::Vector3d& rpy = Eigen::Vector3d::Zero()) {
+    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+    t.translation() = xyz;
+    t.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+                  Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+                  Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+                     .toRotationMatrix();
+    return t;
+}
+Eigen::Isometry3d rot(const Eigen::Vector3d& axis, double a) {
+    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+    t.linear() = Eigen::AngleAxisd(a, axis.normalized()).toRotationMatrix();
+    return t;
+}
+
+// The Panda's link8 pose, composed from the <origin> values of panda.urdf written out here.
+Eigen::Isometry3d panda_link8_by_hand(const Eigen::VectorXd& q) {
+    const double h = 1.57079632679;
+    const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
+    return tf({0, 0, 0.333}) * rot(z, q[0]) *                   // joint1
+           tf({0, 0, 0}, {-h, 0, 0}) * rot(z, q[1]) *           // joint2
+           tf({0, -0.316, 0}, {h, 0, 0}) * rot(z, q[2]) *       // joint3
+           tf({0.0825, 0, 0}, {h, 0, 0}) * rot(z, q[3]) *       // joint4
+           tf({-0.0825, 0.384, 0}, {-h, 0, 0}) * rot(z, q[4]) * // joint5
+           tf({0, 0, 0}, {h, 0, 0}) * rot(z, q[5]) *            // joint6
+           tf({0.088, 0, 0}, {h, 0, 0}) * rot(z, q[6]) *        // joint7
+           tf({0, 0, 0.107});                                   // joint8 (fixed)
+}
+
+} // namespace
+
+// ---------------------------------------------------------------------------------------------
+// The planar arm
+
+TEST_CASE("urdf: the planar arm's FK is the closed form of examples/custom_sampler.cpp") {
+    const auto arm = planar();
+    static_assert(robots::robot<urdf_robot>);
+    CHECK(arm.name() == "planar_arm");
+    CHECK(arm.dimension() == 3);
+    CHECK(arm.link_count() == 5);
+    CHECK(arm.link_names() == std::vector<std::string>{"base", "link1", "link2", "link3", "tip"});
+    CHECK(arm.coordinate_names() == std::vector<std::string>{"joint1", "joint2", "joint3"});
+    CHECK(arm.tip_name() == "tip"); // down from link3 through its one fixed joint
+    for (int k = 0; k < 3; ++k) {
+        CHECK(arm.lower()[k] == doctest::Approx(-pi).epsilon(1e-15));
+        CHECK(arm.upper()[k] == doctest::Approx(pi).epsilon(1e-15));
+    }
+    std::mt19937_64 rng(7);
+    urdf_robot::frames_type frames;
+    double worst = 0.0;
+    for (int n = 0; n < 200; ++n) {
+        const Eigen::VectorXd q = random_in(arm, rng);
+        arm.link_frames(q, frames);
+        REQUIRE(frames.size() == 5);
+        const double a1 = q[0], a2 = q[0] + q[1], a3 = q[0] + q[1] + q[2];
+        const Eigen::Vector3d elbow(std::cos(a1), std::sin(a1), 0.0);
+        const Eigen::Vector3d wrist = elbow + 0.8 * Eigen::Vector3d(std::cos(a2), std::sin(a2), 0);
+        const Eigen::Vector3d tip = wrist + 0.4 * Eigen::Vector3d(std::cos(a3), std::sin(a3), 0);
+        worst =
+            std::max({worst, (frames[2].translation() - elbow).norm(),
+                      (frames[3].translation() - wrist).norm(),
+                      (frames[4].translation() - tip).norm(), (arm.tip_position(q) - tip).norm(),
+                      (frames[3].linear() -
+                       Eigen::AngleAxisd(a3, Eigen::Vector3d::UnitZ()).toRotationMatrix())
+                          .norm()});
+        CHECK(arm.tip_pose(q).isApprox(frames[4], 1e-14));
+    }
+    CHECK(worst < 1e-12);
+}
+
+TEST_CASE("urdf: link frames with a base pose; no allocation once the frames are sized") {
+    urdf_robot_options o;
+    o.base = tf({1, 2, 3}, {0.3, -0.2, 1.0});
+    const auto moved = planar(o);
+    const auto plain = planar();
+    const Eigen::VectorXd q = Eigen::Vector3d(0.3, -1.2, 2.0);
+    urdf_robot::frames_type f1, f2(5);
+    const auto* data = f2.data();
+    moved.link_frames(q, f1);
+    plain.link_frames(q, f2);
+    CHECK(f2.data() == data);
+    for (std::size_t i = 0; i < 5; ++i)
+        CHECK(f1[i].isApprox(o.base * f2[i], 1e-12));
+    CHECK(error_of([&] {
+              plain.link_frames(Eigen::Vector2d(0, 0), f2);
+          }).find("configuration has dimension 2, expected 3") != std::string::npos);
+}
+
+TEST_CASE("urdf: planar arm bodies and self pairs without SRDF: adjacent and rigid pairs skipped") {
+    const auto arm = planar();
+    const auto& bodies = arm.collision_bodies();
+    REQUIRE(bodies.size() == 4);
+    CHECK(bodies[0].shape.name == "base");
+    CHECK(bodies[0].shape.kind == collision::shape_kind::cylinder);
+    CHECK(bodies[0].shape.size.head<2>().isApprox(Eigen::Vector2d(0.05, 0.02)));
+    CHECK(bodies[1].link == 1);
+    CHECK(bodies[1].shape.kind == collision::shape_kind::box);
+    CHECK(bodies[1].shape.size.isApprox(Eigen::Vector3d(1.0, 0.02, 0.02)));
+    CHECK(bodies[1].shape.pose.translation().isApprox(Eigen::Vector3d(0.5, 0, 0)));
+    // 4 links with bodies, 6 pairs; base-link1, link1-link2, link2-link3 adjacent.
+    std::set<std::pair<std::size_t, std::size_t>> pairs;
+    for (const auto& p : arm.self_collision_pairs())
+        pairs.insert({p.a, p.b});
+    CHECK(pairs == std::set<std::pair<std::size_t, std::size_t>>{{0, 2}, {0, 3}, {1, 3}});
+    const std::string& notes = arm.self_collision_notes();
+    CHECK(notes.find("3 of 6 pairs of the 4 links with collision bodies checked") !=
+          std::string::npos);
+    CHECK(notes.find("no SRDF: skipped 3 adjacent (one active joint apart): base-link1, "
+                     "link1-link2, link2-link3") != std::string::npos);
+    // Joint 3 held: link2 and link3 become one rigid body, link1-link3 adjacent.
+    urdf_robot_options o;
+    o.joints = {"joint1", "joint2"};
+    o.fixed = {{"joint3", 0.5}};
+    const auto two = planar(o);
+    CHECK(two.dimension() == 2);
+    CHECK(two.self_collision_pairs().size() == 2); // base-link2, base-link3
+    CHECK(two.self_collision_notes().find("rigidly connected (no active joint between them): "
+                                          "link2-link3") != std::string::npos);
+    CHECK(two.tip_position(Eigen::Vector2d(0.2, 0.4))
+              .isApprox(arm.tip_position(Eigen::Vector3d(0.2, 0.4, 0.5)), 1e-14));
+}
+
+TEST_CASE("urdf: SRDF groups (chain, joints, links, nested), states and disabled pairs") {
+    urdf_robot_options o;
+    o.srdf = data_dir / "planar_arm.srdf";
+    o.group = "arm";
+    const auto arm = planar(o);
+    CHECK(arm.coordinate_names() == std::vector<std::string>{"joint1", "joint2", "joint3"});
+    CHECK(arm.tip_name() == "tip");
+    CHECK(arm.named_state("up").isApprox(Eigen::Vector3d(pi / 2, 0, 0)));
+    CHECK(arm.tip_position(arm.named_state("up")).isApprox(Eigen::Vector3d(0, 2.2, 0), 1e-12));
+    CHECK(arm.named_states() == std::vector<std::string>{"up"});
+    CHECK(error_of([&] {
+              (void)arm.named_state("down");
+          }).find("unknown named state 'down' (known: 'up')") != std::string::npos);
+    // 6 pairs, 4 disabled: link1-link3 and base-link2 remain.
+    std::set<std::pair<std::size_t, std::size_t>> pairs;
+    for (const auto& p : arm.self_collision_pairs())
+        pairs.insert({p.a, p.b});
+    CHECK(pairs == std::set<std::pair<std::size_t, std::size_t>>{{0, 2}, {1, 3}});
+    CHECK(arm.self_collision_notes().find("skipped 4 more disabled in") != std::string::npos);
+
+    o.group = "nested"; // shoulder (joint1) + links link2, link3 (their parent joints)
+    const auto nested = planar(o);
+    CHECK(nested.coordinate_names() == std::vector<std::string>{"joint1", "joint2", "joint3"});
+    CHECK(nested.tip_name() == "tip"); // no chain: down from link3
+    o.group = "shoulder";
+    o.fixed = {{"joint2", 0.25}};
+    const auto shoulder = planar(o);
+    CHECK(shoulder.dimension() == 1);
+    CHECK(shoulder.tip_name() == "tip");
+    CHECK(shoulder.named_states() == std::vector<std::string>{"up", "shoulder_only"});
+    const Eigen::VectorXd q = Eigen::VectorXd::Constant(1, 0.3);
+    CHECK(shoulder.tip_position(q).isApprox(arm.tip_position(Eigen::Vector3d(0.3, 0.25, 0.0)),
+                                            1e-14));
+    o.tip = "link2";
+    CHECK(planar(o).tip_position(q).isApprox(Eigen::Vector3d(std::cos(0.3), std::sin(0.3), 0),
+                                             1e-14));
+}
+
+TEST_CASE("urdf: continuous, prismatic, mimic joints; several bodies per link; mesh lookup") {
+    urdf_robot_options o;
+    o.urdf = data_dir / "mixed_joints.urdf";
+    o.package_path = {data_dir / "pkgroot"};
+    const auto r = load_urdf_robot(o);
+    CHECK(r.coordinate_names() == std::vector<std::string>{"spin", "slide", "wrist"});
+    CHECK(r.lower().isApprox(Eigen::Vector3d(-pi, 0.0, -1.0))); // hard limits, not safety
+    CHECK(r.upper().isApprox(Eigen::Vector3d(pi, 0.5, 1.0)));
+    CHECK(r.tip_name() == "d");
+    std::mt19937_64 rng(3);
+    for (int n = 0; n < 50; ++n) {
+        const Eigen::VectorXd q = random_in(r, rng);
+        const double follow = -0.5 * q[0] + 0.2;
+        const Eigen::Isometry3d c = tf({0, 0, 0.5}, {0.1, 0.2, 0.3}) *
+                                    rot(Eigen::Vector3d::UnitZ(), q[0]) * tf({0.3 + q[1], 0, 0}) *
+                                    tf({0, 0, 0.2}, {0, -0.4, 0}) *
+                                    rot(Eigen::Vector3d::UnitY(), follow);
+        const Eigen::Isometry3d d = c * tf({0.1, 0, 0}) * rot(Eigen::Vector3d::UnitX(), q[2]);
+        urdf_robot::frames_type f;
+        r.link_frames(q, f);
+        CHECK((f[3].matrix() - c.matrix()).norm() < 1e-12);
+        CHECK((r.tip_pose(q).matrix() - d.matrix()).norm() < 1e-12);
+    }
+    const auto& b = r.collision_bodies();
+    REQUIRE(b.size() == 6);
+    CHECK(b[1].shape.name == "a");
+    CHECK(b[2].shape.name == "a#1");
+    CHECK(b[3].shape.name == "a#2");
+    CHECK(b[1].shape.pose.translation().isApprox(Eigen::Vector3d(0.1, 0, 0)));
+    REQUIRE(b[2].shape.mesh);
+    CHECK(b[2].shape.mesh == b[3].shape.mesh); // one file, one scale: read once
+    CHECK(b[2].shape.mesh->scale.isApprox(Eigen::Vector3d::Constant(0.1)));
+    REQUIRE(b[4].shape.kind == collision::shape_kind::mesh);
+    CHECK(b[4].shape.mesh->scale.isApprox(Eigen::Vector3d(0.1, 0.2, 0.3)));
+    CHECK(b[4].shape.size.isApprox(Eigen::Vector3d(0.1, 0.2, 0.3)));
+
+    // The resolution order.
+    const auto c = robots::resolve_mesh_candidates("package://pkg/m/x.obj", "/r/u", {"/p"});
+    REQUIRE(c.size() == 5);
+    CHECK(c[0] == "/r/u/m/x.obj");
+    CHECK(c[1] == "/r/m/x.obj");
+    CHECK(c[2] == "/r/u/pkg/m/x.obj");
+    CHECK(c[3] == "/p/pkg/m/x.obj");
+    CHECK(c[4] == "/p/m/x.obj");
+    CHECK(robots::resolve_mesh_candidates("file:///abs/x.stl", "/r/u", {"/p"}) ==
+          std::vector<std::filesystem::path>{"/abs/x.stl"});
+    CHECK(robots::resolve_mesh_candidates("m/x.stl", "/r/u", {"/p"}) ==
+          std::vector<std::filesystem::path>{"/r/u/m/x.stl", "/p/m/x.stl"});
+}
+
+// ---------------------------------------------------------------------------------------------
+// The Panda
+
+TEST_CASE("urdf: the shipped Panda: joints, hard limits, bodies, 21 self pairs") {
+    const auto p = panda();
+    CHECK(p.dimension() == 7);
+    CHECK(p.link_count() == 13);
+    CHECK(p.link_names().front() == "panda_link0");
+    CHECK(p.tip_name() == "panda_link8");
+    const Eigen::VectorXd lo =
+        (Eigen::VectorXd(7) << -2.9671, -1.8326, -2.9671, -3.1416, -2.9671, -0.0873, -2.9671)
+            .finished();
+    const Eigen::VectorXd hi =
+        (Eigen::VectorXd(7) << 2.9671, 1.8326, 2.9671, 0.0873, 2.9671, 3.8223, 2.9671).finished();
+    CHECK(p.lower() == lo);
+    CHECK(p.upper() == hi);
+    CHECK(p.collision_bodies().size() == 11);
+    std::set<const collision::triangle_mesh*> distinct;
+    for (const auto& b : p.collision_bodies()) {
+        CHECK(b.shape.kind == collision::shape_kind::mesh);
+        distinct.insert(b.shape.mesh.get());
+    }
+    CHECK(distinct.size() == 10); // the two fingers share finger.obj
+    // 11 links with bodies: 55 pairs; 34 disabled in the SRDF (6 of them also rigid).
+    CHECK(p.self_collision_pairs().size() == 21);
+    CHECK(p.self_collision_notes().find("21 of 55 pairs of the 11 links") != std::string::npos);
+    CHECK(p.self_collision_notes().find("skipped 6 rigidly connected") != std::string::npos);
+    CHECK(p.self_collision_notes().find("skipped 28 more disabled") != std::string::npos);
+    CHECK(p.named_states() == std::vector<std::string>{"ready", "extended", "transport"});
+    // Without a group: every movable joint (the fingers are fixed in this URDF), tip down to the
+    // hand.
+    urdf_robot_options all;
+    all.urdf = panda_dir / "panda.urdf";
+    const auto q = load_urdf_robot(all);
+    CHECK(q.dimension() == 7);
+    CHECK(q.tip_name() == "panda_hand");
+}
+
+TEST_CASE("urdf: Panda FK equals the URDF origins composed by hand") {
+    const auto p = panda();
+    const Eigen::VectorXd ready = p.named_state("ready");
+    CHECK(ready.isApprox((Eigen::VectorXd(7) << 0, -0.785, 0, -2.356, 0, 1.571, 0.785).finished()));
+    const Eigen::Isometry3d t = panda_link8_by_hand(ready);
+    CHECK((p.tip_pose(ready).matrix() - t.matrix()).norm() < 1e-12);
+    // The ready pose: the flange 0.307 m ahead of the base, 0.590 m up, pointing down.
+    CHECK((t.translation() - Eigen::Vector3d(0.307, 0.0, 0.590)).norm() < 1e-3);
+    CHECK(t.linear().col(2).dot(-Eigen::Vector3d::UnitZ()) > 0.999);
+    std::mt19937_64 rng(11);
+    for (int n = 0; n < 20; ++n) {
+        const Eigen::VectorXd q = random_in(p, rng);
+        CHECK((p.tip_pose(q).matrix() - panda_link8_by_hand(q).matrix()).norm() < 1e-12);
+    }
+}
+
+TEST_CASE("urdf: the FCL checker of the Panda: ready is free, a folded arm hits itself") {
+    const auto p = panda();
+    auto checker = collision::make_robot_checker(p, {});
+    CHECK(checker.is_valid(p.named_state("ready")));
+    CHECK(checker.is_valid(p.named_state("extended")));
+    // Elbow folded (joint 4 near its lower limit) and the wrist turned back onto the upper arm.
+    const Eigen::VectorXd folded =
+        (Eigen::VectorXd(7) << 0.0, 0.0, 0.0, -3.0, 0.0, 0.0, 0.0).finished();
+    CHECK_FALSE(checker.is_valid(folded));
+    const auto hit = checker.closest(folded);
+    CHECK(hit.self);
+    CHECK(hit.distance <= 0.0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// IK and the lift
+
+TEST_CASE("urdf: tip IK reaches random reachable positions and poses, refuses 5 m away") {
+    const auto p = panda();
+    std::mt19937_64 rng(2026);
+    const robots::ik_options opt;
+    int solved = 0, solved_pose = 0;
+    const int n = 60;
+    for (int k = 0; k < n; ++k) {
+        const Eigen::VectorXd goal = random_in(p, rng);
+        const Eigen::Isometry3d t = p.tip_pose(goal);
+        const Eigen::VectorXd seed = p.named_state("ready");
+        if (const auto x = robots::solve_tip(p, t.translation(), std::nullopt, seed, rng, opt)) {
+            ++solved;
+            CHECK(p.in_limits(*x));
+            CHECK((p.tip_position(*x) - t.translation()).norm() <= opt.position_tolerance);
+        }
+        const Eigen::Quaterniond q(t.linear());
+        if (const auto x = robots::solve_tip(p, t.translation(), q, seed, rng, opt)) {
+            ++solved_pose;
+            CHECK(p.in_limits(*x));
+            const Eigen::Isometry3d s = p.tip_pose(*x);
+            CHECK((s.translation() - t.translation()).norm() <= opt.position_tolerance);
+            CHECK(Eigen::AngleAxisd(s.linear() * t.linear().transpose()).angle() <=
+                  opt.orientation_tolerance);
+        }
+    }
+    CHECK(solved == n);
+    CHECK(solved_pose >= n - 2);
+    CHECK_FALSE(robots::solve_tip(p, Eigen::Vector3d(5, 0, 0), std::nullopt, p.named_state("ready"),
+                                  rng, opt));
+    // The planar arm (3 joints, 2-D reach): a tip at (1.2, 0.75, 0) from straight up.
+    const auto arm = planar();
+    const auto x = robots::solve_tip(arm, Eigen::Vector3d(1.2, 0.75, 0), std::nullopt,
+                                     Eigen::Vector3d(pi / 2, 0, 0), rng);
+    REQUIRE(x);
+    CHECK((arm.tip_position(*x) - Eigen::Vector3d(1.2, 0.75, 0)).norm() <= 1e-4);
+    CHECK(error_of([&] {
+              robots::ik_options bad;
+              bad.max_iterations = 0;
+              (void)robots::solve_tip(arm, Eigen::Vector3d::Zero(), std::nullopt,
+                                      Eigen::Vector3d::Zero(), rng, bad);
+          }).find("ik_options::max_iterations must be in [1, 1000000], got 0") !=
+          std::string::npos);
+}
+
+TEST_CASE("urdf: IK success rate and time on 1000 random Panda targets (printed)") {
+    const auto p = panda();
+    std::mt19937_64 rng(99);
+    int ok = 0;
+    const int n = 1000;
+    double seconds = 0.0;
+    for (int k = 0; k < n; ++k) {
+        const Eigen::Vector3d target = p.tip_position(random_in(p, rng));
+        const Eigen::VectorXd seed = random_in(p, rng);
+        const auto t0 = std::chrono::steady_clock::now();
+        const auto x = robots::solve_tip(p, target, std::nullopt, seed, rng);
+        seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        if (x && (p.tip_position(*x) - target).norm() <= 1e-4) ++ok;
+    }
+    std::printf("urdf IK (Panda, position, random seed): %d/%d solved, %.1f us per solve\n", ok, n,
+                1e6 * seconds / n);
+    CHECK(ok >= 995);
+}
+
+TEST_CASE("urdf: the tip lift and regions: configurations within limits at p") {
+    auto p = std::make_shared<const urdf_robot>(panda());
+    const auto regions = robots::make_tip_regions(p);
+    static_assert(region_family<robots::urdf_tip_regions, Eigen::VectorXd>);
+    const Eigen::VectorXd ready = p->named_state("ready");
+    CHECK(regions.pos(ready).isApprox(p->tip_position(ready)));
+    std::mt19937_64 rng(5);
+    const robots::tip_position_lift lift{p};
+    int lifted = 0;
+    for (int k = 0; k < 200; ++k) {
+        Eigen::Vector3d d;
+        fill_uniform_in_unit_ball(d, rng);
+        const Eigen::Vector3d target = p->tip_position(ready) + 0.1 * d;
+        if (const auto x = lift(target, ready, rng)) {
+            ++lifted;
+            CHECK(p->in_limits(*x));
+            CHECK((p->tip_position(*x) - target).norm() <= lift.ik.position_tolerance);
+            CHECK((*x - ready).cwiseAbs().maxCoeff() < 1.5); // near the centre
+        }
+    }
+    CHECK(lifted >= 190);
+    const auto ball = regions.initial_region(ready, 0.05);
+    int inside = 0;
+    for (int k = 0; k < 50; ++k)
+        if (const auto x = ball.sample(rng)) inside += ball.contains(*x) ? 1 : 0;
+    CHECK(inside >= 45);
+    CHECK_FALSE(lift(Eigen::Vector3d(5, 0, 0), ready, rng));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Bad input: one line, file and element and problem
+
+namespace {
+std::string load_error(const std::string& urdf, std::optional<std::string> srdf = std::nullopt,
+                       std::string group = {}) {
+    urdf_robot_options o;
+    o.urdf = data_dir / urdf;
+    if (srdf) o.srdf = data_dir / *srdf;
+    o.group = std::move(group);
+    return error_of([&] { (void)load_urdf_robot(o); });
+}
+bool has(const std::string& message, const std::string& part) {
+    if (message.find(part) != std::string::npos) return true;
+    MESSAGE(message);
+    return false;
+}
+} // namespace
+
+TEST_CASE("urdf errors: missing files") {
+    CHECK(has(load_error("nothing.urdf"), "pcaprm: i/o error: "));
+    CHECK(has(load_error("nothing.urdf"), "nothing.urdf: URDF file missing or not a file"));
+    CHECK(has(load_error("planar_arm.urdf", "nothing.srdf"),
+              "nothing.srdf: SRDF file missing or not a file"));
+}
+
+TEST_CASE("urdf errors: malformed XML, with the line; what urdfdom refuses") {
+    CHECK(has(load_error("bad/malformed.urdf"),
+              "malformed.urdf:3: malformed XML (XML_ERROR_MISMATCHED_ELEMENT)"));
+    CHECK(has(load_error("planar_arm.urdf", "bad/malformed.srdf"),
+              "malformed.srdf:4: malformed XML (XML_ERROR_MISMATCHED_ELEMENT)"));
+    CHECK(has(load_error("bad/urdfdom_rejects.urdf"),
+              "urdfdom_rejects.urdf: urdfdom cannot read the URDF: malformed XML or URDF "
+              "structure"));
+    CHECK(has(load_error("meshes/wedge.obj"), "wedge.obj:1: malformed XML"));
+}
+
+TEST_CASE("urdf errors: joint types, limits, mimic") {
+    CHECK(has(load_error("bad/unknown_joint_type.urdf"),
+              "unknown_joint_type.urdf:5: <joint name=\"ball\">: unknown joint type 'spherical' "
+              "(revolute, continuous, prismatic, fixed)"));
+    CHECK(has(load_error("bad/floating_joint.urdf"),
+              "floating_joint.urdf:5: <joint name=\"free\">: joint type 'floating' is not "
+              "supported"));
+    CHECK(has(load_error("bad/planar_joint.urdf"),
+              "<joint name=\"slide2d\">: joint type 'planar' is not supported"));
+    CHECK(has(load_error("bad/no_limit.urdf"),
+              "<joint name=\"j\">: a revolute joint needs <limit lower upper>"));
+    CHECK(has(load_error("bad/bad_mimic.urdf"),
+              "<joint name=\"j\">: <mimic joint=\"nobody\">: unknown joint"));
+}
+
+TEST_CASE("urdf errors: the tree: two roots, a cycle, two parents, an unknown link") {
+    CHECK(has(load_error("bad/two_roots.urdf"),
+              "two_roots.urdf: 2 root links 'a', 'orphan' (links without a parent joint; a URDF "
+              "has exactly one)"));
+    CHECK(has(load_error("bad/cycle.urdf"),
+              "cycle.urdf: the links 'c', 'd' are on a cycle of joints (not reachable from the "
+              "root link 'a')"));
+    CHECK(has(load_error("bad/two_parents.urdf"),
+              "two_parents.urdf:11: <joint name=\"j2\">: link 'c' already has the parent joint "
+              "'j1'"));
+    CHECK(has(load_error("bad/unknown_link.urdf"),
+              "unknown_link.urdf:4: <joint name=\"j\">: child link 'ghost' is not a <link> of the "
+              "URDF"));
+}
+
+TEST_CASE("urdf errors: SRDF groups and names") {
+    CHECK(has(load_error("planar_arm.urdf", "bad/unknown_joint.srdf", "arm"),
+              "unknown_joint.srdf:5: <group name=\"arm\">: unknown joint 'joint9'"));
+    CHECK(has(load_error("planar_arm.urdf", "bad/unknown_link.srdf", "arm"),
+              "unknown_link.srdf:4: <group name=\"arm\">: unknown link 'link7'"));
+    CHECK(has(load_error("planar_arm.urdf", "bad/bad_chain.srdf", "arm"),
+              "bad_chain.srdf:4: <group name=\"arm\">: <chain>: tip_link 'link1' is not below "
+              "base_link 'link3'"));
+    CHECK(has(load_error("planar_arm.urdf", "bad/group_cycle.srdf", "arm"),
+              "<group name=\"arm\">: contains itself (through 'arm', 'arm2')"));
+    CHECK(has(load_error("planar_arm.urdf", "planar_arm.srdf", "legs"),
+              "planar_arm.srdf: no <group name=\"legs\"> (groups: 'arm', 'shoulder', "
+              "'elbow_wrist', 'nested')"));
+    CHECK(has(load_error("planar_arm.urdf", std::nullopt, "arm"),
+              "urdf_robot_options: group 'arm' needs an SRDF"));
+    CHECK(has(load_error("planar_arm.urdf", "bad/bad_disable.srdf", "arm"),
+              "bad_disable.srdf:6: <disable_collisions>: unknown link 'link9'"));
+    CHECK(has(load_error("planar_arm.urdf", "bad/bad_state.srdf", "arm"),
+              "bad_state.srdf:8: <group_state name=\"wild\">: joint 'joint2' = 4 is outside its "
+              "limits [-3.141592654, 3.141592654]"));
+}
+
+TEST_CASE("urdf errors: explicit joints, tip, fixed values") {
+    const auto with = [](auto&& set) {
+        urdf_robot_options o;
+        o.urdf = data_dir / "planar_arm.urdf";
+        set(o);
+        return error_of([&] { (void)load_urdf_robot(o); });
+    };
+    CHECK(has(with([](auto& o) {
+                  o.joints = {"joint1", "joint9"};
+              }),
+              "planar_arm.urdf: joints: unknown joint 'joint9'"));
+    CHECK(has(with([](auto& o) { o.joints = {"tip_joint"}; }),
+              "planar_arm.urdf: joints: joint 'tip_joint' is fixed"));
+    CHECK(has(with([](auto& o) { o.tip = "hand"; }), "planar_arm.urdf: tip: unknown link 'hand'"));
+    CHECK(has(with([](auto& o) {
+                  o.fixed = {{"joint7", 0.0}};
+              }),
+              "planar_arm.urdf: fixed: unknown joint 'joint7'"));
+    CHECK(has(with([](auto& o) {
+                  o.joints = {"joint1"};
+                  o.fixed = {{"joint2", 4.0}};
+              }),
+              "planar_arm.urdf: fixed: joint 'joint2' = 4 is outside its limits [-3.141592654, "
+              "3.141592654]"));
+    CHECK(has(with([](auto& o) {
+                  o.fixed = {{"joint2", 0.0}};
+              }),
+              "fixed: joint 'joint2' is in the planning group"));
+    urdf_robot_options m;
+    m.urdf = data_dir / "mixed_joints.urdf";
+    m.package_path = {data_dir / "pkgroot"};
+    m.joints = {"follow"};
+    CHECK(has(error_of([&] { (void)load_urdf_robot(m); }),
+              "joints: joint 'follow' mimics 'spin' (plan that one)"));
+}
+
+TEST_CASE("urdf errors: meshes: missing (every path tried), malformed, bad scale") {
+    const std::string missing = load_error("bad/missing_mesh.urdf");
+    CHECK(has(missing, "missing_mesh.urdf:4: <link name=\"a\"> <collision>: mesh "
+                       "'package://nowhere/meshes/gone.obj' not found; tried: "));
+    CHECK(has(missing, (data_dir / "bad" / "meshes" / "gone.obj").string() + ", " +
+                           (data_dir / "meshes" / "gone.obj").string() + ", " +
+                           (data_dir / "bad" / "nowhere" / "meshes" / "gone.obj").string()));
+    CHECK(has(load_error("bad/bad_mesh.urdf"),
+              "bad_mesh.urdf:4: <link name=\"a\"> <collision>: mesh 'broken.obj': "));
+    CHECK(has(load_error("bad/bad_mesh.urdf"), "broken.obj:4: face index 9 out of range"));
+    for (const char* f : {"bad/zero_scale.urdf", "bad/negative_scale.urdf", "bad/nan_scale.urdf"})
+        CHECK(has(load_error(f), ":3: <link name=\"a\"> <collision> <mesh>: scale must be 1 or 3 "
+                                 "finite numbers > 0, got '"));
+    CHECK(has(load_error("bad/zero_scale.urdf"), "got '1 0 1'"));
+}
