@@ -382,25 +382,58 @@ TEST_CASE("urdf: tip IK reaches random reachable positions and poses, refuses 5 
                                       Eigen::Vector3d::Zero(), rng, bad);
           }).find("ik_options::max_iterations must be in [1, 1000000], got 0") !=
           std::string::npos);
+    CHECK(error_of([&] {
+              (void)robots::solve_tip(arm, Eigen::Vector3d(NAN, 0, 0), std::nullopt,
+                                      Eigen::Vector3d::Zero(), rng);
+          }).find("not finite: IK target position contains NaN or Inf") != std::string::npos);
+    CHECK(error_of([&] {
+              (void)robots::solve_tip(arm, Eigen::Vector3d::Zero(), std::nullopt,
+                                      Eigen::Vector2d::Zero(), rng);
+          }).find("IK seed has dimension 2, expected 3") != std::string::npos);
 }
 
 TEST_CASE("urdf: IK success rate and time on 1000 random Panda targets (printed)") {
     const auto p = panda();
     std::mt19937_64 rng(99);
-    int ok = 0;
+#ifdef NDEBUG
     const int n = 1000;
-    double seconds = 0.0;
-    for (int k = 0; k < n; ++k) {
-        const Eigen::Vector3d target = p.tip_position(random_in(p, rng));
-        const Eigen::VectorXd seed = random_in(p, rng);
+#else
+    const int n = 100; // unoptimised (sanitizer) builds: about 0.2 s per target
+#endif
+    // Position (3-D) and pose (6-D) from a random seed; the lift's short descent from a seed
+    // 0.1 rad around the target's own configuration.
+    int ok3 = 0, ok6 = 0, ok_lift = 0;
+    double s3 = 0.0, s6 = 0.0, s_lift = 0.0;
+    const robots::tip_position_lift lift{std::make_shared<const urdf_robot>(p)};
+    const auto timed = [](double& sum, auto&& f) {
         const auto t0 = std::chrono::steady_clock::now();
-        const auto x = robots::solve_tip(p, target, std::nullopt, seed, rng);
-        seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        if (x && (p.tip_position(*x) - target).norm() <= 1e-4) ++ok;
+        auto r = f();
+        sum += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        return r;
+    };
+    for (int k = 0; k < n; ++k) {
+        const Eigen::VectorXd goal = random_in(p, rng);
+        const Eigen::Isometry3d t = p.tip_pose(goal);
+        const Eigen::VectorXd seed = random_in(p, rng);
+        const auto x3 = timed(
+            s3, [&] { return robots::solve_tip(p, t.translation(), std::nullopt, seed, rng); });
+        if (x3 && p.in_limits(*x3) && (p.tip_position(*x3) - t.translation()).norm() <= 1e-4) ++ok3;
+        const Eigen::Quaterniond q(t.linear());
+        const auto x6 =
+            timed(s6, [&] { return robots::solve_tip(p, t.translation(), q, seed, rng); });
+        if (x6 && p.in_limits(*x6) && (p.tip_position(*x6) - t.translation()).norm() <= 1e-4 &&
+            Eigen::AngleAxisd(p.tip_pose(*x6).linear() * t.linear().transpose()).angle() <= 1e-3)
+            ++ok6;
+        const auto xl = timed(s_lift, [&] { return lift(t.translation(), goal, rng); });
+        if (xl && p.in_limits(*xl) && (p.tip_position(*xl) - t.translation()).norm() <= 1e-4)
+            ++ok_lift;
     }
-    std::printf("urdf IK (Panda, position, random seed): %d/%d solved, %.1f us per solve\n", ok, n,
-                1e6 * seconds / n);
-    CHECK(ok >= 995);
+    std::printf("urdf IK on %d random Panda targets: position %d solved, %.1f us per solve; "
+                "pose %d, %.1f us; lift %d, %.1f us\n",
+                n, ok3, 1e6 * s3 / n, ok6, 1e6 * s6 / n, ok_lift, 1e6 * s_lift / n);
+    CHECK(ok3 >= n - n / 200);
+    CHECK(ok6 >= n - n / 20);
+    CHECK(ok_lift >= n - n / 20);
 }
 
 TEST_CASE("urdf: the tip lift and regions: configurations within limits at p") {
@@ -480,6 +513,11 @@ TEST_CASE("urdf errors: joint types, limits, mimic") {
               "<joint name=\"slide2d\">: joint type 'planar' is not supported"));
     CHECK(has(load_error("bad/no_limit.urdf"),
               "<joint name=\"j\">: a revolute joint needs <limit lower upper>"));
+    CHECK(has(load_error("bad/bad_limits.urdf"),
+              "bad_limits.urdf:5: <joint name=\"j\">: <limit lower=\"1\" upper=\"-1\">: the limits "
+              "must be finite numbers, lower <= upper"));
+    CHECK(has(load_error("bad/mimic_cycle.urdf"),
+              "mimic_cycle.urdf:6: <joint name=\"j1\">: the <mimic> joints form a cycle"));
     CHECK(has(load_error("bad/bad_mimic.urdf"),
               "<joint name=\"j\">: <mimic joint=\"nobody\">: unknown joint"));
 }
@@ -512,6 +550,20 @@ TEST_CASE("urdf errors: SRDF groups and names") {
     CHECK(has(load_error("planar_arm.urdf", "planar_arm.srdf", "legs"),
               "planar_arm.srdf: no <group name=\"legs\"> (groups: 'arm', 'shoulder', "
               "'elbow_wrist', 'nested')"));
+    CHECK(has(error_of([] {
+                  urdf_robot_options o;
+                  o.group = "hand";
+                  (void)panda(o);
+              }),
+              "panda.urdf: the planning group 'hand' has no movable joint"));
+    CHECK(has(error_of([] {
+                  urdf_robot_options o;
+                  o.srdf = data_dir / "planar_arm.srdf";
+                  o.group = "arm";
+                  o.joints = {"joint1"};
+                  (void)planar(o);
+              }),
+              "urdf_robot_options: give a group or a joint list, not both"));
     CHECK(has(load_error("planar_arm.urdf", std::nullopt, "arm"),
               "urdf_robot_options: group 'arm' needs an SRDF"));
     CHECK(has(load_error("planar_arm.urdf", "bad/bad_disable.srdf", "arm"),
@@ -534,6 +586,14 @@ TEST_CASE("urdf errors: explicit joints, tip, fixed values") {
               "planar_arm.urdf: joints: unknown joint 'joint9'"));
     CHECK(has(with([](auto& o) { o.joints = {"tip_joint"}; }),
               "planar_arm.urdf: joints: joint 'tip_joint' is fixed"));
+    CHECK(has(with([](auto& o) {
+                  o.joints = {"joint1", "joint1"};
+              }),
+              "planar_arm.urdf: joints: joint 'joint1' is listed twice"));
+    CHECK(has(with([](auto& o) {
+                  o.fixed = {{"tip_joint", 0.0}};
+              }),
+              "fixed: joint 'tip_joint' is a fixed joint"));
     CHECK(has(with([](auto& o) { o.tip = "hand"; }), "planar_arm.urdf: tip: unknown link 'hand'"));
     CHECK(has(with([](auto& o) {
                   o.fixed = {{"joint7", 0.0}};
@@ -571,4 +631,7 @@ TEST_CASE("urdf errors: meshes: missing (every path tried), malformed, bad scale
         CHECK(has(load_error(f), ":3: <link name=\"a\"> <collision> <mesh>: scale must be 1 or 3 "
                                  "finite numbers > 0, got '"));
     CHECK(has(load_error("bad/zero_scale.urdf"), "got '1 0 1'"));
+    CHECK(has(load_error("bad/zero_box.urdf"),
+              "zero_box.urdf:3: <link name=\"a\"> <collision>: <box size> must be finite and > 0, "
+              "got 0"));
 }

@@ -445,6 +445,13 @@ inline void normalise_mesh_scales(const std::string& file, tinyxml2::XMLElement*
         parent_joint[c] = k;
         child_joints[link_at[j.parent]].push_back(k);
     }
+    for (const auto& j : joints) {
+        const xml_joint* t = &j;
+        for (std::size_t steps = 0; !t->mimic.empty(); ++steps) {
+            if (steps > joints.size()) fail(where(F, j.e) + ": the <mimic> joints form a cycle");
+            t = &joints[joint_at.at(t->mimic)];
+        }
+    }
     std::vector<std::string> roots;
     std::size_t root = none;
     for (std::size_t i = 0; i < links.size(); ++i)
@@ -543,7 +550,6 @@ inline void normalise_mesh_scales(const std::string& file, tinyxml2::XMLElement*
             hi[i] = j->limits->upper;
         }
     }
-    const auto joint_element = [&](std::size_t i) { return joints[parent_joint[order[i]]].e; };
 
     // --- 4. the planning group -----------------------------------------------------------------
     if (!o.group.empty() && !o.joints.empty())
@@ -664,8 +670,7 @@ inline void normalise_mesh_scales(const std::string& file, tinyxml2::XMLElement*
         }
         double m = 1.0, off = 0.0;
         std::size_t t = i;
-        for (std::size_t steps = 0; mimic[t]; ++steps) {
-            if (steps > n) fail(where(F, joint_element(i)) + ": the <mimic> joints form a cycle");
+        while (mimic[t]) { // no cycle: checked on the XML
             const auto& jm = *ujoint[t]->mimic;
             off = m * jm.offset + off;
             m *= jm.multiplier;
