@@ -334,6 +334,8 @@ TEST_CASE("urdf: the FCL checker of the Panda: ready is free, a folded arm hits 
     CHECK_FALSE(checker.is_valid(folded));
     const auto hit = checker.closest(folded);
     CHECK(hit.self);
+    std::printf("urdf: folded Panda: %s hits %s\n", std::string(hit.robot_shape).c_str(),
+                std::string(hit.other_shape).c_str());
     CHECK(hit.distance <= 0.0);
 }
 
@@ -456,6 +458,8 @@ TEST_CASE("urdf: the tip lift and regions: configurations within limits at p") {
             CHECK((*x - ready).cwiseAbs().maxCoeff() < 1.5); // near the centre
         }
     }
+    std::printf("urdf lift: %d/200 points within 0.1 m of the ready tip lifted from ready\n",
+                lifted);
     CHECK(lifted >= 190);
     const auto ball = regions.initial_region(ready, 0.05);
     int inside = 0;
