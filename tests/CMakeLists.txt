@@ -87,6 +87,15 @@ if(PCAPRM_WITH_FCL AND TARGET pcaprm_ompl)
            COMMAND sh -c "${_consumer} -B '${_pkg}/comp' -DCOMPONENTS=fcl,ompl >/dev/null && '${CMAKE_COMMAND}' --build '${_pkg}/comp' && '${_pkg}/comp/consumer_fcl' && '${_pkg}/comp/consumer_ompl'")
   set_tests_properties(package_components PROPERTIES FIXTURES_REQUIRED pcaprm_installed)
 endif()
+if(TARGET pcaprm_urdf) # the urdf component: found and used; its message when urdfdom is missing
+  add_test(NAME package_component_urdf
+           COMMAND sh -c "${_consumer} -B '${_pkg}/urdf' -DCOMPONENTS=urdf >/dev/null && '${CMAKE_COMMAND}' --build '${_pkg}/urdf' && '${_pkg}/urdf/consumer_urdf'")
+  set_tests_properties(package_component_urdf PROPERTIES FIXTURES_REQUIRED pcaprm_installed)
+  add_test(NAME package_component_urdf_missing
+           COMMAND sh -c "${_consumer} -B '${_pkg}/urdf_missing' -DCOMPONENTS=urdf -DCMAKE_DISABLE_FIND_PACKAGE_urdfdom=ON 2>&1; echo exit=$?")
+  set_tests_properties(package_component_urdf_missing PROPERTIES FIXTURES_REQUIRED pcaprm_installed
+    PASS_REGULAR_EXPRESSION "Component urdf: urdfdom not found.*exit=1")
+endif()
 add_test(NAME package_add_subdirectory
          COMMAND sh -c "'${CMAKE_COMMAND}' -S '${CMAKE_CURRENT_SOURCE_DIR}/package' -B '${_pkg}/sub' -DPCAPRM_SOURCE_DIR='${PROJECT_SOURCE_DIR}' -DCMAKE_BUILD_TYPE=Release >/dev/null && '${CMAKE_COMMAND}' --build '${_pkg}/sub' --target consumer && '${_pkg}/sub/consumer'")
 

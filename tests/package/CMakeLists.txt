@@ -1,8 +1,8 @@
 # A downstream project: consumes pcaprm through find_package (default) or add_subdirectory.
-#   -DCOMPONENTS=fcl,ompl  also builds and runs the consumers of those components.
+#   -DCOMPONENTS=fcl,ompl,urdf  also builds and runs the consumers of those components.
 cmake_minimum_required(VERSION 3.20)
 project(pcaprm_consumer CXX)
-set(COMPONENTS "" CACHE STRING "pcaprm components to consume, comma-separated (fcl, ompl)")
+set(COMPONENTS "" CACHE STRING "pcaprm components to consume, comma-separated (fcl, ompl, urdf)")
 string(REPLACE "," ";" COMPONENTS "${COMPONENTS}")
 if(PCAPRM_SOURCE_DIR)
   add_subdirectory(${PCAPRM_SOURCE_DIR} pcaprm)
@@ -18,4 +18,8 @@ endif()
 if("ompl" IN_LIST COMPONENTS)
   add_executable(consumer_ompl ompl_main.cpp)
   target_link_libraries(consumer_ompl PRIVATE pcaprm::ompl)
+endif()
+if("urdf" IN_LIST COMPONENTS)
+  add_executable(consumer_urdf urdf_main.cpp)
+  target_link_libraries(consumer_urdf PRIVATE pcaprm::urdf)
 endif()
