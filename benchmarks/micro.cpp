@@ -13,11 +13,11 @@
 #include <pcaprm/pca/incremental_covariance.hpp>
 #include <pcaprm/pca/principal_components.hpp>
 #include <pcaprm/region/pca_box.hpp>
-#include <pcaprm/robots/hand_arm_regions.hpp>
-#include <pcaprm/robots/sah.hpp>
-#include <pcaprm/robots/tx90.hpp>
-#include <pcaprm/robots/tx90_sah.hpp>
-#include <pcaprm/robots/tx90_sah_geometry.hpp>
+#include <pcaprm/robots/tx90_sah/regions.hpp>
+#include <pcaprm/robots/tx90_sah/sah.hpp>
+#include <pcaprm/robots/tx90_sah/tx90.hpp>
+#include <pcaprm/robots/tx90_sah/model.hpp>
+#include <pcaprm/apps/tx90_sah_checker.hpp>
 #include <pcaprm/sampling/adaptive_pca_sampler.hpp>
 #include <pcaprm/tasks/task.hpp>
 #include <pcaprm/validity/motion_validator.hpp>
@@ -164,7 +164,7 @@ BENCHMARK_TEMPLATE(BM_Insert, pcaprm::brute_force_index<vec>)->Arg(100000)->Iter
 // Kinematics
 
 void BM_Tx90Fk(benchmark::State& state) {
-    const auto model = pcaprm::robots::make_tx90_sah(task_of(0));
+    const auto model = pcaprm::apps::make_tx90_sah(task_of(0));
     const auto cs = random_points(1024);
     std::size_t i = 0;
     for (auto _ : state) {
@@ -177,7 +177,7 @@ BENCHMARK(BM_Tx90Fk);
 
 // All 8 analytic solutions of a reachable flange pose.
 void BM_Tx90IkAll(benchmark::State& state) {
-    const auto model = pcaprm::robots::make_tx90_sah(task_of(0));
+    const auto model = pcaprm::apps::make_tx90_sah(task_of(0));
     std::vector<Eigen::Isometry3d> poses;
     for (const auto& c : random_points(1024))
         poses.push_back(model.flange_pose(c));
@@ -192,7 +192,7 @@ BENCHMARK(BM_Tx90IkAll);
 // One branch, joints 4 and 6 nearest a reference: what the lifts call per sample.
 void BM_Tx90IkBranch(benchmark::State& state) {
     const auto t = task_of(0);
-    const auto model = pcaprm::robots::make_tx90_sah(t);
+    const auto model = pcaprm::apps::make_tx90_sah(t);
     const auto br = model.branch_of(t.goal);
     std::vector<Eigen::Isometry3d> poses;
     for (const auto& c : random_points(1024))
@@ -217,7 +217,7 @@ BENCHMARK(BM_SahControlMapping);
 
 // All 23 link frames (arm + hand) of a configuration: the FK part of a collision check.
 void BM_Tx90SahFk(benchmark::State& state) {
-    const auto model = pcaprm::robots::make_tx90_sah(task_of(0));
+    const auto model = pcaprm::apps::make_tx90_sah(task_of(0));
     const auto cs = random_points(1024);
     tx90_sah::frames_type frames;
     std::size_t i = 0;
@@ -247,7 +247,7 @@ std::vector<vec> near_goal(const pcaprm::tasks::task& t, double r, std::size_t n
 // range(0): task; range(1): 0 goal, 1 uniform random in [0,1]^11, 2 near the goal (+-0.02).
 void BM_CollisionCheck(benchmark::State& state) {
     const auto t = task_of(static_cast<int>(state.range(0)));
-    auto checker = pcaprm::robots::make_tx90_sah_checker(t);
+    auto checker = pcaprm::apps::make_tx90_sah_checker(t);
     std::vector<vec> cs;
     if (state.range(1) == 0)
         cs.assign(1024, t.goal);
@@ -290,7 +290,7 @@ std::vector<std::pair<vec, vec>> path_edges(const pcaprm::tasks::task& t) {
 // valid.
 void BM_MotionCheck(benchmark::State& state) {
     const auto t = task_of(static_cast<int>(state.range(0)));
-    auto checker = pcaprm::robots::make_tx90_sah_checker(t);
+    auto checker = pcaprm::apps::make_tx90_sah_checker(t);
     std::vector<std::pair<vec, vec>> segs;
     if (state.range(1) == 0) {
         segs = path_edges(t);
@@ -325,7 +325,7 @@ BENCHMARK(BM_MotionCheck)->ArgsProduct({{0, 1}, {0, 1}});
 // (and so cost a V_S rebuild in the next round).
 void BM_Algorithm1Round(benchmark::State& state) {
     const auto t = task_of(static_cast<int>(state.range(0)));
-    auto checker = pcaprm::robots::make_tx90_sah_checker(t);
+    auto checker = pcaprm::apps::make_tx90_sah_checker(t);
     const auto space = pcaprm::box_space<D>::unit_cube();
     std::size_t counter = 0;
     pcaprm::counted_checker<decltype(checker)> counted(checker, counter);

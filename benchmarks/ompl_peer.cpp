@@ -53,7 +53,7 @@ constexpr int D = 11;
 class fcl_validity : public ob::StateValidityChecker {
 public:
     fcl_validity(const ob::SpaceInformationPtr& si, const pcaprm::tasks::task& t)
-        : ob::StateValidityChecker(si), checker_(pcaprm::robots::make_tx90_sah_checker(t)) {}
+        : ob::StateValidityChecker(si), checker_(pcaprm::apps::make_tx90_sah_checker(t)) {}
     bool isValid(const ob::State* s) const override {
         ++calls_;
         const auto* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
@@ -65,7 +65,7 @@ public:
     [[nodiscard]] std::size_t calls() const { return calls_; }
 
 private:
-    mutable pcaprm::robots::tx90_sah_checker checker_;
+    mutable pcaprm::apps::tx90_sah_checker checker_;
     mutable std::size_t calls_ = 0;
 };
 
@@ -142,7 +142,9 @@ std::vector<ompl_planner> ompl_planners(const ompl_tuning& tu) {
         {"ompl_regionprm_wrist",
          [](const ob::SpaceInformationPtr& si, const pcaprm::tasks::task& t) -> ob::PlannerPtr {
              using namespace pcaprm::apps;
-             const auto o = profile_options(grasp_profile::strict, t, sampler_kind::pca);
+             // The task's file: the profile's rows, then the file's for it (planner.profiles).
+             const auto o =
+                 profile_options(grasp_profile::strict, load_task_scene(t.name), sampler_kind::pca);
              using planner =
                  pcaprm::ompl::region_prm_planner<grasp_regions, pcaprm::pca_sampling<11>, 11>;
              return std::make_shared<planner>(

@@ -24,3 +24,11 @@ if(PCAPRM_BUILD_TESTS)
   set_tests_properties(example_custom_sampler PROPERTIES
     PASS_REGULAR_EXPRESSION "mixture 70% pca \\+ 30% user +solved (19|20)/20")
 endif()
+if(PCAPRM_WITH_FCL AND TARGET pcaprm::urdf)
+  # Any URDF robot's scene file (the Panda's in data/examples).
+  find_package(CLI11 REQUIRED)
+  find_package(nlohmann_json 3 REQUIRED)
+  add_executable(pcaprm_plan pcaprm_plan.cpp)
+  target_link_libraries(pcaprm_plan PRIVATE pcaprm::pcaprm pcaprm::urdf CLI11::CLI11
+                        nlohmann_json::nlohmann_json pcaprm_warnings)
+endif()

@@ -25,7 +25,7 @@
 #include <pcaprm/apps/task_files.hpp>
 #include <pcaprm/ompl/pca_sampler.hpp>
 #include <pcaprm/ompl/region_prm_planner.hpp>
-#include <pcaprm/robots/tx90_sah_geometry.hpp>
+#include <pcaprm/apps/tx90_sah_checker.hpp>
 #include <pcaprm/scenarios/oblique_slot.hpp>
 
 namespace ob = ompl::base;
@@ -134,9 +134,9 @@ int main(int argc, char** argv) {
     }
     if (tasks.find("t-object") != std::string::npos) {
         const auto t = pcaprm::apps::load_task("t-object");
-        auto checker = std::make_shared<decltype(pcaprm::robots::make_tx90_sah_checker(
+        auto checker = std::make_shared<decltype(pcaprm::apps::make_tx90_sah_checker(
             t, pcaprm::robots::self_collision::full))>(
-            pcaprm::robots::make_tx90_sah_checker(t, pcaprm::robots::self_collision::full));
+            pcaprm::apps::make_tx90_sah_checker(t, pcaprm::robots::self_collision::full));
         problems.push_back({"t-object 11-D", 11,
                             [checker](const Eigen::VectorXd& q) {
                                 return checker->is_valid(

@@ -4,7 +4,7 @@
 
 #include "pcaprm/apps/task_files.hpp"
 #include "pcaprm/collision/fcl_checker.hpp"
-#include "pcaprm/robots/tx90_sah_geometry.hpp"
+#include "pcaprm/apps/tx90_sah_checker.hpp"
 #include "pcaprm/tasks/task.hpp"
 
 #include <Eigen/Core>
@@ -50,7 +50,7 @@ struct no_frames {
     static constexpr std::size_t link_count = 2;
     using frames_type = std::array<Eigen::Isometry3d, 2>;
 };
-static_assert(collision::has_link_count<no_frames> && !collision::has_link_frames<no_frames>);
+static_assert(robots::has_link_count<no_frames> && !robots::has_link_frames<no_frames>);
 static_assert(!collision::link_model<no_frames>);
 
 constexpr double l1 = 0.6, capsule_r = 0.05, tip_r = 0.1;
@@ -225,7 +225,7 @@ TEST_CASE("task flange positions agree with the kinematic model (0.1 mm)") {
         const bool paper =
             name == "t-object" || name == "t-object-three-cans" || name == "yellow-can";
         if (!paper && t.goal_flange.isZero()) continue; // a file without reference wrists
-        const auto robot = robots::make_tx90_sah(t);
+        const auto robot = apps::make_tx90_sah(t);
         CHECK((robot.flange_position(t.init) - t.init_flange).norm() < 1e-4);
         CHECK((robot.flange_position(t.goal) - t.goal_flange).norm() < 1e-4);
     }
@@ -234,7 +234,7 @@ TEST_CASE("task flange positions agree with the kinematic model (0.1 mm)") {
 TEST_CASE("reference init and goal are free; the goal has a low clearance") {
     for (const auto& name : apps::shipped_task_names()) {
         const auto t = apps::load_task(name);
-        auto checker = robots::make_tx90_sah_checker(t);
+        auto checker = apps::make_tx90_sah_checker(t);
         CAPTURE(name);
         CHECK(checker.is_valid(t.init));
         CHECK(checker.is_valid(t.goal));
@@ -249,7 +249,7 @@ TEST_CASE("reference init and goal are free; the goal has a low clearance") {
         CHECK_FALSE(cg.self);
         // Free under the lighter self-collision levels too.
         for (auto level : {robots::self_collision::arm_only, robots::self_collision::none}) {
-            auto light = robots::make_tx90_sah_checker(t, level);
+            auto light = apps::make_tx90_sah_checker(t, level);
             CHECK(light.is_valid(t.init));
             CHECK(light.is_valid(t.goal));
         }
@@ -258,7 +258,7 @@ TEST_CASE("reference init and goal are free; the goal has a low clearance") {
 
 TEST_CASE("obvious collisions with the scene are found") {
     const auto t = apps::load_task("t-object");
-    auto checker = robots::make_tx90_sah_checker(t);
+    auto checker = apps::make_tx90_sah_checker(t);
     // The hand closed further around the T: PMD C1 (control 7) to 1 drives the fingers into the
     // stem; PMD C3 (control 9) to 0 swings the thumb into it.
     config closed = t.goal;
@@ -272,9 +272,9 @@ TEST_CASE("obvious collisions with the scene are found") {
     CHECK_FALSE(checker.is_valid(thumb_in));
     CHECK(checker.closest(thumb_in).other_shape == "t-stem");
     // The wrist pushed 3 cm further into the shelf, along the palm axis (same IK branch).
-    Eigen::Isometry3d deeper = robots::make_tx90_sah(t).flange_pose(t.goal);
+    Eigen::Isometry3d deeper = apps::make_tx90_sah(t).flange_pose(t.goal);
     deeper.translation() += 0.03 * deeper.linear().col(2);
-    const auto robot = robots::make_tx90_sah(t);
+    const auto robot = apps::make_tx90_sah(t);
     const auto pushed = robot.with_flange_pose(deeper, robot.branch_of(t.goal), t.goal);
     REQUIRE(pushed.has_value());
     CHECK_FALSE(checker.is_valid(*pushed));
@@ -290,7 +290,7 @@ TEST_CASE("obvious collisions with the scene are found") {
 }
 
 TEST_CASE("self-collisions are found: hand folded onto the forearm, thumb into the fingers") {
-    auto checker = robots::make_tx90_sah_checker(apps::load_task("t-object"));
+    auto checker = apps::make_tx90_sah_checker(apps::load_task("t-object"));
     config up = arm_straight_up();
     up.tail<5>() << 0.708, 0.5, 0.0, 0.5, 0.5; // the t-object init hand: free
     REQUIRE(checker.is_valid(up));
@@ -305,11 +305,11 @@ TEST_CASE("self-collisions are found: hand folded onto the forearm, thumb into t
         CHECK(cp.self);
         CHECK(std::string(cp.other_shape).find("forearm") == 0);
         // Without hand-hand pairs the fold is still a self-collision (hand vs arm)...
-        auto arm_only = robots::make_tx90_sah_checker(apps::load_task("t-object"),
+        auto arm_only = apps::make_tx90_sah_checker(apps::load_task("t-object"),
                                                       robots::self_collision::arm_only);
         CHECK_FALSE(arm_only.is_valid(folded));
         // ...and without self pairs it is not a collision at all.
-        auto none = robots::make_tx90_sah_checker(apps::load_task("t-object"),
+        auto none = apps::make_tx90_sah_checker(apps::load_task("t-object"),
                                                   robots::self_collision::none);
         CHECK(none.is_valid(folded));
     }
@@ -321,13 +321,13 @@ TEST_CASE("self-collisions are found: hand folded onto the forearm, thumb into t
     CHECK(cp.self);
     CHECK(std::string(cp.robot_shape).find("thumb") == 0);
     auto none =
-        robots::make_tx90_sah_checker(apps::load_task("t-object"), robots::self_collision::none);
+        apps::make_tx90_sah_checker(apps::load_task("t-object"), robots::self_collision::none);
     CHECK(none.is_valid(fist));
 }
 
 TEST_CASE("clearance sign matches is_valid on random configurations") {
     const auto t = apps::load_task("yellow-can");
-    auto checker = robots::make_tx90_sah_checker(t);
+    auto checker = apps::make_tx90_sah_checker(t);
     std::mt19937_64 rng(7);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     int free = 0;
@@ -353,7 +353,7 @@ TEST_CASE("clearance sign matches is_valid on random configurations") {
 
 TEST_CASE("copies of the checker give the same answers on their own threads") {
     const auto t = apps::load_task("t-object");
-    const auto prototype = robots::make_tx90_sah_checker(t);
+    const auto prototype = apps::make_tx90_sah_checker(t);
     std::vector<config> cs(400);
     std::mt19937_64 rng(11);
     std::uniform_real_distribution<double> u(0.0, 1.0), du(-0.02, 0.02);

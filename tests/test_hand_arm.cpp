@@ -1,10 +1,10 @@
-// The hand-arm regions of Section 4.2 (pcaprm/robots/hand_arm_regions.hpp) and the acceptance
+// The hand-arm regions of Section 4.2 (pcaprm/robots/tx90_sah/regions.hpp) and the acceptance
 // test of the flagship setup: PCA-based PRM on the t-object task.
 #include <doctest/doctest.h>
 
 #include <pcaprm/apps/grasp.hpp>
 #include <pcaprm/apps/task_files.hpp>
-#include <pcaprm/robots/hand_arm_regions.hpp>
+#include <pcaprm/robots/tx90_sah/regions.hpp>
 
 #include <cstdint>
 #include <random>

@@ -5,7 +5,7 @@
 
 #include "pcaprm/apps/task_files.hpp"
 #include "pcaprm/collision/triangle_mesh.hpp"
-#include "pcaprm/robots/tx90_sah_geometry.hpp"
+#include "pcaprm/apps/tx90_sah_checker.hpp"
 
 #include <cstring>
 #include <filesystem>
@@ -129,8 +129,8 @@ TEST_CASE("a mesh box collides exactly where the primitive box does (t-object, n
     std::istringstream in(box_obj(o.dims.x(), o.dims.y(), o.dims.z()));
     o.kind = tasks::obstacle_kind::mesh;
     o.mesh = std::make_shared<const collision::triangle_mesh>(collision::read_obj(in, "bar.obj"));
-    auto boxes = robots::make_tx90_sah_checker(t);
-    auto mesh = robots::make_tx90_sah_checker(meshed);
+    auto boxes = apps::make_tx90_sah_checker(t);
+    auto mesh = apps::make_tx90_sah_checker(meshed);
     std::mt19937_64 rng(11);
     std::normal_distribution<double> n01;
     int collisions = 0, disagreements = 0;

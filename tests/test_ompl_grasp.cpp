@@ -26,16 +26,17 @@ TEST_CASE("RegionPRM with the wrist regions solves t-object and yellow-can throu
     using planner_type =
         pcaprm::ompl::region_prm_planner<grasp_regions, pcaprm::pca_sampling<dimension>, dimension>;
     for (const auto* name : {"t-object", "yellow-can"}) {
-        const auto t = pcaprm::apps::load_task(name);
-        const auto o = profile_options(grasp_profile::strict, t, sampler_kind::pca);
+        const auto scene = pcaprm::apps::load_task_scene(name);
+        const auto& t = scene.task;
+        const auto o = profile_options(grasp_profile::strict, scene, sampler_kind::pca);
         constexpr int runs = 5;
         int solved = 0;
         for (int run = 0; run < runs; ++run) {
             auto space = std::make_shared<ob::RealVectorStateSpace>(dimension);
             space->setBounds(0.0, 1.0);
             auto si = std::make_shared<ob::SpaceInformation>(space);
-            auto checker = std::make_shared<pcaprm::robots::tx90_sah_checker>(
-                pcaprm::robots::make_tx90_sah_checker(t));
+            auto checker = std::make_shared<pcaprm::apps::tx90_sah_checker>(
+                pcaprm::apps::make_tx90_sah_checker(t));
             si->setStateValidityChecker([checker](const ob::State* s) {
                 return checker->is_valid(pcaprm::ompl::to_vector<dimension>(s));
             });

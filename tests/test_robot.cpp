@@ -1,8 +1,8 @@
 // Kinematics of the TX90 + SAH hand-arm system: forward kinematics against independently derived
 // cross-check values, closed-form IK round trips on every branch, and the hand control mapping.
-#include "pcaprm/robots/sah.hpp"
-#include "pcaprm/robots/tx90.hpp"
-#include "pcaprm/robots/tx90_sah.hpp"
+#include "pcaprm/robots/tx90_sah/sah.hpp"
+#include "pcaprm/robots/tx90_sah/tx90.hpp"
+#include "pcaprm/robots/tx90_sah/model.hpp"
 
 #include <doctest/doctest.h>
 

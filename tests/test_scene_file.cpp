@@ -5,7 +5,7 @@
 
 #include <pcaprm/apps/scene_file.hpp>
 #include <pcaprm/apps/task_files.hpp>
-#include <pcaprm/robots/tx90_sah_geometry.hpp>
+#include <pcaprm/apps/tx90_sah_checker.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -64,8 +64,17 @@ TEST_CASE("the shipped task files read back as themselves through the writer") {
         CHECK(scene.task.name == name);
         CHECK_FALSE(scene.profile);
         CHECK(scene.settings.empty());
-        const auto text = apps::scene_text(scene.task);
-        check_same_task(apps::parse_scene(nlohmann::json::parse(text), "written").task, scene.task);
+        const auto text = apps::scene_text(scene);
+        const auto back = apps::parse_scene(nlohmann::json::parse(text), "written");
+        check_same_task(back.task, scene.task);
+        CHECK(apps::scene_text(back) == text); // the planner section too
+        for (const auto& [profile, rows] : scene.profiles) {
+            CAPTURE(profile);
+            REQUIRE(back.profiles.count(profile));
+            CHECK(back.profiles.at(profile).settings == rows.settings);
+            CHECK(back.profiles.at(profile).pca == rows.pca);
+            CHECK(back.profiles.at(profile).baseline == rows.baseline);
+        }
     }
 }
 
@@ -74,8 +83,10 @@ TEST_CASE("the paper's task files are in the writer's form, and carry their refe
         CAPTURE(std::string(name));
         std::ifstream in(apps::task_file(name));
         const std::string file((std::istreambuf_iterator<char>(in)), {});
-        const auto t = apps::load_task(name);
-        CHECK(apps::scene_text(t) == file); // regenerating them changes nothing
+        const auto scene = apps::load_task_scene(name);
+        const auto& t = scene.task;
+        CHECK(apps::scene_text(scene) == file); // regenerating them changes nothing
+        CHECK_FALSE(scene.profiles.empty());    // their tunings of the profiles
         CHECK_FALSE(t.source.empty());
         CHECK_FALSE(t.goal_flange.isZero());
         CHECK(t.original_file.max_samples > 0);
@@ -102,8 +113,7 @@ TEST_CASE("scene forms: degrees, quaternions, axis-angle, joint angles, planner 
     CHECK(s.profile == "paper");
     REQUIRE(s.settings.size() == 3);
     // Settings keep their values: applied on top of a profile they set what they say.
-    auto o = apps::options_with_settings(apps::grasp_profile::paper, s.task,
-                                         apps::sampler_kind::pca, s.settings);
+    auto o = apps::options_with_settings(apps::grasp_profile::paper, s, apps::sampler_kind::pca, {});
     CHECK(o.prm.k_vs == 5);
     CHECK(o.prm.delta_r == 0.2);
     CHECK(o.prm.count_free_vs);
@@ -133,11 +143,25 @@ TEST_CASE("scene errors name the file, the JSON pointer and the problem") {
     j = minimal_scene();
     j["planner"]["settings"]["k_vs"] = nlohmann::json::array();
     fails_with(j, "x.json: /planner/settings/k_vs: expected a number, a boolean or a string");
+    j = minimal_scene();
+    j["planner"]["profiles"]["fast"]["settings"]["k_vs"] = 5;
+    fails_with(j, "x.json: /planner/profiles/fast: unknown profile 'fast' (strict, paper, "
+                  "kautham-2013)");
+    j = minimal_scene();
+    j["planner"]["profiles"]["strict"]["gaussian"]["k_vs"] = 5;
+    fails_with(j, "x.json: /planner/profiles/strict/gaussian: unknown field 'gaussian'");
+    j = minimal_scene();
+    j["planner"]["profiles"]["strict"]["baseline"] = 5;
+    fails_with(j, "x.json: /planner/profiles/strict/baseline: expected an object of key: value");
+    j = minimal_scene();
+    j["planner"]["profiles"]["kautham-2013"]["pca"]["neighbours"] = 1e1; // an integer: 10
+    CHECK(apps::parse_scene(j, "x.json").profiles.at("kautham-2013").pca ==
+          std::vector<std::string>{"neighbours=10"});
 }
 
 TEST_CASE("a goal given as a wrist pose: the TX90 IK on the given branch or the nearest one") {
     const auto t = apps::load_task("yellow-can");
-    const auto model = robots::make_tx90_sah(t);
+    const auto model = apps::make_tx90_sah(t);
     const Eigen::Isometry3d flange = model.flange_pose(t.goal);
     const Eigen::Quaterniond q(flange.linear());
     auto j = apps::to_scene_json(t);
@@ -232,7 +256,7 @@ TEST_CASE("mesh obstacles: OBJ next to the scene, scaled, written back as given"
     CHECK(back["obstacles"].back()["file"] == "meshes/wedge.obj");
     CHECK(back["obstacles"].back()["scale"] == nlohmann::json({0.1, 0.1, 0.1}));
     // The checker sees it: a robot far away is free; the scene has one more shape.
-    auto checker = robots::make_tx90_sah_checker(s.task);
+    auto checker = apps::make_tx90_sah_checker(s.task);
     CHECK(checker.obstacle_count() == s.task.obstacles.size() + 1);
     // Missing, unreadable and malformed mesh files are named with the JSON pointer.
     j["obstacles"].back()["file"] = "meshes/none.obj";

@@ -24,7 +24,7 @@ Eigen::Isometry3d pose_of(const nlohmann::json& p) {
 
 // The world pose of every robot shape at c, as the FCL checker places them.
 std::vector<Eigen::Isometry3d> world_poses(const tasks::task& t, const configuration& c) {
-    const auto model = robots::make_tx90_sah(t);
+    const auto model = apps::make_tx90_sah(t);
     robots::tx90_sah::frames_type frames;
     model.link_frames(c, frames);
     std::vector<Eigen::Isometry3d> out;
@@ -68,7 +68,7 @@ TEST_CASE("interpolate: frames at most `step` apart, every waypoint kept, arc le
     CHECK(ip.frames.back() == path.back());
     CHECK(ip.s.back() == doctest::Approx(apps::path_length(path)).epsilon(1e-12));
     CHECK(ip.segment.back() == 3);
-    CHECK(apps::interpolate({path[0]}, step).frames.size() == 1);
+    CHECK(apps::interpolate(std::vector{path[0]}, step).frames.size() == 1);
     CHECK_THROWS_WITH_AS(apps::interpolate(path, 0.0),
                          doctest::Contains("viewer step must be a finite number > 0"), error);
     CHECK_THROWS_AS(apps::interpolate(path, std::nan("")), error);
@@ -90,7 +90,7 @@ TEST_CASE("view_json: every shape, the checker's world poses along the path, ini
     CHECK(j["robot"]["shapes"][0]["group"] == "arm");
     CHECK(j["robot"]["shapes"].back()["group"] == "ring");
     // The task's obstacles and the fixed TX90 base, with their world poses.
-    const auto scene = robots::task_scene(t);
+    const auto scene = apps::task_scene(t);
     REQUIRE(j["scene"]["shapes"].size() == t.obstacles.size() + 1);
     for (std::size_t i = 0; i < scene.size(); ++i) {
         CHECK(j["scene"]["shapes"][i]["name"] == std::string(scene[i].name));
@@ -111,7 +111,7 @@ TEST_CASE("view_json: every shape, the checker's world poses along the path, ini
         c(i) = p["controls"][mid][static_cast<std::size_t>(i)].get<double>();
     check_poses(p["poses"][mid], world_poses(t, c));
     check_poses(j["goal"]["poses"], world_poses(t, t.goal));
-    const auto wrist = robots::make_tx90_sah(t).flange_position(t.goal);
+    const auto wrist = apps::make_tx90_sah(t).flange_position(t.goal);
     CHECK(std::abs(j["goal"]["wrist"][2].get<double>() - wrist.z()) < 1e-6);
     CHECK(j["roadmap"].is_null());
     CHECK(j["pca_box"].is_null());
@@ -126,7 +126,7 @@ TEST_CASE("plan_grasp with a trace: the same run, the roadmap and the final V_S 
     auto o = apps::grasp_options_for(t);
     o.prm.max_samples = 20000;
     const auto plain = apps::plan_grasp(t, apps::sampler_kind::pca, std::uint64_t{1}, o);
-    auto checker = robots::make_tx90_sah_checker(t, o.level);
+    auto checker = apps::make_tx90_sah_checker(t, o.level);
     std::mt19937_64 rng(1);
     apps::grasp_trace trace;
     const auto traced = apps::plan_grasp(checker, t, apps::sampler_kind::pca, rng, o, &trace);
@@ -159,7 +159,7 @@ TEST_CASE("plan_grasp with a trace: the same run, the roadmap and the final V_S 
 
 TEST_CASE("project_on_wrist: the box bounds the image of V_S, tight at the supporting corners") {
     const auto t = apps::load_task("yellow-can");
-    const auto model = robots::make_tx90_sah(t);
+    const auto model = apps::make_tx90_sah(t);
     // A small, tilted V_S around the goal: small enough for the linearisation to hold.
     using matrix = Eigen::Matrix<double, apps::dimension, apps::dimension>;
     std::mt19937_64 rng(5);

@@ -1,7 +1,7 @@
 #pragma once
 // The hand-arm grasp planner as an application of the library (the tx90_sah_grasp demo, the
 // benchmarks and the tests): the TX90 + SAH model, its hand-arm regions (robots/), the FCL scene
-// of a task (robots/tx90_sah_geometry.hpp) and region_prm, put together with named options.
+// of a task (apps/tx90_sah_checker.hpp) and region_prm, put together with named options.
 //
 //   plan_grasp(task, sampler_kind::pca, rng, grasp_options_for(task))   // FCL checker inside
 //   plan_grasp(my_checker, task, kind, rng, options)                      // any checker
@@ -20,16 +20,18 @@
 #include <utility>
 #include <vector>
 
+#include "pcaprm/apps/plan.hpp"
 #include "pcaprm/neighbors/nanoflann_index.hpp"
 #include "pcaprm/planner/goal_sampling.hpp"
 #include "pcaprm/planner/parameters.hpp"
+#include "pcaprm/planner/path_tools.hpp"
 #include "pcaprm/planner/region_prm.hpp"
 #include "pcaprm/planner/result.hpp"
 #include "pcaprm/random.hpp"
 #include "pcaprm/region/pca_box.hpp"
-#include "pcaprm/robots/hand_arm_regions.hpp"
-#include "pcaprm/robots/tx90_sah.hpp"
-#include "pcaprm/robots/tx90_sah_geometry.hpp"
+#include "pcaprm/robots/tx90_sah/regions.hpp"
+#include "pcaprm/robots/tx90_sah/model.hpp"
+#include "pcaprm/apps/tx90_sah_checker.hpp"
 #include "pcaprm/space/box_space.hpp"
 #include "pcaprm/tasks/task.hpp"
 #include "pcaprm/validity/motion_validator.hpp"
@@ -41,35 +43,6 @@ using robots::self_collision;
 using robots::tx90_sah;
 using configuration = tx90_sah::configuration;
 inline constexpr int dimension = tx90_sah::dimension;
-
-// The V_S slot's filler. growth_region: M_S only (growth_region_sampling; "uniform" is its old
-// name, still accepted by sampler_kind_from_name).
-enum class sampler_kind { pca, gaussian, bridge, growth_region };
-
-inline constexpr std::string_view sampler_kind_names[] = {"pca", "gaussian", "bridge",
-                                                          "growth-region"};
-
-[[nodiscard]] constexpr const char* to_string(sampler_kind k) noexcept {
-    switch (k) {
-    case sampler_kind::pca:
-        return "pca";
-    case sampler_kind::gaussian:
-        return "gaussian";
-    case sampler_kind::bridge:
-        return "bridge";
-    case sampler_kind::growth_region:
-        return "growth-region";
-    }
-    return "unknown";
-}
-
-[[nodiscard]] inline std::optional<sampler_kind> sampler_kind_from_name(std::string_view n) {
-    if (n == "pca") return sampler_kind::pca;
-    if (n == "gaussian") return sampler_kind::gaussian;
-    if (n == "bridge") return sampler_kind::bridge;
-    if (n == "growth-region" || n == "uniform") return sampler_kind::growth_region;
-    return std::nullopt;
-}
 
 [[nodiscard]] constexpr const char* to_string(self_collision l) noexcept {
     switch (l) {
@@ -163,12 +136,12 @@ struct grasp_options {
 
 // The hand self-collision checker the lifts' redraws use (o.regions.self_collision_redraws > 0),
 // shared by the copies of one query's lifts; empty without redraws.
-using hand_self_checker = robots::tx90_sah_checker;
+using hand_self_checker = apps::tx90_sah_checker;
 
 [[nodiscard]] inline std::shared_ptr<hand_self_checker>
 make_hand_self_checker(const robots::tx90_sah& model, const grasp_options& o) {
     if (o.regions.self_collision_redraws <= 0) return {};
-    return std::make_shared<hand_self_checker>(robots::make_tx90_sah_hand_self_checker(model));
+    return std::make_shared<hand_self_checker>(apps::make_tx90_sah_hand_self_checker(model));
 }
 
 using grasp_regions = robots::hand_arm_regions<hand_self_checker>;
@@ -176,40 +149,13 @@ using grasp_regions = robots::hand_arm_regions<hand_self_checker>;
 // The regions of the task's query under o.
 [[nodiscard]] inline grasp_regions make_grasp_regions(const tasks::task& t,
                                                       const grasp_options& o) {
-    const auto model = robots::make_tx90_sah(t);
+    const auto model = apps::make_tx90_sah(t);
     return robots::make_hand_arm_regions(model, t.goal, o.regions,
                                          make_hand_self_checker(model, o));
 }
 
-// What a query leaves besides its result, for a viewer (apps/view_file.hpp): the final roadmap
-// and, with the PCA sampler, the final V_S. Recording it draws nothing: the run is the same.
-struct grasp_trace {
-    std::vector<configuration> nodes; // vertex order: 0 the start, 1 the goal
-    std::vector<std::pair<std::size_t, std::size_t>> edges;
-    std::vector<std::size_t> goal_component;         // vertices connected to the goal
-    std::optional<pca_box<dimension>> final_pca_box; // V_S of the final S (pca, |S| ready)
-    std::size_t pca_set_size = 0;                    // |S|
-};
-
-namespace detail {
-template <class Roadmap>
-void record_roadmap(const Roadmap& g, grasp_trace& trace) {
-    const std::size_t n = g.num_vertices();
-    trace.nodes.clear();
-    trace.nodes.reserve(n);
-    for (std::size_t v = 0; v < n; ++v)
-        trace.nodes.push_back(g[v]);
-    trace.edges.clear();
-    for (auto [e, end] = boost::edges(g.graph()); e != end; ++e)
-        trace.edges.emplace_back(boost::source(*e, g.graph()), boost::target(*e, g.graph()));
-    trace.goal_component.clear();
-    if (n >= 2) {
-        const auto& members = g.component_members(1);
-        trace.goal_component.assign(members.begin(), members.end());
-        std::sort(trace.goal_component.begin(), trace.goal_component.end());
-    }
-}
-} // namespace detail
+// What a query leaves besides its result, for a viewer (apps/view_file.hpp).
+using grasp_trace = plan_trace<dimension>;
 
 // Plans the task's query with the given sampler in the V_S slot, checking with `checker` (any
 // checker of the task's scene: the FCL one of make_tx90_sah_checker, or a wrapper around it that
@@ -221,45 +167,18 @@ requires state_validity_checker<Checker, configuration>
                                                     const grasp_options& o,
                                                     grasp_trace* trace = nullptr) {
     const auto space = box_space<dimension>::unit_cube();
-    auto regions = make_grasp_regions(t, o);
-    const tx90_sah_edge_metric metric{o.metric};
-    const auto run = [&](auto strategy) {
-        region_prm<box_space<dimension>, Checker, grasp_regions, decltype(strategy),
-                   nanoflann_index<configuration>, tx90_sah_edge_metric>
-            prm(space, checker, regions, std::move(strategy), o.prm, metric);
-        if (!trace) return prm.solve(t.init, t.goal, rng);
-        auto r = prm.solve(t.init, t.goal, rng, never_stop{},
-                           [trace](const auto& g) { detail::record_roadmap(g, *trace); });
-        trace->final_pca_box.reset();
-        trace->pca_set_size = 0;
-        if constexpr (requires { prm.strategy().sampler(); }) {
-            trace->pca_set_size = prm.strategy().set_size();
-            if (trace->pca_set_size > 0 && prm.strategy().sampler().ready()) {
-                auto sampler = prm.strategy().sampler(); // box() recomputes lazily: a copy
-                trace->final_pca_box = sampler.box();
-            }
-        }
-        return r;
-    };
-    switch (kind) {
-    case sampler_kind::gaussian:
-        return run(gaussian_sampling<dimension>{o.gaussian_sigma, o.baseline});
-    case sampler_kind::bridge:
-        return run(bridge_sampling<dimension>{o.bridge_sigma, o.bridge_points, o.baseline});
-    case sampler_kind::growth_region:
-        return run(growth_region_sampling{});
-    case sampler_kind::pca:
-        break;
-    }
-    return run(pca_sampling<dimension>{pca_box_options{o.half_width_sigmas, o.min_half_width}, 0,
-                                       o.pca_window});
+    const auto regions = make_grasp_regions(t, o);
+    strategy_options<dimension> s{o.half_width_sigmas, o.min_half_width, o.pca_window, o.baseline,
+                                  o.gaussian_sigma,    o.bridge_sigma,   o.bridge_points};
+    return plan_query(space, checker, regions, t.init, t.goal, kind, rng, o.prm, s,
+                      tx90_sah_edge_metric{o.metric}, trace);
 }
 
 // Plans the task's query on a fresh FCL checker of the task (self-collision o.level).
 template <random_engine Rng>
 [[nodiscard]] plan_result<configuration> plan_grasp(const tasks::task& t, sampler_kind kind,
                                                     Rng& rng, const grasp_options& o) {
-    auto checker = robots::make_tx90_sah_checker(t, o.level);
+    auto checker = apps::make_tx90_sah_checker(t, o.level);
     return plan_grasp(checker, t, kind, rng, o);
 }
 
@@ -270,38 +189,23 @@ plan_grasp(const tasks::task& t, sampler_kind kind, std::uint64_t seed, const gr
     return plan_grasp(t, kind, rng, o);
 }
 
-struct path_verification {
-    bool valid = true;
-    std::size_t checks = 0;        // configurations checked
-    std::size_t first_invalid = 0; // waypoint index, or segment i (waypoints i, i+1)
-    bool invalid_waypoint = false; // the failure is a waypoint (else a segment interior)
-};
-
 // Re-checks a path on a fresh checker of the task: every waypoint, and every segment at
 // `resolution` (control units).
 [[nodiscard]] inline path_verification verify_path(const tasks::task& t, self_collision level,
                                                    const std::vector<configuration>& path,
                                                    double resolution) {
     const auto space = box_space<dimension>::unit_cube();
-    auto checker = robots::make_tx90_sah_checker(t, level);
-    discrete_motion_validator motion(space, checker, resolution);
-    path_verification v;
-    for (std::size_t i = 0; i < path.size(); ++i) {
-        ++v.checks;
-        if (!checker.is_valid(path[i])) {
-            v = {false, v.checks, i, true};
-            return v;
-        }
-    }
-    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-        const bool ok = motion.is_valid(path[i], path[i + 1]);
-        if (!ok) {
-            v = {false, v.checks + motion.checks(), i, false};
-            return v;
-        }
-    }
-    v.checks += motion.checks();
-    return v;
+    auto checker = make_tx90_sah_checker(t, level);
+    return pcaprm::verify_path(space, checker, path, resolution);
+}
+
+// Random shortcutting of a path on a fresh checker of the task (pcaprm::shortcut_path).
+template <random_engine Rng>
+std::size_t shortcut(std::vector<configuration>& path, const tasks::task& t, self_collision level,
+                     double resolution, std::size_t tries, Rng& rng) {
+    const auto space = box_space<dimension>::unit_cube();
+    auto checker = make_tx90_sah_checker(t, level);
+    return pcaprm::shortcut_path(space, checker, path, resolution, tries, rng);
 }
 
 // Path length in control space.

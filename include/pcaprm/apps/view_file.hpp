@@ -22,8 +22,10 @@
 #include <vector>
 
 #include "pcaprm/apps/grasp.hpp"
+#include "pcaprm/apps/tx90_sah_checker.hpp"
+#include "pcaprm/apps/plan.hpp"
+#include "pcaprm/robots/robot.hpp"
 #include "pcaprm/error.hpp"
-#include "pcaprm/robots/tx90_sah_geometry.hpp"
 #include "pcaprm/tasks/task.hpp"
 
 namespace pcaprm::apps {
@@ -41,18 +43,19 @@ struct view_run {
 // A path sampled every `step` control units: each segment cut into ceil(length / step) equal
 // parts, every waypoint kept. s: arc length at each frame; segment: the waypoint a frame's
 // segment starts at.
+template <class Q>
 struct interpolated_path {
-    std::vector<configuration> frames;
+    std::vector<Q> frames;
     std::vector<double> s;
     std::vector<std::size_t> segment;
 };
 
-[[nodiscard]] inline interpolated_path interpolate(const std::vector<configuration>& path,
-                                                   double step) {
+template <class Q>
+[[nodiscard]] interpolated_path<Q> interpolate(const std::vector<Q>& path, double step) {
     if (!(step > 0.0) || !std::isfinite(step))
         throw error(errc::invalid_parameter,
                     "viewer step must be a finite number > 0, got " + std::to_string(step));
-    interpolated_path out;
+    interpolated_path<Q> out;
     double s = 0.0;
     for (std::size_t i = 0; i < path.size(); ++i) {
         if (i + 1 == path.size()) {
@@ -84,23 +87,25 @@ struct wrist_box {
     Eigen::Vector3d half_widths = Eigen::Vector3d::Zero();
 };
 
-[[nodiscard]] inline wrist_box project_on_wrist(const tx90_sah& model,
-                                                const pca_box<dimension>& box) {
-    const configuration& c = box.centre();
-    Eigen::Matrix<double, 3, dimension> jacobian;
+template <robots::robot Robot, int Dim>
+[[nodiscard]] wrist_box project_on_wrist(const Robot& model, const pca_box<Dim>& box) {
+    using Q = typename Robot::configuration;
+    const Q& c = box.centre();
+    const Eigen::Index n = c.size();
+    const Q lower = model.lower(), upper = model.upper();
+    Eigen::Matrix<double, 3, Dim> jacobian(3, n);
     constexpr double h = 1e-6;
-    for (int i = 0; i < dimension; ++i) {
-        // One-sided at the bounds: arm_joints clamps controls to [0, 1].
-        configuration lo = c, hi = c;
-        lo(i) = std::max(0.0, c(i) - h);
-        hi(i) = std::min(1.0, c(i) + h);
-        jacobian.col(i) = (model.flange_position(hi) - model.flange_position(lo)) / (hi(i) - lo(i));
+    for (Eigen::Index i = 0; i < n; ++i) {
+        // One-sided at the bounds (the TX90's arm_joints clamps controls to [0, 1]).
+        Q lo = c, hi = c;
+        lo(i) = std::max(lower(i), c(i) - h);
+        hi(i) = std::min(upper(i), c(i) + h);
+        jacobian.col(i) = (model.tip_position(hi) - model.tip_position(lo)) / (hi(i) - lo(i));
     }
-    const Eigen::Matrix<double, 3, dimension> g =
-        jacobian * box.axes() * box.half_widths().asDiagonal();
+    const Eigen::Matrix<double, 3, Dim> g = jacobian * box.axes() * box.half_widths().asDiagonal();
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(g * g.transpose());
     wrist_box w;
-    w.centre = model.flange_position(c);
+    w.centre = model.tip_position(c);
     for (int k = 0; k < 3; ++k) {
         const Eigen::Vector3d u = eig.eigenvectors().col(2 - k); // decreasing eigenvalue
         w.axes.col(k) = u;
@@ -184,21 +189,12 @@ template <class Vector>
     return j;
 }
 
-// Which part a robot link belongs to (the viewer colours by it).
-[[nodiscard]] inline const char* link_group(std::size_t link) noexcept {
-    using namespace robots::tx90_sah_links;
-    if (link < palm) return "arm";
-    if (link == palm) return "palm";
-    if (link == thumb_module) return "thumb";
-    constexpr const char* fingers[] = {"thumb", "index", "mid", "ring"};
-    return fingers[((link - finger_link(0, 0)) / 4) % 4];
-}
-
 // World poses of every robot shape at c.
-[[nodiscard]] inline nlohmann::json robot_poses(const tx90_sah& model,
-                                                const std::vector<collision::link_shape>& shapes,
-                                                const configuration& c) {
-    tx90_sah::frames_type frames;
+template <robots::robot Robot>
+[[nodiscard]] nlohmann::json robot_poses(const Robot& model,
+                                         const std::vector<collision::link_shape>& shapes,
+                                         typename Robot::frames_type& frames,
+                                         const typename Robot::configuration& c) {
     model.link_frames(c, frames);
     nlohmann::json a = nlohmann::json::array();
     for (const auto& s : shapes)
@@ -206,58 +202,85 @@ template <class Vector>
     return a;
 }
 
-[[nodiscard]] inline nlohmann::json
-configuration_view(const tx90_sah& model, const std::vector<collision::link_shape>& shapes,
-                   const configuration& c) {
+template <robots::robot Robot>
+[[nodiscard]] nlohmann::json configuration_view(const Robot& model,
+                                                const std::vector<collision::link_shape>& shapes,
+                                                typename Robot::frames_type& frames,
+                                                const typename Robot::configuration& c) {
     return {{"controls", numbers(c)},
-            {"poses", robot_poses(model, shapes, c)},
-            {"wrist", position(model.flange_position(c))}};
+            {"poses", robot_poses(model, shapes, frames, c)},
+            {"wrist", position(model.tip_position(c))}};
+}
+
+// The part of the robot a link belongs to (the viewer colours by it): the robot's own grouping,
+// or the link's name.
+template <robots::robot Robot>
+[[nodiscard]] std::string link_group(const Robot& model, std::size_t link) {
+    if constexpr (requires { model.link_group(link); })
+        return model.link_group(link);
+    else
+        return model.link_names()[link];
 }
 
 } // namespace view_detail
 
-// The whole view file of a run. `path` may be empty (not solved): then the path is the start
-// alone. `trace` may be null: then there is no roadmap and no pca_box.
-[[nodiscard]] inline nlohmann::json view_json(const tasks::task& t, const view_run& run,
-                                              const std::vector<configuration>& path,
-                                              const grasp_trace* trace,
-                                              double step = default_view_step) {
+// What a view file says of the robot and its units, besides the geometry.
+struct view_robot_info {
+    std::string model;              // "tx90-sah", or the URDF robot's name
+    std::string configuration_unit; // "[0, 1]" (the TX90's controls), "rad"
+};
+
+// The whole view file of a run of any robot (robots/robot.hpp) among `scene` (the obstacles as
+// the checker sees them). `path` may be empty (not solved): then the path is the start alone.
+// `trace` may be null: then there is no roadmap and no pca_box.
+template <robots::robot Robot, int Dim>
+[[nodiscard]] nlohmann::json
+robot_view_json(const Robot& model, const view_robot_info& info,
+                const std::vector<collision::primitive>& scene_shapes, const view_run& run,
+                const typename Robot::configuration& init, const typename Robot::configuration& goal,
+                const std::vector<typename Robot::configuration>& path,
+                const plan_trace<Dim>* trace, double step = default_view_step) {
     using namespace view_detail;
-    const tx90_sah model = robots::make_tx90_sah(t);
-    const auto shapes = robots::tx90_sah_shapes();
+    using Q = typename Robot::configuration;
+    const auto shapes = model.collision_bodies();
+    typename Robot::frames_type frames{};
+    if constexpr (requires { frames.resize(std::size_t{}); })
+        frames.resize(robots::link_count_of(model));
     nlohmann::json j;
     j["format"] = view_format;
     j["run"] = {{"task", run.task},         {"sampler", run.sampler},
                 {"profile", run.profile},   {"seed", run.seed},
                 {"status", run.status},     {"solved", run.solved},
                 {"verified", run.verified}, {"self_collision", run.self_collision}};
-    j["units"] = {{"length", "m"}, {"pose", "[x, y, z, qx, qy, qz, qw]"}, {"controls", "[0, 1]"}};
+    j["units"] = {{"length", "m"},
+                  {"pose", "[x, y, z, qx, qy, qz, qw]"},
+                  {"controls", info.configuration_unit}};
 
     nlohmann::json robot = nlohmann::json::array();
     for (const auto& s : shapes) {
         auto o = shape(s.shape);
         o["link"] = s.link;
-        o["group"] = link_group(s.link);
+        o["group"] = link_group(model, s.link);
         robot.push_back(std::move(o));
     }
-    j["robot"] = {{"model", "tx90-sah"}, {"shapes", std::move(robot)}};
+    j["robot"] = {{"model", info.model}, {"shapes", std::move(robot)}};
 
     nlohmann::json scene = nlohmann::json::array();
-    for (const auto& p : robots::task_scene(t)) {
+    for (const auto& p : scene_shapes) {
         auto o = shape(p);
         o["pose"] = pose(p.pose);
         scene.push_back(std::move(o));
     }
     j["scene"] = {{"shapes", std::move(scene)}};
 
-    const std::vector<configuration> shown = path.empty() ? std::vector{t.init} : path;
+    const std::vector<Q> shown = path.empty() ? std::vector<Q>{init} : path;
     const auto ip = interpolate(shown, step);
     nlohmann::json controls = nlohmann::json::array(), poses = nlohmann::json::array(),
                    wrist = nlohmann::json::array(), s = nlohmann::json::array();
     for (std::size_t f = 0; f < ip.frames.size(); ++f) {
         controls.push_back(numbers(ip.frames[f]));
-        poses.push_back(robot_poses(model, shapes, ip.frames[f]));
-        wrist.push_back(position(model.flange_position(ip.frames[f])));
+        poses.push_back(robot_poses(model, shapes, frames, ip.frames[f]));
+        wrist.push_back(position(model.tip_position(ip.frames[f])));
         s.push_back(rounded(ip.s[f], 1e9));
     }
     nlohmann::json waypoints = nlohmann::json::array();
@@ -271,13 +294,13 @@ configuration_view(const tx90_sah& model, const std::vector<collision::link_shap
                  {"poses", std::move(poses)},
                  {"wrist", std::move(wrist)},
                  {"waypoints", std::move(waypoints)}};
-    j["init"] = configuration_view(model, shapes, t.init);
-    j["goal"] = configuration_view(model, shapes, t.goal);
+    j["init"] = configuration_view(model, shapes, frames, init);
+    j["goal"] = configuration_view(model, shapes, frames, goal);
 
     if (trace) {
         nlohmann::json nodes = nlohmann::json::array();
         for (const auto& q : trace->nodes)
-            nodes.push_back(position(model.flange_position(q)));
+            nodes.push_back(position(model.tip_position(q)));
         nlohmann::json edges = nlohmann::json::array();
         for (const auto& [a, b] : trace->edges)
             edges.push_back({a, b});
@@ -306,6 +329,15 @@ configuration_view(const tx90_sah& model, const std::vector<collision::link_shap
         j["pca_box"] = nullptr;
     }
     return j;
+}
+
+// The view file of a TX90 + SAH run of task t.
+[[nodiscard]] inline nlohmann::json view_json(const tasks::task& t, const view_run& run,
+                                              const std::vector<configuration>& path,
+                                              const grasp_trace* trace,
+                                              double step = default_view_step) {
+    return robot_view_json(make_tx90_sah(t), {"tx90-sah", "[0, 1]"}, task_scene(t), run, t.init,
+                           t.goal, path, trace, step);
 }
 
 } // namespace pcaprm::apps

@@ -23,7 +23,8 @@
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 
-#include "triangle_mesh.hpp"
+#include "shapes.hpp"
+#include "../robots/robot.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -46,108 +47,9 @@
 
 namespace pcaprm::collision {
 
-// ---------------------------------------------------------------------------------------------
-// The model concept, in named pieces so that a failed requirement names itself.
-
-template <class M>
-concept has_configuration_type = requires {
-    typename M::configuration;
-};
-
-template <class M>
-concept has_link_count = requires {
-    { M::link_count } -> std::convertible_to<std::size_t>;
-};
-
-template <class M>
-concept has_frames_type = requires {
-    typename M::frames_type;
-};
-
-// frames_type[i] is the world transform of link i.
-template <class M>
-concept frames_are_isometries = has_frames_type<M> &&
-    requires(const typename M::frames_type& f, std::size_t i) {
-    { f[i] } -> std::convertible_to<const Eigen::Isometry3d&>;
-};
-
-template <class M>
-concept has_link_frames = has_configuration_type<M> && has_frames_type<M> &&
-    requires(const M& m, const typename M::configuration& c, typename M::frames_type& out) {
-    m.link_frames(c, out);
-};
-
-template <class M>
-concept link_model = has_configuration_type<M> && has_link_count<M> && frames_are_isometries<M> &&
-    has_link_frames<M> && std::copy_constructible<M>;
-
-// ---------------------------------------------------------------------------------------------
-// Shapes
-
-enum class shape_kind : std::uint8_t { box, capsule, cylinder, sphere, mesh };
-
-// A primitive with a pose: link-local for robot shapes, world for obstacles.
-// Box: size = full side lengths. Capsule, cylinder: size = (radius, length, -), axis along local z,
-// centred at the origin; a capsule's length excludes its caps. Sphere: size = (radius, -, -).
-struct primitive {
-    shape_kind kind = shape_kind::sphere;
-    Eigen::Vector3d size = Eigen::Vector3d::Zero();
-    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-    std::string_view name;
-    // Mesh: the triangles (an OBBRSS BVH in FCL); size = the local bounds' sides, offset = their
-    // centre in the shape's frame.
-    std::shared_ptr<const triangle_mesh> mesh{};
-    Eigen::Vector3d offset = Eigen::Vector3d::Zero();
-
-    [[nodiscard]] static primitive box(const Eigen::Vector3d& sides, const Eigen::Isometry3d& pose,
-                                       std::string_view name = {}) {
-        return {shape_kind::box, sides, pose, name};
-    }
-    [[nodiscard]] static primitive capsule(double radius, double length,
-                                           const Eigen::Isometry3d& pose,
-                                           std::string_view name = {}) {
-        return {shape_kind::capsule, Eigen::Vector3d(radius, length, 0.0), pose, name};
-    }
-    [[nodiscard]] static primitive cylinder(double radius, double length,
-                                            const Eigen::Isometry3d& pose,
-                                            std::string_view name = {}) {
-        return {shape_kind::cylinder, Eigen::Vector3d(radius, length, 0.0), pose, name};
-    }
-    [[nodiscard]] static primitive sphere(double radius, const Eigen::Vector3d& centre,
-                                          std::string_view name = {}) {
-        Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-        t.translation() = centre;
-        return {shape_kind::sphere, Eigen::Vector3d(radius, 0.0, 0.0), t, name};
-    }
-    [[nodiscard]] static primitive triangles(std::shared_ptr<const triangle_mesh> m,
-                                             const Eigen::Isometry3d& pose,
-                                             std::string_view name = {}) {
-        if (!m || m->triangles.empty())
-            throw error(errc::invalid_parameter,
-                        "collision shape '" + std::string(name) + "' has no triangles");
-        const Eigen::Vector3d lo = m->lower(), hi = m->upper();
-        primitive p{shape_kind::mesh, hi - lo, pose, name};
-        p.offset = 0.5 * (lo + hi);
-        p.mesh = std::move(m);
-        return p;
-    }
-};
-
-struct link_shape {
-    std::size_t link = 0;
-    primitive shape;
-};
-
-struct link_pair {
-    std::size_t a = 0, b = 0;
-};
-
-// A (link, obstacle index) pair not to test, e.g. a shoulder turning on a base that is modelled
-// as a scene obstacle.
-struct obstacle_exclusion {
-    std::size_t link = 0;
-    std::size_t obstacle = 0;
-};
+// The model concept (robots/robot.hpp): what the checker needs of a robot.
+using robots::link_model;
+using robots::link_count_of;
 
 namespace detail {
 
@@ -320,20 +222,21 @@ public:
     using model_type = Model;
     using configuration = typename Model::configuration;
     using frames_type = typename Model::frames_type;
-    static constexpr std::size_t link_count = static_cast<std::size_t>(Model::link_count);
 
     // Throws std::invalid_argument on a link or obstacle index out of range, a self pair of a link
     // with itself or a bad shape size.
     fcl_checker(Model model, const std::vector<link_shape>& robot,
                 const std::vector<primitive>& scene, const std::vector<link_pair>& self_pairs,
                 const std::vector<obstacle_exclusion>& exclusions = {})
-        : model_(std::move(model)) {
+        : model_(std::move(model)), link_count_(link_count_of(model_)) {
+        if constexpr (requires { frames_.resize(link_count_); })
+            frames_.resize(link_count_);
         // Robot shapes, most distal link first: the order of the obstacle tests.
         std::vector<link_shape> sorted = robot;
         std::stable_sort(sorted.begin(), sorted.end(),
                          [](const link_shape& x, const link_shape& y) { return x.link > y.link; });
         for (const auto& ls : sorted) {
-            if (ls.link >= link_count)
+            if (ls.link >= link_count_)
                 throw error(errc::invalid_parameter, "collision shape '" +
                                                          std::string(ls.shape.name) +
                                                          "' on a link out of range");
@@ -350,7 +253,7 @@ public:
         }
         // Shape-level pairs: robot x scene first (hand first), then self pairs in the given order.
         for (const auto& ex : exclusions)
-            if (ex.link >= link_count || ex.obstacle >= scene_.size())
+            if (ex.link >= link_count_ || ex.obstacle >= scene_.size())
                 throw error(errc::invalid_parameter, "obstacle exclusion out of range");
         const auto excluded = [&](std::size_t link, std::size_t obstacle) {
             return std::any_of(exclusions.begin(), exclusions.end(), [&](const auto& ex) {
@@ -363,7 +266,7 @@ public:
                     pairs_.push_back(
                         {static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), true});
         for (const auto& lp : self_pairs) {
-            if (lp.a >= link_count || lp.b >= link_count || lp.a == lp.b)
+            if (lp.a >= link_count_ || lp.b >= link_count_ || lp.a == lp.b)
                 throw error(errc::invalid_parameter, "bad self-collision link pair (" +
                                                          std::to_string(lp.a) + ", " +
                                                          std::to_string(lp.b) + ")");
@@ -440,6 +343,7 @@ public:
     }
 
     [[nodiscard]] const Model& model() const noexcept { return model_; }
+    [[nodiscard]] std::size_t link_count() const noexcept { return link_count_; }
     [[nodiscard]] std::size_t robot_shape_count() const noexcept { return robot_.size(); }
     [[nodiscard]] std::size_t obstacle_count() const noexcept { return scene_.size(); }
     [[nodiscard]] std::size_t pair_count() const noexcept { return pairs_.size(); }
@@ -477,11 +381,12 @@ private:
     }
 
     Model model_;
+    std::size_t link_count_ = 0;
     frames_type frames_{};
     std::vector<detail::placed> robot_;
     std::vector<std::size_t> robot_link_;
     std::vector<Eigen::Isometry3d> robot_offset_;
-    std::vector<std::string_view> robot_name_;
+    std::vector<std::string> robot_name_;
     std::vector<detail::placed> scene_;
     std::vector<std::string> scene_name_; // owned: scene names may come from a file
     std::vector<shape_pair> pairs_;

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "../collision/shapes.hpp"
 #include "../collision/triangle_mesh.hpp"
 
 #include <cmath>
@@ -106,5 +107,29 @@ struct task {
     planner_params original_file; // the Kautham problem file's values
     std::string source;           // where the task comes from (a scene file's reference)
 };
+
+// A scene's obstacles as collision primitives (world poses), in order.
+[[nodiscard]] inline std::vector<collision::primitive>
+scene_primitives(const std::vector<obstacle>& obstacles) {
+    std::vector<collision::primitive> out;
+    out.reserve(obstacles.size());
+    for (const auto& o : obstacles) {
+        switch (o.kind) {
+        case obstacle_kind::box:
+            out.push_back(collision::primitive::box(o.dims, o.pose(), o.name));
+            break;
+        case obstacle_kind::cylinder:
+            out.push_back(collision::primitive::cylinder(o.dims.x(), o.dims.z(), o.pose(), o.name));
+            break;
+        case obstacle_kind::sphere:
+            out.push_back(collision::primitive::sphere(o.dims.x(), o.centre, o.name));
+            break;
+        case obstacle_kind::mesh:
+            out.push_back(collision::primitive::triangles(o.mesh, o.pose(), o.name));
+            break;
+        }
+    }
+    return out;
+}
 
 } // namespace pcaprm::tasks

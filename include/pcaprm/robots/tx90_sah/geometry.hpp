@@ -1,6 +1,7 @@
 #pragma once
 // Collision primitives of the TX90 arm + SAH hand, attached to the link frames of
-// pcaprm::robots::tx90_sah, the self-collision pairs, and the checker for a task.
+// pcaprm::robots::tx90_sah (model.hpp), and the self-collision pairs. Data only, no FCL: the
+// checker is made from them by collision::make_robot_checker (collision/robot_checker.hpp).
 //
 // Sizes: hand-arm-model.md sections 1-2 [approx], i.e. bounding boxes of the ROS-Industrial
 // TX90 collision meshes (staubli_experimental) and of the Kautham SAH meshes (iocroblab/kautham,
@@ -25,9 +26,7 @@
 //    1.2-2 mm of clearance.
 // Units: the tables are in millimetres (as the sources); the builders convert to metres.
 
-#include "pcaprm/collision/fcl_checker.hpp"
-#include "pcaprm/robots/tx90_sah.hpp"
-#include "pcaprm/tasks/task.hpp"
+#include "pcaprm/collision/shapes.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -44,6 +43,7 @@ namespace pcaprm::robots {
 namespace tx90_sah_links {
 inline constexpr std::size_t shoulder = 0, upper_arm = 1, elbow = 2, forearm = 3, wrist = 4;
 inline constexpr std::size_t palm = 5; // flange frame = palm frame
+inline constexpr std::size_t count = 23; // tx90_sah::link_count
 inline constexpr std::size_t thumb_module = 6;
 // Finger f in 0..3 (thumb, index, mid, ring), phalanx p in 0..3 (base, prox, med, dist).
 [[nodiscard]] constexpr std::size_t finger_link(std::size_t f, std::size_t p) noexcept {
@@ -235,60 +235,12 @@ tx90_sah_self_pairs(self_collision level = self_collision::full) {
     std::vector<collision::link_pair> out;
     if (level == self_collision::none) return out;
     if (level == self_collision::full) out = tx90_sah_hand_self_pairs();
-    for (std::size_t l = thumb_module; l < tx90_sah::link_count; ++l)
+    for (std::size_t l = thumb_module; l < tx90_sah_links::count; ++l)
         for (std::size_t arm : {forearm, wrist, elbow, upper_arm, shoulder})
             if (l != thumb_module || arm != wrist) out.push_back({l, arm});
     for (std::size_t arm : {forearm, elbow, upper_arm, shoulder})
         out.push_back({palm, arm});
     return out;
-}
-
-using tx90_sah_checker = collision::fcl_checker<tx90_sah>;
-
-// World obstacles of a task as checker primitives (plus the fixed TX90 base).
-[[nodiscard]] inline std::vector<collision::primitive> task_scene(const tasks::task& t) {
-    std::vector<collision::primitive> out;
-    for (const auto& o : t.obstacles) {
-        switch (o.kind) {
-        case tasks::obstacle_kind::box:
-            out.push_back(collision::primitive::box(o.dims, o.pose(), o.name));
-            break;
-        case tasks::obstacle_kind::cylinder:
-            out.push_back(collision::primitive::cylinder(o.dims.x(), o.dims.z(), o.pose(), o.name));
-            break;
-        case tasks::obstacle_kind::sphere:
-            out.push_back(collision::primitive::sphere(o.dims.x(), o.centre, o.name));
-            break;
-        case tasks::obstacle_kind::mesh:
-            out.push_back(collision::primitive::triangles(o.mesh, o.pose(), o.name));
-            break;
-        }
-    }
-    out.push_back(geometry_detail::base_obstacle(t.base.isometry()));
-    return out;
-}
-
-// The robot placed at the task's base.
-[[nodiscard]] inline tx90_sah make_tx90_sah(const tasks::task& t) {
-    tx90_sah r;
-    r.base = t.base.isometry();
-    return r;
-}
-
-// The collision checker of a task: copy it for each thread.
-[[nodiscard]] inline tx90_sah_checker
-make_tx90_sah_checker(const tasks::task& t, self_collision level = self_collision::full) {
-    auto scene = task_scene(t);
-    const std::vector<collision::obstacle_exclusion> ex{
-        {tx90_sah_links::shoulder, scene.size() - 1}};
-    return tx90_sah_checker(make_tx90_sah(t), tx90_sah_shapes(), std::move(scene),
-                            tx90_sah_self_pairs(level), ex);
-}
-
-// A checker of the hand's own pairs only (no scene, no arm pairs): whether a hand posture
-// collides with itself, whatever the arm does.
-[[nodiscard]] inline tx90_sah_checker make_tx90_sah_hand_self_checker(const tx90_sah& model) {
-    return tx90_sah_checker(model, tx90_sah_shapes(), {}, tx90_sah_hand_self_pairs(), {});
 }
 
 } // namespace pcaprm::robots

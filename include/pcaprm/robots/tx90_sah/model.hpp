@@ -6,8 +6,10 @@
 // q_i = lower_i + c_i (upper_i - lower_i). The palm frame coincides with the flange frame
 // (Kautham TX90_RHand.dh: joint Palm, DH all zero, parent Tcp). Metres and radians.
 
-#include "pcaprm/robots/sah.hpp"
-#include "pcaprm/robots/tx90.hpp"
+#include "pcaprm/robots/robot.hpp"
+#include "pcaprm/robots/tx90_sah/geometry.hpp"
+#include "pcaprm/robots/tx90_sah/sah.hpp"
+#include "pcaprm/robots/tx90_sah/tx90.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -18,6 +20,8 @@
 #include <cstddef>
 #include <numbers>
 #include <optional>
+#include <string>
+#include <vector>
 
 namespace pcaprm::robots {
 
@@ -34,6 +38,39 @@ struct tx90_sah {
 
     // World pose of the robot base.
     Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+
+    // --- the robot protocol (robots/robot.hpp) ---------------------------------------------
+    [[nodiscard]] static constexpr std::size_t dof() noexcept { return dimension; }
+    [[nodiscard]] static configuration lower() { return configuration::Zero(); }
+    [[nodiscard]] static configuration upper() { return configuration::Ones(); }
+    // The 11 controls: the 6 arm joints (as [0, 1] of their range), then the SAH's thumb
+    // rotation and its 4 principal motion directions (sah.hpp).
+    [[nodiscard]] static std::vector<std::string> coordinate_names() {
+        return {"a1", "a2", "a3", "a4", "a5", "a6", "thumb", "pmd1", "pmd2", "pmd3", "pmd4"};
+    }
+    [[nodiscard]] static std::vector<collision::link_shape> collision_bodies() {
+        return tx90_sah_shapes();
+    }
+    // Every pair of tx90_sah_self_pairs(self_collision::full); fewer with that function's levels.
+    [[nodiscard]] static std::vector<collision::link_pair> self_collision_pairs() {
+        return tx90_sah_self_pairs(self_collision::full);
+    }
+    // The TX90's base is not a link: a world body the shoulder turns on (excluded).
+    [[nodiscard]] std::vector<fixed_body> fixed_bodies() const {
+        return {{geometry_detail::base_obstacle(base), {tx90_sah_links::shoulder}}};
+    }
+    // Which part of the robot a link belongs to (the viewer colours by it).
+    [[nodiscard]] static std::string link_group(std::size_t link) {
+        using namespace tx90_sah_links;
+        if (link < palm) return "arm";
+        if (link == palm) return "palm";
+        if (link == thumb_module) return "thumb";
+        constexpr const char* fingers[] = {"thumb", "index", "mid", "ring"};
+        return fingers[((link - finger_link(0, 0)) / 4) % 4];
+    }
+    [[nodiscard]] Eigen::Vector3d tip_position(const configuration& c) const noexcept {
+        return flange_position(c);
+    }
 
     // The placement used by both tasks of the paper: base at (x, y, 0), rotated 180 deg about z.
     [[nodiscard]] static tx90_sah placed_at(double x, double y) noexcept {
@@ -101,5 +138,7 @@ struct tx90_sah {
         return c;
     }
 };
+
+static_assert(robot<tx90_sah>);
 
 } // namespace pcaprm::robots

@@ -1,0 +1,240 @@
+// Plans the query of a scene file whose robot is a URDF robot (docs/robots.md,
+// docs/scene-format.md) with the region PRM and the PCA strategy or a baseline:
+//
+//   pcaprm_plan --scene data/examples/panda-table-pick.json --seed 1 --smooth 100
+//               --out path.json --viewer-out view.json   (one line)
+//
+// Prints a summary, then as the last line one JSON object with the run's numbers. Every returned
+// path gets the strict re-check on a fresh checker (every waypoint, every segment at the planning
+// resolution / 10, every self pair), after shortcutting: "verified" in the JSON line.
+// Exit code: 0 solved and verified, 1 not solved (or not verified), 2 bad arguments or input.
+// The TX90 + SAH scenes ("model": "tx90-sah") are planned by tx90_sah_grasp.
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <pcaprm/apps/atomic_file.hpp>
+#include <pcaprm/apps/cli.hpp>
+#include <pcaprm/apps/robot_planning.hpp>
+#include <pcaprm/apps/scene_file.hpp>
+#include <pcaprm/apps/settings.hpp>
+#include <pcaprm/apps/view_file.hpp>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <iostream>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace {
+
+using path_type = std::vector<Eigen::VectorXd>;
+constexpr std::uint64_t max_smooth_tries = 1'000'000;
+
+nlohmann::json numbers(const Eigen::VectorXd& v) {
+    nlohmann::json a = nlohmann::json::array();
+    for (Eigen::Index i = 0; i < v.size(); ++i)
+        a.push_back(v[i]);
+    return a;
+}
+
+nlohmann::json path_json(const pcaprm::apps::robot_task& t, const path_type& path,
+                         const std::string& sampler, std::uint64_t seed) {
+    nlohmann::json j;
+    j["task"] = t.name;
+    j["robot"] = t.robot->name();
+    j["sampler"] = sampler;
+    j["seed"] = seed;
+    j["joints"] = t.robot->coordinate_names();
+    j["tip"] = t.robot->tip_name();
+    j["units"] = {{"positions", "rad (m for prismatic joints)"}, {"tip", "m"}};
+    nlohmann::json wps = nlohmann::json::array();
+    for (const auto& c : path) {
+        const Eigen::Isometry3d tip = t.robot->tip_pose(c);
+        const Eigen::Quaterniond q(tip.linear());
+        const Eigen::Vector3d p = tip.translation();
+        wps.push_back({{"positions", numbers(c)},
+                       {"tip_position", {p.x(), p.y(), p.z()}},
+                       {"tip_quaternion_xyzw", {q.x(), q.y(), q.z(), q.w()}}});
+    }
+    j["path"] = wps;
+    return j;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    using namespace pcaprm::apps;
+    CLI::App app{"Plan the query of a scene file with a URDF robot (the region PRM with the "
+                 "adaptive PCA-based sampling of Rosell et al. 2013, or a baseline)."};
+    std::string scene_path, sampler_name = "pca", regions_name, out_file, viewer_file;
+    std::uint64_t seed = 1;
+    std::uint64_t smooth = 0;
+    double viewer_step = default_view_step;
+    std::vector<std::string> settings;
+    bool list_settings = false;
+    app.add_option("--scene", scene_path, "The scene and query file (docs/scene-format.md)");
+    app.add_option("--sampler", sampler_name, "Strategy in the V_S slot")
+        ->check(CLI::IsMember(std::vector<std::string>(std::begin(sampler_kind_names),
+                                                       std::end(sampler_kind_names))))
+        ->capture_default_str();
+    app.add_option("--regions", regions_name,
+                   "Where the regions are balls: joint (configurations, rad) or tip (tip "
+                   "positions, m, with the IK lift); default: the scene's, else joint")
+        ->check(CLI::IsMember({"joint", "tip"}));
+    app.add_option("--seed", seed, "Seed of the std::mt19937_64 used for every draw")
+        ->check(count_in(0))
+        ->capture_default_str();
+    app.add_option("--set", settings, "key=value on top of the defaults (--list-settings)");
+    app.add_flag("--list-settings", list_settings, "List the setting keys and exit");
+    app.add_option("--smooth", smooth, "Random shortcutting tries (0: none)")
+        ->check(count_in(0, max_smooth_tries))
+        ->capture_default_str();
+    app.add_option("--out", out_file, "Write the path (joint values, tip poses) as JSON, if verified");
+    app.add_option("--viewer-out", viewer_file,
+                   "Write the browser viewer's file (viewer/, docs/viewer.md); also when not solved");
+    app.add_option("--viewer-step", viewer_step, "Configuration-space distance between frames [rad]")
+        ->check(positive_number())
+        ->capture_default_str();
+
+    robot_task task;
+    robot_plan_options opt;
+    std::optional<robot_checker> checker;
+    try {
+        app.parse(argc, argv);
+        if (list_settings) {
+            std::cout << settings_listing<robot_plan_options>();
+            return 0;
+        }
+        if (scene_path.empty()) throw CLI::RequiredError("--scene");
+        const auto scene = load_scene(scene_path);
+        if (!scene.urdf)
+            throw pcaprm::error(pcaprm::errc::invalid_parameter,
+                                scene_path +
+                                    ": /robot: the TX90 + SAH (model tx90-sah) is planned by "
+                                    "tx90_sah_grasp --scene");
+        task = load_robot_task(scene);
+        std::cout << "robot " << task.robot->name() << ": " << task.robot->dimension()
+                  << " joints, tip " << task.robot->tip_name() << ", "
+                  << task.robot->collision_bodies().size() << " collision bodies, "
+                  << task.robot->self_collision_pairs().size() << " self pairs\n";
+        if (!task.robot->self_collision_notes().empty())
+            std::cout << task.robot->self_collision_notes() << "\n";
+        const auto space_kind =
+            regions_name.empty() ? region_space::joint : *region_space_from_name(regions_name);
+        opt = default_robot_options(space_kind);
+        std::vector<std::string> all = scene.settings;
+        all.insert(all.end(), settings.begin(), settings.end());
+        for (const auto& s : all)
+            apply_setting(s, opt);
+        opt.prm.validate();
+        checker.emplace(make_robot_task_checker(task));
+        for (const auto& [what, q] : {std::pair{"init", task.init}, std::pair{"goal", task.goal}}) {
+            if (checker->is_valid(q)) continue;
+            const auto c = checker->closest(q);
+            throw pcaprm::error(pcaprm::errc::invalid_parameter,
+                                scene_path + ": /query/" + what + ": in collision: robot body '" +
+                                    std::string(c.robot_shape) + "' with " +
+                                    (c.self ? "robot body '" : "obstacle '") +
+                                    std::string(c.other_shape) + "'");
+        }
+        if (!out_file.empty()) check_output_file(out_file);
+        if (!viewer_file.empty()) check_output_file(viewer_file);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        (void)app.exit(e);
+        return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return 2;
+    }
+
+    const auto kind = *sampler_kind_from_name(sampler_name);
+    std::mt19937_64 rng(seed);
+    pcaprm::plan_result<Eigen::VectorXd> r;
+    robot_trace trace;
+    try {
+        r = plan_robot(*checker, task, kind, rng, opt, viewer_file.empty() ? nullptr : &trace);
+    } catch (const std::exception& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return 2;
+    }
+    std::printf("scene %s, robot %s, sampler %s, regions %s, seed %llu\n", task.name.c_str(),
+                task.robot->name().c_str(), sampler_name.c_str(), to_string(opt.regions),
+                static_cast<unsigned long long>(seed));
+    std::printf("status: %s%s%s\n", pcaprm::to_string(r.status), r.message.empty() ? "" : ": ",
+                r.message.c_str());
+    std::printf("samples %zu checked / %zu attempts (free %zu), roadmap %zu nodes / %zu edges, "
+                "|S| %zu, motion checks %zu, collision checks %zu, %.3f s\n",
+                r.samples, r.attempts, r.free_samples, r.nodes, r.edges, r.pca_set_size,
+                r.motion_checks, r.collision_checks, r.time_s);
+
+    const auto space = robot_space(*task.robot);
+    path_type path = r.path;
+    const double raw_length = pcaprm::path_length(space, path);
+    bool verified = false;
+    const double strict = opt.prm.resolution / 10.0;
+    if (r.solved()) {
+        if (smooth > 0) {
+            const std::size_t applied =
+                shortcut_robot_path(task, path, opt.prm.resolution, smooth, rng);
+            std::printf("smoothing: %llu tries, %zu shortcuts, %zu waypoints, length %.4f -> %.4f\n",
+                        static_cast<unsigned long long>(smooth), applied, path.size(), raw_length,
+                        pcaprm::path_length(space, path));
+        }
+        const auto v = verify_robot_path(task, path, strict);
+        verified = v.valid;
+        std::printf("strict verification at %.6g rad, every self pair: %s (%zu checks)\n", strict,
+                    v.valid ? "collision-free" : "FAILED", v.checks);
+        if (v.valid && !out_file.empty()) {
+            try {
+                write_file_atomically(out_file,
+                                      path_json(task, path, sampler_name, seed).dump(1) + "\n");
+            } catch (const std::exception& e) {
+                std::cerr << "error: " << e.what() << "\n";
+                return 2;
+            }
+            std::printf("path written to %s\n", out_file.c_str());
+        }
+    }
+    if (!viewer_file.empty()) {
+        view_run run{task.name, sampler_name, "robot-defaults", "all pairs",
+                     pcaprm::to_string(r.status), seed, r.solved(), verified};
+        try {
+            const auto view = robot_view_json(
+                *task.robot, {task.robot->name(), "rad"},
+                pcaprm::collision::checked_scene(*task.robot, pcaprm::tasks::scene_primitives(task.obstacles)),
+                run, task.init, task.goal, r.solved() ? path : path_type{}, &trace, viewer_step);
+            write_file_atomically(viewer_file, view.dump() + "\n");
+            std::printf("viewer file written to %s (%zu frames)\n", viewer_file.c_str(),
+                        view["path"]["frames"].get<std::size_t>());
+        } catch (const std::exception& e) {
+            std::cerr << "error: " << e.what() << "\n";
+            return 2;
+        }
+    }
+    nlohmann::json j;
+    j["task"] = task.name;
+    j["robot"] = task.robot->name();
+    j["sampler"] = sampler_name;
+    j["regions"] = to_string(opt.regions);
+    j["seed"] = seed;
+    j["solved"] = r.solved();
+    j["verified"] = verified;
+    j["status"] = pcaprm::to_string(r.status);
+    j["samples"] = r.samples;
+    j["attempts"] = r.attempts;
+    j["nodes"] = r.nodes;
+    j["edges"] = r.edges;
+    j["collision_checks"] = r.collision_checks;
+    j["motion_checks"] = r.motion_checks;
+    j["time_s"] = r.time_s;
+    j["path_length"] = r.solved() ? pcaprm::path_length(space, path) : 0.0;
+    j["path_length_raw"] = r.solved() ? raw_length : 0.0;
+    j["path_waypoints"] = path.size();
+    std::cout << j.dump() << std::endl;
+    return r.solved() && verified ? 0 : 1;
+}

@@ -1,0 +1,149 @@
+#pragma once
+// One query of the region PRM for any robot: a configuration space, a checker, a region family
+// (the robot's pos(c) and lifts) and the strategy in the V_S slot, picked by name at run time.
+// The flagship (apps/grasp.hpp) and URDF robots (apps/robot_planning.hpp) both plan through it.
+//
+//   strategy_options<Dim> s{...};                              // PCA box, baselines' sigmas
+//   plan_query(space, checker, regions, init, goal, sampler_kind::pca, rng, prm, s, metric, &trace)
+//
+// No collision library and no file format here: the checker is the caller's.
+#include <Eigen/Core>
+#include <boost/graph/adjacency_list.hpp>
+
+#include <algorithm>
+#include <cstddef>
+#include <optional>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "pcaprm/neighbors/nanoflann_index.hpp"
+#include "pcaprm/planner/goal_sampling.hpp"
+#include "pcaprm/planner/parameters.hpp"
+#include "pcaprm/planner/region_prm.hpp"
+#include "pcaprm/planner/result.hpp"
+#include "pcaprm/random.hpp"
+#include "pcaprm/region/pca_box.hpp"
+#include "pcaprm/validity/state_validity_checker.hpp"
+
+namespace pcaprm::apps {
+
+// The V_S slot's filler. growth_region: M_S only (growth_region_sampling; "uniform" is its old
+// name, still accepted by sampler_kind_from_name).
+enum class sampler_kind { pca, gaussian, bridge, growth_region };
+
+inline constexpr std::string_view sampler_kind_names[] = {"pca", "gaussian", "bridge",
+                                                          "growth-region"};
+
+[[nodiscard]] constexpr const char* to_string(sampler_kind k) noexcept {
+    switch (k) {
+    case sampler_kind::pca:
+        return "pca";
+    case sampler_kind::gaussian:
+        return "gaussian";
+    case sampler_kind::bridge:
+        return "bridge";
+    case sampler_kind::growth_region:
+        return "growth-region";
+    }
+    return "unknown";
+}
+
+[[nodiscard]] inline std::optional<sampler_kind> sampler_kind_from_name(std::string_view n) {
+    if (n == "pca") return sampler_kind::pca;
+    if (n == "gaussian") return sampler_kind::gaussian;
+    if (n == "bridge") return sampler_kind::bridge;
+    if (n == "growth-region" || n == "uniform") return sampler_kind::growth_region;
+    return std::nullopt;
+}
+
+// What the strategies in the V_S slot are made with.
+template <int Dim>
+struct strategy_options {
+    using vector = Eigen::Matrix<double, Dim, 1>;
+    double half_width_sigmas = 3.0; // PCA box half-width (authors' code: 3)
+    double min_half_width = 1e-3;
+    std::size_t pca_window = 0; // forgetting S (incremental_covariance); 0: the paper's S
+    baseline_region baseline = baseline_region::component_ball; // eq. 7
+    vector gaussian_sigma;                                      // per coordinate
+    vector bridge_sigma;
+    int bridge_points = 1;
+};
+
+// What a query leaves besides its result, for a viewer (apps/view_file.hpp): the final roadmap
+// and, with the PCA sampler, the final V_S. Recording it draws nothing: the run is the same.
+template <int Dim>
+struct plan_trace {
+    using configuration = Eigen::Matrix<double, Dim, 1>;
+    std::vector<configuration> nodes; // vertex order: 0 the start, 1 the goal
+    std::vector<std::pair<std::size_t, std::size_t>> edges;
+    std::vector<std::size_t> goal_component;   // vertices connected to the goal
+    std::optional<pca_box<Dim>> final_pca_box; // V_S of the final S (pca, |S| ready)
+    std::size_t pca_set_size = 0;              // |S|
+};
+
+namespace plan_detail {
+template <class Roadmap, class Trace>
+void record_roadmap(const Roadmap& g, Trace& trace) {
+    const std::size_t n = g.num_vertices();
+    trace.nodes.clear();
+    trace.nodes.reserve(n);
+    for (std::size_t v = 0; v < n; ++v)
+        trace.nodes.push_back(g[v]);
+    trace.edges.clear();
+    for (auto [e, end] = boost::edges(g.graph()); e != end; ++e)
+        trace.edges.emplace_back(boost::source(*e, g.graph()), boost::target(*e, g.graph()));
+    trace.goal_component.clear();
+    if (n >= 2) {
+        const auto& members = g.component_members(1);
+        trace.goal_component.assign(members.begin(), members.end());
+        std::sort(trace.goal_component.begin(), trace.goal_component.end());
+    }
+}
+} // namespace plan_detail
+
+// Plans init -> goal with the strategy `kind` in the V_S slot, drawing from rng only. With
+// `trace`, also records the roadmap and V_S.
+template <class Space, class Checker, class Regions, class Metric, random_engine Rng>
+requires state_validity_checker<Checker, typename Space::configuration>
+[[nodiscard]] plan_result<typename Space::configuration>
+plan_query(const Space& space, Checker& checker, const Regions& regions,
+           const typename Space::configuration& init, const typename Space::configuration& goal,
+           sampler_kind kind, Rng& rng, const region_prm_parameters& prm,
+           const strategy_options<Space::dimension>& s, const Metric& metric,
+           plan_trace<Space::dimension>* trace = nullptr) {
+    constexpr int Dim = Space::dimension;
+    using configuration = typename Space::configuration;
+    const auto run = [&](auto strategy) {
+        region_prm<Space, Checker, Regions, decltype(strategy), nanoflann_index<configuration>,
+                   Metric>
+            planner(space, checker, regions, std::move(strategy), prm, metric);
+        if (!trace) return planner.solve(init, goal, rng);
+        auto r = planner.solve(init, goal, rng, never_stop{},
+                               [trace](const auto& g) { plan_detail::record_roadmap(g, *trace); });
+        trace->final_pca_box.reset();
+        trace->pca_set_size = 0;
+        if constexpr (requires { planner.strategy().sampler(); }) {
+            trace->pca_set_size = planner.strategy().set_size();
+            if (trace->pca_set_size > 0 && planner.strategy().sampler().ready()) {
+                auto sampler = planner.strategy().sampler(); // box() recomputes lazily: a copy
+                trace->final_pca_box = sampler.box();
+            }
+        }
+        return r;
+    };
+    switch (kind) {
+    case sampler_kind::gaussian:
+        return run(gaussian_sampling<Dim>{s.gaussian_sigma, s.baseline});
+    case sampler_kind::bridge:
+        return run(bridge_sampling<Dim>{s.bridge_sigma, s.bridge_points, s.baseline});
+    case sampler_kind::growth_region:
+        return run(growth_region_sampling{});
+    case sampler_kind::pca:
+        break;
+    }
+    return run(
+        pca_sampling<Dim>{pca_box_options{s.half_width_sigmas, s.min_half_width}, 0, s.pca_window});
+}
+
+} // namespace pcaprm::apps
