@@ -517,6 +517,8 @@ TEST_CASE("urdf errors: joint types, limits, mimic") {
               "<joint name=\"slide2d\">: joint type 'planar' is not supported"));
     CHECK(has(load_error("bad/no_limit.urdf"),
               "<joint name=\"j\">: a revolute joint needs <limit lower upper>"));
+    CHECK(has(load_error("bad/no_effort.urdf"),
+              "no_effort.urdf:6: <joint name=\"j\">: <limit> needs effort and velocity"));
     CHECK(has(load_error("bad/bad_limits.urdf"),
               "bad_limits.urdf:5: <joint name=\"j\">: <limit lower=\"1\" upper=\"-1\">: the limits "
               "must be finite numbers, lower <= upper"));
@@ -632,9 +634,18 @@ TEST_CASE("urdf errors: meshes: missing (every path tried), malformed, bad scale
               "bad_mesh.urdf:4: <link name=\"a\"> <collision>: mesh 'broken.obj': "));
     CHECK(has(load_error("bad/bad_mesh.urdf"), "broken.obj:4: face index 9 out of range"));
     for (const char* f : {"bad/zero_scale.urdf", "bad/negative_scale.urdf", "bad/nan_scale.urdf"})
-        CHECK(has(load_error(f), ":3: <link name=\"a\"> <collision> <mesh>: scale must be 1 or 3 "
+        CHECK(has(load_error(f), ":4: <link name=\"a\"> <collision> <mesh>: scale must be 1 or 3 "
                                  "finite numbers > 0, got '"));
     CHECK(has(load_error("bad/zero_scale.urdf"), "got '1 0 1'"));
+    CHECK(has(load_error("bad/no_geometry.urdf"),
+              "no_geometry.urdf:4: <link name=\"a\"> <collision>: no <geometry> with a box, "
+              "cylinder, sphere or mesh"));
+    CHECK(has(load_error("bad/capsule.urdf"),
+              "capsule.urdf:4: <link name=\"a\"> <collision>: unknown geometry <capsule> (box, "
+              "cylinder, sphere, mesh)"));
+    CHECK(has(load_error("bad/box_two_numbers.urdf"),
+              "box_two_numbers.urdf:4: <link name=\"a\"> <collision>: <box> needs size = 3 "
+              "numbers, got '0.1 0.2'"));
     CHECK(has(load_error("bad/zero_box.urdf"),
               "zero_box.urdf:3: <link name=\"a\"> <collision>: <box size> must be finite and > 0, "
               "got 0"));

@@ -333,13 +333,44 @@ struct xml_joint {
     return t;
 }
 
-// Checks and normalises every <mesh scale> of a link: a <collision> mesh's scale must be 1 or 3
-// finite numbers > 0; one number becomes three (urdfdom reads three only).
-inline void normalise_mesh_scales(const std::string& file, tinyxml2::XMLElement* link) {
+// Checks every <collision> of a link as urdfdom will read it (urdfdom drops a <collision> it cannot
+// parse, silently but for a log line), and normalises every <mesh scale>: a collision mesh's scale
+// must be 1 or 3 finite numbers > 0; one number becomes three (urdfdom reads three only).
+inline void check_link_geometry(const std::string& file, tinyxml2::XMLElement* link) {
+    const std::string link_name = attribute(link, "name");
     for (auto* part = link->FirstChildElement(); part; part = part->NextSiblingElement()) {
         const std::string tag = part->Name();
         if (tag != "collision" && tag != "visual") continue;
+        const bool col = tag == "collision";
+        const std::string w =
+            where(file, part->GetLineNum()) + ": <link name=\"" + link_name + "\"> <" + tag + ">";
         auto* geometry = part->FirstChildElement("geometry");
+        auto* shape = geometry ? geometry->FirstChildElement() : nullptr;
+        if (col) {
+            if (!shape) fail(w + ": no <geometry> with a box, cylinder, sphere or mesh");
+            const std::string kind = shape->Name();
+            std::vector<double> v;
+            const auto numbers = [&](const char* a, std::size_t count) {
+                const char* text = shape->Attribute(a);
+                if (!text || !parse_numbers(text, v) || v.size() != count)
+                    fail(w + ": <" + kind + "> needs " + a + " = " + std::to_string(count) +
+                         (count == 1 ? " number" : " numbers") +
+                         (text ? ", got '" + std::string(text) + "'" : std::string()));
+            };
+            if (kind == "box") {
+                numbers("size", 3);
+            } else if (kind == "cylinder") {
+                numbers("radius", 1);
+                numbers("length", 1);
+            } else if (kind == "sphere") {
+                numbers("radius", 1);
+            } else if (kind == "mesh") {
+                if (!shape->Attribute("filename") || !*shape->Attribute("filename"))
+                    fail(w + ": <mesh> needs a filename");
+            } else {
+                fail(w + ": unknown geometry <" + kind + "> (box, cylinder, sphere, mesh)");
+            }
+        }
         auto* mesh = geometry ? geometry->FirstChildElement("mesh") : nullptr;
         if (!mesh || !mesh->Attribute("scale")) continue;
         const std::string text = mesh->Attribute("scale");
@@ -347,13 +378,11 @@ inline void normalise_mesh_scales(const std::string& file, tinyxml2::XMLElement*
         const bool ok =
             parse_numbers(text, v) && (v.size() == 1 || v.size() == 3) &&
             std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x) && x > 0.0; });
-        if (!ok && tag == "collision")
-            fail(where(file, link) +
-                 " <collision> <mesh>: scale must be 1 or 3 finite numbers > 0, got '" + text +
-                 "'");
+        if (!ok && col)
+            fail(w + " <mesh>: scale must be 1 or 3 finite numbers > 0, got '" + text + "'");
         if (ok && v.size() == 1) {
-            const std::string s = number(v[0]);
-            mesh->SetAttribute("scale", (s + " " + s + " " + s).c_str());
+            const std::string n = number(v[0]);
+            mesh->SetAttribute("scale", (n + " " + n + " " + n).c_str());
         }
     }
 }
@@ -386,7 +415,7 @@ inline void normalise_mesh_scales(const std::string& file, tinyxml2::XMLElement*
             for (auto* c = e->FirstChildElement("collision"); c;
                  c = c->NextSiblingElement("collision"))
                 l.collision_lines.push_back(c->GetLineNum());
-            normalise_mesh_scales(F, e);
+            check_link_geometry(F, e);
             link_at[l.name] = links.size();
             links.push_back(std::move(l));
         } else if (tag == "joint") {
@@ -411,6 +440,9 @@ inline void normalise_mesh_scales(const std::string& file, tinyxml2::XMLElement*
             if (j.type == "revolute" || j.type == "prismatic") {
                 const auto* lim = e->FirstChildElement("limit");
                 if (!lim) fail(where(F, e) + ": a " + j.type + " joint needs <limit lower upper>");
+                if (!lim->Attribute("effort") || !lim->Attribute("velocity"))
+                    fail(where(F, e) + ": <limit> needs effort and velocity (urdfdom requires "
+                                       "them; pcaprm does not use them)");
                 double lo = 0.0, hi = 0.0;
                 if (lim->QueryDoubleAttribute("lower", &lo) == tinyxml2::XML_WRONG_ATTRIBUTE_TYPE ||
                     lim->QueryDoubleAttribute("upper", &hi) == tinyxml2::XML_WRONG_ATTRIBUTE_TYPE ||
@@ -728,7 +760,7 @@ inline void normalise_mesh_scales(const std::string& file, tinyxml2::XMLElement*
         if (!ul || ul->collision_array.size() != xl.collision_lines.size())
             fail(where(F, xl.e) + ": urdfdom read " +
                  std::to_string(ul ? ul->collision_array.size() : 0) + " <collision> of " +
-                 std::to_string(xl.collision_lines.size()));
+                 std::to_string(xl.collision_lines.size()) + " (its reason is printed on stderr)");
         for (std::size_t k = 0; k < ul->collision_array.size(); ++k) {
             const auto& col = *ul->collision_array[k];
             const std::string w =

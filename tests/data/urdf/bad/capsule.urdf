@@ -1,0 +1,14 @@
+<?xml version="1.0"?>
+<robot name="bad">
+  <link name="a">
+    <collision>
+      <geometry><capsule radius="0.1" length="0.2"/></geometry>
+    </collision>
+  </link>
+  <link name="b"/>
+  <joint name="j" type="revolute">
+    <parent link="a"/>
+    <child link="b"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/>
+  </joint>
+</robot>

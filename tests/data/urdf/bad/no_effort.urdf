@@ -1,0 +1,11 @@
+<?xml version="1.0"?>
+<robot name="bad">
+  <link name="a">
+  </link>
+  <link name="b"/>
+  <joint name="j" type="revolute">
+    <parent link="a"/>
+    <child link="b"/>
+    <limit lower="-1" upper="1"/>
+  </joint>
+</robot>
