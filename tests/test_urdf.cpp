@@ -269,6 +269,35 @@ TEST_CASE("urdf: continuous, prismatic, mimic joints; several bodies per link; m
           std::vector<std::filesystem::path>{"/r/u/m/x.stl", "/p/m/x.stl"});
 }
 
+TEST_CASE("urdf: the planar arm in the world of examples/custom_sampler.cpp (FCL)") {
+    const auto arm = planar();
+    // The example's blocks (2-D rectangles [lo, hi]) as boxes 0.5 thick about z = 0.
+    const double blocks[4][4] = {{1.35, 0.78, 1.9, 1.2},
+                                 {1.35, 0.30, 1.9, 0.72},
+                                 {1.9, 0.30, 2.0, 1.2},
+                                 {0.45, 1.45, 0.85, 1.95}};
+    std::vector<collision::primitive> scene;
+    for (const auto& b : blocks)
+        scene.push_back(collision::primitive::box(
+            {b[2] - b[0], b[3] - b[1], 0.5}, tf({0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3]), 0.0})));
+    auto checker = collision::make_robot_checker(arm, scene);
+    // The example's start (straight up) and goal (wrist at (1.2, 0.75) elbow up, tool level in the
+    // slot, its tip at (1.6, 0.75)).
+    CHECK(checker.is_valid(Eigen::Vector3d(pi / 2, 0, 0)));
+    const double l1 = 1.0, l2 = 0.8;
+    const Eigen::Vector2d w(1.2, 0.75);
+    const double q2 = std::acos((w.squaredNorm() - l1 * l1 - l2 * l2) / (2 * l1 * l2));
+    const double q1 =
+        std::atan2(w.y(), w.x()) - std::atan2(l2 * std::sin(q2), l1 + l2 * std::cos(q2));
+    const Eigen::Vector3d goal(q1, q2, -(q1 + q2));
+    CHECK(arm.tip_position(goal).isApprox(Eigen::Vector3d(1.6, 0.75, 0), 1e-12));
+    CHECK(checker.is_valid(goal));
+    // The tool tilted by 0.1 rad hits a wall of the 0.06-high slot; the arm folded back onto
+    // itself (link 2 along link 1, link 3 over link 1: a checked pair).
+    CHECK_FALSE(checker.is_valid(Eigen::Vector3d(q1, q2, -(q1 + q2) + 0.1)));
+    CHECK_FALSE(checker.is_valid(Eigen::Vector3d(pi / 2, pi - 0.01, 0.0))); // link3 on link1
+}
+
 // ---------------------------------------------------------------------------------------------
 // The Panda
 
