@@ -108,3 +108,14 @@ endforeach()
 add_test(NAME layering_core_needs_no_fcl_or_ompl
          COMMAND sh -c "{ ${_deps_cmd} true; } > deps.txt && if grep -qE '/(fcl|ompl[^/]*)/' deps.txt; then grep -oE '[^ ]*/(fcl|ompl[^/]*)/[^ ]*' deps.txt | head -3; echo layering-broken; else echo layering-ok; fi")
 set_tests_properties(layering_core_needs_no_fcl_or_ompl PROPERTIES PASS_REGULAR_EXPRESSION "layering-ok")
+# pcaprm::urdf includes no FCL and no OMPL header either (a robot's checker is pcaprm::fcl's); the
+# urdfdom and tinyxml2 headers must be among its dependencies, so the check is not vacuous.
+if(TARGET pcaprm_urdf)
+  set(_urdf_deps_cmd "")
+  foreach(h urdf/urdf_robot.hpp urdf/srdf.hpp urdf/tip_ik.hpp)
+    string(APPEND _urdf_deps_cmd "'${CMAKE_CXX_COMPILER}' -std=c++20 -M -I'${PROJECT_SOURCE_DIR}/include' -isystem '${_eigen_inc}' -x c++ '${PROJECT_SOURCE_DIR}/include/pcaprm/${h}' && ")
+  endforeach()
+  add_test(NAME layering_urdf_needs_no_fcl_or_ompl
+           COMMAND sh -c "{ ${_urdf_deps_cmd} true; } > urdf_deps.txt && grep -q urdf_parser.h urdf_deps.txt && grep -q tinyxml2.h urdf_deps.txt && if grep -qE '/(fcl|ompl[^/]*)/' urdf_deps.txt; then grep -oE '[^ ]*/(fcl|ompl[^/]*)/[^ ]*' urdf_deps.txt | head -3; echo layering-broken; else echo layering-ok; fi")
+  set_tests_properties(layering_urdf_needs_no_fcl_or_ompl PROPERTIES PASS_REGULAR_EXPRESSION "layering-ok")
+endif()
