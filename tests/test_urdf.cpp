@@ -365,6 +365,20 @@ TEST_CASE("urdf: the FCL checker of the Panda: ready is free, a folded arm hits 
     CHECK(hit.self);
     std::printf("urdf: folded Panda: %s hits %s\n", std::string(hit.robot_shape).c_str(),
                 std::string(hit.other_shape).c_str());
+    // Random configurations in the limits: some collide, some are free (printed with the time).
+    std::mt19937_64 rng(17);
+    int free = 0;
+    const int n = 300;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < n; ++k)
+        free += checker.is_valid(random_in(p, rng)) ? 1 : 0;
+    const double us =
+        1e6 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / n;
+    std::printf("urdf: Panda self-collision check (21 pairs, meshes): %d/%d random configurations "
+                "free, %.1f us per check\n",
+                free, n, us);
+    CHECK(free > n / 4);
+    CHECK(free < n);
     CHECK(hit.distance <= 0.0);
 }
 
