@@ -382,6 +382,37 @@ TEST_CASE("urdf: the FCL checker of the Panda: ready is free, a folded arm hits 
     CHECK(hit.distance <= 0.0);
 }
 
+TEST_CASE("urdf: the tip Jacobian equals finite differences (revolute, prismatic, mimic)") {
+    urdf_robot_options o;
+    o.urdf = data_dir / "mixed_joints.urdf";
+    o.package_path = {data_dir / "pkgroot"};
+    const auto mixed = load_urdf_robot(o);
+    const auto p = panda();
+    std::mt19937_64 rng(23);
+    for (const urdf_robot* r : {&mixed, &p}) {
+        const auto d = static_cast<Eigen::Index>(r->dimension());
+        for (int n = 0; n < 10; ++n) {
+            const Eigen::VectorXd q = random_in(*r, rng);
+            urdf_robot::frames_type f;
+            r->link_frames(q, f);
+            Eigen::Matrix<double, 6, Eigen::Dynamic> j(6, d);
+            r->tip_jacobian(f, j);
+            const Eigen::Isometry3d t = r->tip_pose(q);
+            const double h = 1e-6;
+            for (Eigen::Index k = 0; k < d; ++k) {
+                Eigen::VectorXd qh = q;
+                qh[k] += h;
+                const Eigen::Isometry3d th = r->tip_pose(qh);
+                const Eigen::AngleAxisd w(th.linear() * t.linear().transpose());
+                const Eigen::Vector3d linear = (th.translation() - t.translation()) / h;
+                const Eigen::Vector3d angular = w.angle() * w.axis() / h;
+                CHECK((j.col(k).head<3>() - linear).norm() < 1e-5);
+                CHECK((j.col(k).tail<3>() - angular).norm() < 1e-5);
+            }
+        }
+    }
+}
+
 // ---------------------------------------------------------------------------------------------
 // IK and the lift
 

@@ -565,6 +565,8 @@ inline void check_link_geometry(const std::string& file, tinyxml2::XMLElement* l
         joint_link[xj.name] = i;
         r.parent_[i] = model_index[link_at[xj.parent]];
         r.origin_[i] = to_eigen(j->parent_to_joint_origin_transform);
+        if (!r.origin_[i].matrix().allFinite())
+            fail(where(F, xj.e) + ": the joint <origin> is not finite");
         if (j->type == urdf::Joint::FIXED) continue;
         movable[i] = true;
         mimic[i] = j->mimic != nullptr;
@@ -767,6 +769,7 @@ inline void check_link_geometry(const std::string& file, tinyxml2::XMLElement* l
                 where(F, xl.collision_lines[k]) + ": <link name=\"" + xl.name + "\"> <collision>";
             const std::string shape_name = k == 0 ? xl.name : xl.name + "#" + std::to_string(k);
             const Eigen::Isometry3d pose = to_eigen(col.origin);
+            if (!pose.matrix().allFinite()) fail(w + ": the <origin> is not finite");
             const urdf::Geometry* g = col.geometry.get();
             if (!g) fail(w + ": no <geometry>");
             const auto positive = [&](std::initializer_list<double> v, const char* what) {
