@@ -147,4 +147,5 @@ if(PCAPRM_BUILD_BENCHMARKS)
 endif()
 if(PCAPRM_BUILD_TESTS)
   include(tests/cmake/cli_tests.cmake) # needs the programs' targets
+  include(tests/cmake/robot_tests.cmake)
 endif()

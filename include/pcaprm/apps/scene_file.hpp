@@ -25,20 +25,41 @@
 #include "pcaprm/apps/grasp_profiles.hpp"
 #include "pcaprm/collision/triangle_mesh.hpp"
 #include "pcaprm/error.hpp"
-#include "pcaprm/robots/tx90.hpp"
-#include "pcaprm/robots/tx90_sah.hpp"
+#include "pcaprm/robots/tx90_sah/tx90.hpp"
+#include "pcaprm/robots/tx90_sah/model.hpp"
 #include "pcaprm/tasks/task.hpp"
 
 namespace pcaprm::apps {
 
 inline constexpr const char* scene_format = "pcaprm-scene/1";
 
-// What a scene file describes: the task (base, obstacles, query) and the planner's profile and
-// settings (apply_setting keys, applied after the profile).
+// What a scene file describes: the task (base, obstacles, query) and its planner section: the
+// profile, the file's tuning of each profile (rows applied after the profile's: planner.profiles)
+// and settings (registry keys, docs/settings.md, applied after both).
+// A robot read from URDF (+ SRDF) files, as a scene file's "robot" describes it (paths are
+// resolved against the scene file's folder). apps/robot_scene.hpp loads it (pcaprm::urdf).
+struct urdf_robot_description {
+    std::filesystem::path urdf;
+    std::optional<std::filesystem::path> srdf;
+    std::string group;               // SRDF group, or
+    std::vector<std::string> joints; // an explicit joint list (both empty: every movable joint)
+    std::string tip;                 // pos(c): the origin of this link (empty: the group's tip)
+    std::vector<std::pair<std::string, double>> fixed; // joints outside the group
+    Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+    std::vector<std::filesystem::path> package_path;
+    // The query as written: its form depends on the robot's joints, so it is read once the
+    // robot is loaded (apps/robot_scene.hpp), with these pointers in its messages.
+    nlohmann::json init, goal;
+};
+
 struct scene_file {
+    std::string file; // as given to load_scene ("" for parse_scene without a file)
+    // The TX90 + SAH task ("model": "tx90-sah"); for a URDF robot, its name and obstacles only.
     tasks::task task;
+    std::optional<urdf_robot_description> urdf; // "robot": {"urdf": ...}
     std::optional<std::string> profile;
     std::vector<std::string> settings; // "key=value"
+    tuned_profiles profiles;           // planner.profiles.<name>.{settings, pca, baseline}
 };
 
 namespace scene_detail {
@@ -335,19 +356,109 @@ template <int N>
     return o;
 }
 
-// A setting's value as apply_setting text: numbers in full precision, booleans, strings.
+// A setting's value as apply_setting text: numbers in the shortest form that reads back as the
+// same double (1e1 is "10"), booleans, strings.
 [[nodiscard]] inline std::string setting_text(const reader& r, const json& v,
                                               const std::string& at) {
     if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
     if (v.is_string()) return v.get<std::string>();
     if (v.is_number_integer()) return v.dump();
-    if (v.is_number()) {
-        std::ostringstream s;
-        s.precision(17);
-        s << r.number(v, at);
-        return s.str();
-    }
+    if (v.is_number()) return settings_detail::shortest(r.number(v, at));
     r.fail(at, "expected a number, a boolean or a string, got " + std::string(v.type_name()));
+}
+
+// An object of settings ({"k_vs": 10, "baseline": "authors_2013"}) as key=value rows, each
+// checked by the registry where it is written (the message after the JSON pointer is
+// apply_setting's).
+[[nodiscard]] inline std::vector<std::string> settings_object(const reader& r, const json& set,
+                                                              const std::string& at) {
+    if (!set.is_object()) r.fail(at, "expected an object of key: value");
+    std::vector<std::string> out;
+    grasp_options scratch;
+    for (const auto& [k, v] : set.items()) {
+        const std::string field = at + "/" + k;
+        out.push_back(k + "=" + setting_text(r, v, field));
+        try {
+            apply_setting(out.back(), scratch);
+        } catch (const error& e) {
+            r.fail(field, error_message(e));
+        }
+    }
+    return out;
+}
+
+// planner.profiles: {"strict": {"settings": {...}}, "kautham-2013": {"pca": {...},
+// "baseline": {...}}}.
+[[nodiscard]] inline tuned_profiles profiles_object(const reader& r, const json& v,
+                                                    const std::string& at) {
+    if (!v.is_object()) r.fail(at, "expected an object of profile: {settings, pca, baseline}");
+    tuned_profiles out;
+    for (const auto& [name, rows] : v.items()) {
+        const std::string pat = at + "/" + name;
+        if (!grasp_profile_from_name(name))
+            r.fail(pat, "unknown profile '" + name + "' (strict, paper, kautham-2013)");
+        r.only(rows, pat, {"settings", "pca", "baseline"});
+        profile_tuning t;
+        if (rows.contains("settings"))
+            t.settings = settings_object(r, rows["settings"], pat + "/settings");
+        if (rows.contains("pca")) t.pca = settings_object(r, rows["pca"], pat + "/pca");
+        if (rows.contains("baseline"))
+            t.baseline = settings_object(r, rows["baseline"], pat + "/baseline");
+        out[name] = std::move(t);
+    }
+    return out;
+}
+
+// A pose {"position": [3], "rotation": {...}} (rotation optional).
+[[nodiscard]] inline Eigen::Isometry3d pose(const reader& r, const json& v, const std::string& at) {
+    r.only(v, at, {"position", "rotation"});
+    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+    t.translation() = r.vector<3>(r.field(v, at, "position"), at + "/position");
+    if (v.contains("rotation")) t.linear() = r.rotation(v["rotation"], at + "/rotation").matrix();
+    return t;
+}
+
+// "robot": {"urdf", "srdf", "group" | "joints", "tip", "fixed", "base", "package_path"}.
+[[nodiscard]] inline urdf_robot_description urdf_description(const reader& r, const json& v) {
+    const std::string at = "/robot";
+    r.only(v, at, {"urdf", "srdf", "group", "joints", "tip", "fixed", "base", "package_path"});
+    urdf_robot_description d;
+    const auto file = [&](const json& x, const std::string& where) {
+        const std::string name = r.text(x, where);
+        if (name.empty()) r.fail(where, "must not be empty");
+        const std::filesystem::path p(name);
+        return p.is_absolute() ? p : r.folder() / p;
+    };
+    d.urdf = file(v["urdf"], at + "/urdf");
+    if (v.contains("srdf")) d.srdf = file(v["srdf"], at + "/srdf");
+    if (v.contains("group") && v.contains("joints"))
+        r.fail(at, "give a group or a joint list, not both");
+    if (v.contains("group")) {
+        d.group = r.text(v["group"], at + "/group");
+        if (!d.srdf) r.fail(at + "/group", "a group needs an SRDF file (\"srdf\")");
+    }
+    if (v.contains("joints")) {
+        const json& js = v["joints"];
+        if (!js.is_array() || js.empty())
+            r.fail(at + "/joints", "expected a non-empty array of joint names");
+        for (std::size_t i = 0; i < js.size(); ++i)
+            d.joints.push_back(r.text(js[i], at + "/joints/" + std::to_string(i)));
+    }
+    if (v.contains("tip")) d.tip = r.text(v["tip"], at + "/tip");
+    if (v.contains("fixed")) {
+        const json& f = v["fixed"];
+        if (!f.is_object()) r.fail(at + "/fixed", "expected an object of joint: value");
+        for (const auto& [k, x] : f.items())
+            d.fixed.emplace_back(k, r.number(x, at + "/fixed/" + k));
+    }
+    if (v.contains("base")) d.base = pose(r, v["base"], at + "/base");
+    if (v.contains("package_path")) {
+        const json& pp = v["package_path"];
+        if (!pp.is_array()) r.fail(at + "/package_path", "expected an array of folders");
+        for (std::size_t i = 0; i < pp.size(); ++i)
+            d.package_path.push_back(file(pp[i], at + "/package_path/" + std::to_string(i)));
+    }
+    return d;
 }
 
 } // namespace scene_detail
@@ -364,18 +475,23 @@ template <int N>
     if (s.task.name.empty()) r.fail("/name", "must not be empty");
 
     const json& robot = r.field(j, "", "robot");
-    r.only(robot, "/robot", {"model", "base"});
-    if (r.text(r.field(robot, "/robot", "model"), "/robot/model") != "tx90-sah")
-        r.fail("/robot/model", "unknown robot (tx90-sah)");
-    const json& base = r.field(robot, "/robot", "base");
-    r.only(base, "/robot/base", {"position", "yaw", "yaw_deg"});
-    s.task.base.position =
-        r.vector<3>(r.field(base, "/robot/base", "position"), "/robot/base/position");
-    if (base.contains("yaw") == base.contains("yaw_deg"))
-        r.fail("/robot/base", "give exactly one of yaw [rad] and yaw_deg");
-    s.task.base.yaw = base.contains("yaw") ? r.number(base["yaw"], "/robot/base/yaw")
-                                           : r.number(base["yaw_deg"], "/robot/base/yaw_deg") *
-                                                 (std::numbers::pi / 180.0);
+    const bool urdf_robot = robot.is_object() && robot.contains("urdf");
+    if (urdf_robot) {
+        s.urdf = urdf_description(r, robot);
+    } else {
+        r.only(robot, "/robot", {"model", "base"});
+        if (r.text(r.field(robot, "/robot", "model"), "/robot/model") != "tx90-sah")
+            r.fail("/robot/model", "unknown robot (tx90-sah, or give \"urdf\": a URDF file)");
+        const json& base = r.field(robot, "/robot", "base");
+        r.only(base, "/robot/base", {"position", "yaw", "yaw_deg"});
+        s.task.base.position =
+            r.vector<3>(r.field(base, "/robot/base", "position"), "/robot/base/position");
+        if (base.contains("yaw") == base.contains("yaw_deg"))
+            r.fail("/robot/base", "give exactly one of yaw [rad] and yaw_deg");
+        s.task.base.yaw = base.contains("yaw") ? r.number(base["yaw"], "/robot/base/yaw")
+                                               : r.number(base["yaw_deg"], "/robot/base/yaw_deg") *
+                                                     (std::numbers::pi / 180.0);
+    }
 
     const json& obstacles = r.field(j, "", "obstacles");
     if (!obstacles.is_array()) r.fail("/obstacles", "expected an array of obstacles");
@@ -389,38 +505,30 @@ template <int N>
 
     const json& query = r.field(j, "", "query");
     r.only(query, "/query", {"init", "goal"});
-    const Eigen::Isometry3d base_pose = s.task.base.isometry();
-    s.task.init =
-        query_configuration(r, r.field(query, "/query", "init"), "/query/init", base_pose, nullptr);
-    s.task.goal = query_configuration(r, r.field(query, "/query", "goal"), "/query/goal", base_pose,
-                                      &s.task.init);
+    if (s.urdf) {
+        s.urdf->init = r.field(query, "/query", "init");
+        s.urdf->goal = r.field(query, "/query", "goal");
+    } else {
+        const Eigen::Isometry3d base_pose = s.task.base.isometry();
+        s.task.init = query_configuration(r, r.field(query, "/query", "init"), "/query/init",
+                                          base_pose, nullptr);
+        s.task.goal = query_configuration(r, r.field(query, "/query", "goal"), "/query/goal",
+                                          base_pose, &s.task.init);
+    }
 
     if (j.contains("planner")) {
         const json& p = j["planner"];
-        r.only(p, "/planner", {"profile", "settings"});
+        r.only(p, "/planner", {"profile", "profiles", "settings"});
         if (p.contains("profile")) {
             s.profile = r.text(p["profile"], "/planner/profile");
             if (!grasp_profile_from_name(*s.profile))
                 r.fail("/planner/profile",
                        "unknown profile '" + *s.profile + "' (strict, paper, kautham-2013)");
         }
-        if (p.contains("settings")) {
-            const json& set = p["settings"];
-            if (!set.is_object()) r.fail("/planner/settings", "expected an object of key: value");
-            grasp_options scratch; // each setting is checked where it is written
-            for (const auto& [k, v] : set.items()) {
-                const std::string at = "/planner/settings/" + k;
-                s.settings.push_back(k + "=" + setting_text(r, v, at));
-                try {
-                    apply_setting(s.settings.back(), scratch);
-                } catch (const error& e) {
-                    const std::string prefix =
-                        std::string("pcaprm: ") + pcaprm::to_string(e.code()) + ": ";
-                    const std::string what = e.what();
-                    r.fail(at, what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what);
-                }
-            }
-        }
+        if (p.contains("profiles"))
+            s.profiles = profiles_object(r, p["profiles"], "/planner/profiles");
+        if (p.contains("settings"))
+            s.settings = settings_object(r, p["settings"], "/planner/settings");
     }
     // The paper's parameters (Table 1) for the planner's defaults; profiles override them.
     s.task.paper = tasks::paper_params;
@@ -449,7 +557,9 @@ template <int N>
                         (number == std::string::npos ? what : what.substr(number)) +
                         " (not a finite double)");
     }
-    return parse_scene(j, path);
+    auto s = parse_scene(j, path);
+    s.file = path;
+    return s;
 }
 
 // The "reference" section of a task (empty fields left out).
@@ -516,9 +626,69 @@ template <int N>
         {"reference", reference_json(t)}};
 }
 
-// The text of a scene file: one line per top-level field, per obstacle and per configuration.
-[[nodiscard]] inline std::string scene_text(const tasks::task& t) {
-    const auto j = to_scene_json(t);
+// A setting row as the JSON value of its registry type: 0.25, 40, true, "goal_region".
+[[nodiscard]] inline nlohmann::ordered_json setting_json(std::string_view row) {
+    const auto eq = row.find('=');
+    const std::string_view key = row.substr(0, eq), text = row.substr(eq + 1);
+    const setting_info* s = eq == std::string_view::npos ? nullptr : find_setting(key);
+    if (!s) throw error(errc::invalid_parameter, "not a setting row: '" + std::string(row) + "'");
+    const double v = parse_setting_value(*s, key, text);
+    switch (s->type) {
+    case setting_type::boolean:
+        return v != 0.0;
+    case setting_type::named:
+        return setting_value_text(*s, v);
+    case setting_type::integer:
+        return static_cast<long long>(v);
+    case setting_type::number:
+        break;
+    }
+    return v;
+}
+
+// The planner section of a scene (an empty object if it has none), in reading order:
+// profile, profiles (settings, pca, baseline rows of each), settings.
+[[nodiscard]] inline nlohmann::ordered_json planner_json(const scene_file& s) {
+    using json = nlohmann::ordered_json;
+    const auto rows = [](const std::vector<std::string>& list) {
+        json o = json::object();
+        for (const auto& row : list)
+            o[row.substr(0, row.find('='))] = setting_json(row);
+        return o;
+    };
+    json p = json::object();
+    if (s.profile) p["profile"] = *s.profile;
+    if (!s.profiles.empty()) {
+        json profiles = json::object();
+        for (const auto& [name, t] : s.profiles) {
+            json x = json::object();
+            if (!t.settings.empty()) x["settings"] = rows(t.settings);
+            if (!t.pca.empty()) x["pca"] = rows(t.pca);
+            if (!t.baseline.empty()) x["baseline"] = rows(t.baseline);
+            profiles[name] = x;
+        }
+        p["profiles"] = profiles;
+    }
+    if (!s.settings.empty()) p["settings"] = rows(s.settings);
+    return p;
+}
+
+// A scene as a scene file: to_scene_json(task) with its planner section before "reference".
+[[nodiscard]] inline nlohmann::ordered_json to_scene_json(const scene_file& s) {
+    auto j = to_scene_json(s.task);
+    const auto planner = planner_json(s);
+    if (planner.empty()) return j;
+    auto reference = j["reference"];
+    j.erase("reference");
+    j["planner"] = planner;
+    j["reference"] = reference;
+    return j;
+}
+
+// The text of a scene file: one line per top-level field, per obstacle, per configuration and
+// per planner field (per profile in planner.profiles).
+[[nodiscard]] inline std::string scene_text(const scene_file& s) {
+    const auto j = to_scene_json(s);
     std::string out = "{\n";
     const auto field = [&](const char* key, const std::string& value, bool last = false) {
         out += " \"" + std::string(key) + "\": " + value + (last ? "\n" : ",\n");
@@ -530,9 +700,49 @@ template <int N>
     for (std::size_t i = 0; i < j["obstacles"].size(); ++i)
         out += "  " + j["obstacles"][i].dump() + (i + 1 < j["obstacles"].size() ? ",\n" : "\n");
     out += " ],\n \"query\": {\n  \"init\": " + j["query"]["init"].dump() +
-           ",\n  \"goal\": " + j["query"]["goal"].dump() +
-           "\n },\n \"reference\": " + j["reference"].dump() + "\n}\n";
+           ",\n  \"goal\": " + j["query"]["goal"].dump() + "\n },\n";
+    if (j.contains("planner")) {
+        out += " \"planner\": {\n";
+        std::size_t n = 0;
+        for (const auto& [key, value] : j["planner"].items()) {
+            const bool last = ++n == j["planner"].size();
+            if (key != "profiles") {
+                out += "  \"" + key + "\": " + value.dump() + (last ? "\n" : ",\n");
+                continue;
+            }
+            out += "  \"profiles\": {\n";
+            std::size_t m = 0;
+            for (const auto& [name, rows] : value.items())
+                out += "   \"" + name + "\": " + rows.dump() + (++m == value.size() ? "\n" : ",\n");
+            out += last ? "  }\n" : "  },\n";
+        }
+        out += " },\n";
+    }
+    out += " \"reference\": " + j["reference"].dump() + "\n}\n";
     return out;
+}
+
+// The text of a task's scene file (no planner section).
+[[nodiscard]] inline std::string scene_text(const tasks::task& t) {
+    scene_file s;
+    s.task = t;
+    return scene_text(s);
+}
+
+// The options of a scene's task for a profile and sampler: the profile's rows, then the file's
+// rows for that profile (planner.profiles), validated (grasp_profiles.hpp's profile_options).
+[[nodiscard]] inline grasp_options profile_options(grasp_profile p, const scene_file& s,
+                                                   sampler_kind k) {
+    return profile_options(p, s.task, k, s.profiles);
+}
+
+// Same, then the file's planner.settings, then `settings` (the command line's), validated.
+[[nodiscard]] inline grasp_options options_with_settings(grasp_profile p, const scene_file& s,
+                                                         sampler_kind k,
+                                                         const std::vector<std::string>& settings) {
+    std::vector<std::string> all = s.settings;
+    all.insert(all.end(), settings.begin(), settings.end());
+    return options_with_settings(p, s.task, k, s.profiles, all);
 }
 
 } // namespace pcaprm::apps

@@ -1,0 +1,61 @@
+# URDF robots through pcaprm_plan: the planar arm of examples/custom_sampler as a URDF, the shipped
+# Panda in two MotionBenchMaker scenes, and the bad scene files of a URDF robot (docs/errors.md).
+# Included from the top-level CMakeLists.txt after cli_tests.cmake (pcaprm_cli_error).
+if(NOT TARGET pcaprm_plan)
+  return()
+endif()
+set(_plan $<TARGET_FILE:pcaprm_plan>)
+set(_src ${PROJECT_SOURCE_DIR})
+
+# The custom_sampler example's problem as a URDF robot, regions in joint space: the example's
+# PCA strategy solves 20/20 (CTest example_custom_sampler asserts 19-20/20 of its mixture); the
+# URDF robot must too (its links are 0.02 m boxes, not segments: the slot is tighter).
+add_test(NAME urdf_planar_arm_matches_custom_sampler
+         COMMAND ${CMAKE_COMMAND} -DPROGRAM=${_plan}
+                 "-DARGS=--scene;${_src}/tests/data/scenes/planar-arm-slot.json;--regions;joint"
+                 -DSEEDS=20 -DMIN=19 -P ${_src}/tests/cmake/success_count.cmake)
+# The goal as a tip pose, solved by the numeric IK, then planned.
+add_test(NAME urdf_planar_arm_tip_goal_plans
+         COMMAND pcaprm_plan --scene ${_src}/tests/data/scenes/planar-arm-tip-goal.json --seed 1)
+set_tests_properties(urdf_planar_arm_tip_goal_plans PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"solved\":true.*\"verified\":true")
+# Regions on the tip position (the IK lift) plan the same problem.
+add_test(NAME urdf_planar_arm_tip_regions_plan
+         COMMAND ${CMAKE_COMMAND} -DPROGRAM=${_plan}
+                 "-DARGS=--scene;${_src}/tests/data/scenes/planar-arm-slot.json;--regions;tip"
+                 -DSEEDS=3 -DMIN=2 -P ${_src}/tests/cmake/success_count.cmake)
+
+# The Panda (data/robots/panda) in two MotionBenchMaker problems: planned, verified, written.
+foreach(scene panda-table-pick panda-bookshelf)
+  add_test(NAME urdf_${scene}_plans
+           COMMAND sh -c "rm -f '${scene}-path.json' '${scene}-view.json' && \"$0\" --scene '${_src}/data/examples/${scene}.json' --seed 1 --smooth 50 --out '${scene}-path.json' --viewer-out '${scene}-view.json' && test -s '${scene}-path.json' && test -s '${scene}-view.json' && echo files-written"
+                   ${_plan})
+  set_tests_properties(urdf_${scene}_plans PROPERTIES
+    PASS_REGULAR_EXPRESSION "\"robot\":\"panda\".*\"solved\":true.*\"verified\":true.*files-written")
+endforeach()
+
+# Bad scene files of a URDF robot: one line naming the file and the field, exit 2, nothing written.
+set(_bad ${_src}/tests/data/bad_scenes)
+foreach(case
+    "urdf_missing|urdf_missing.json: /robot: [^ ]*no_such_robot.urdf: URDF file missing or not a file"
+    "urdf_malformed|urdf_malformed.json: /robot: [^ ]*malformed.urdf:3: malformed XML"
+    "urdf_group_without_srdf|/robot/group: a group needs an SRDF file"
+    "urdf_group_unknown|/robot: [^ ]*planar_arm.srdf: no <group name=\"legs\">"
+    "urdf_group_and_joints|/robot: give a group or a joint list, not both"
+    "urdf_tip_unknown_link|/robot: [^ ]*planar_arm.urdf: tip: unknown link 'hand'"
+    "urdf_joint_unknown|/query/init/joints/joint9: unknown joint 'joint9'"
+    "urdf_joint_missing|/query/init/joints: missing joint 'joint3'"
+    "urdf_joint_out_of_limits|/query/goal/joints/joint2: 4 is outside the limits of joint2 \\[-3.14159, 3.14159\\]"
+    "urdf_positions_count|/query/init/positions: expected an array of 3 joint values \\(joint1 ... joint3\\), got 2"
+    "urdf_query_form_unknown|/query/goal/pose: unknown form 'pose'"
+    "urdf_tip_unreachable|/query/goal/tip: no IK solution for the tip 'link3' within the joint limits"
+    "urdf_start_in_collision|/query/init: in collision: robot body 'link[23]' with obstacle 'hanging-block'")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 regex)
+  pcaprm_cli_error(${name} pcaprm_plan "${regex}" --scene ${_bad}/${name}.json
+                   --out ${CMAKE_BINARY_DIR}/${name}-never-written.json)
+  set_tests_properties(cli_${name} PROPERTIES FAIL_REGULAR_EXPRESSION "status:|path written")
+endforeach()
+pcaprm_cli_error(plan_scene_tx90 pcaprm_plan "/robot: the TX90 \\+ SAH \\(model tx90-sah\\) is planned by tx90_sah_grasp"
+                 --scene ${_src}/data/tasks/t-object.json)
