@@ -3,11 +3,14 @@
 // kinematics through urdfdom, the XML checked first with tinyxml2 (so every message names the file
 // and the line), the collision geometry as collision::primitive data (no FCL here).
 //
-//   auto panda = robots::load_urdf_robot({.urdf = "data/robots/panda/panda.urdf",
-//                                         .srdf = "data/robots/panda/panda.srdf",
-//                                         .group = "panda_arm"});
-//   panda.dimension();                    // 7: the group's active joints, in order
+//   robots::urdf_robot_options o;
+//   o.urdf = "data/robots/panda/panda.urdf";
+//   o.srdf = "data/robots/panda/panda.srdf";
+//   o.group = "panda_arm";
+//   const auto panda = robots::load_urdf_robot(o);
+//   panda.dof();                          // 7: the group's active joints, in order
 //   panda.tip_position(panda.named_state("ready"));
+//   std::puts(panda.self_collision_notes().c_str());
 //
 // The model (docs/robots.md, "URDF and SRDF reference"):
 //  * Links: one frame per URDF link, in depth-first pre-order from the root link, the children of a
