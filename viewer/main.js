@@ -5,7 +5,7 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { parseView, ViewError } from './view.js';
-import { applyPoses, boundsOf, buildWorld, GROUP_COLOURS } from './scene.js';
+import { applyPoses, boundsOf, buildWorld, groupColours } from './scene.js';
 
 const $ = (id) => document.getElementById(id);
 const canvas = $('canvas');
@@ -285,6 +285,7 @@ function show(v, source) {
   clearWorld();
   view = v;
   world = buildWorld(v);
+  showLegend(v);
   scene.add(world.root);
   for (const [key, box] of Object.entries(layerToggles)) {
     const group = world.layers[key];
@@ -412,18 +413,23 @@ canvas.addEventListener('pointerleave', () => {
 });
 
 // ---- legend ---------------------------------------------------------------------------------
-const legend = [
-  ...Object.entries(GROUP_COLOURS),
-  ['goal ghost', 0x2bb3d9], ['roadmap: goal component', 0xd6336c], ['V_S on the wrist', 0xf2b705],
-];
-$('legend').replaceChildren(...legend.map(([name, colour]) => {
-  const li = document.createElement('li');
-  const swatch = document.createElement('span');
-  swatch.className = 'swatch';
-  swatch.style.background = `#${colour.toString(16).padStart(6, '0')}`;
-  li.append(swatch, name);
-  return li;
-}));
+// The file's robot groups (TX90 + SAH: arm, palm, fingers; a URDF robot: its links), then the
+// overlays.
+function showLegend(view) {
+  const legend = [
+    ...(view ? [...groupColours(view).entries()] : []),
+    ['goal ghost', 0x2bb3d9], ['roadmap: goal component', 0xd6336c], ['V_S on the wrist', 0xf2b705],
+  ];
+  $('legend').replaceChildren(...legend.map(([name, colour]) => {
+    const li = document.createElement('li');
+    const swatch = document.createElement('span');
+    swatch.className = 'swatch';
+    swatch.style.background = `#${colour.toString(16).padStart(6, '0')}`;
+    li.append(swatch, name);
+    return li;
+  }));
+}
+showLegend(null);
 
 // ---- test handle ----------------------------------------------------------------------------
 window.pcaprmViewer = {

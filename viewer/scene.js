@@ -8,15 +8,16 @@ import { Line2 } from 'three/addons/lines/Line2.js';
 import { LineGeometry } from 'three/addons/lines/LineGeometry.js';
 import { LineMaterial } from 'three/addons/lines/LineMaterial.js';
 
-export const GROUP_COLOURS = {
-  arm: 0x8d939c,
-  palm: 0x3f6fb0,
-  thumb: 0xd64541,
-  index: 0x3fa34d,
-  mid: 0xe8912d,
-  ring: 0x8b5fc7,
-};
-const OTHER_GROUP_COLOUR = 0x5b6470; // a group this viewer does not know
+// Robot shapes are coloured by their "group" (any robot: the TX90 + SAH's arm, palm, fingers; a
+// URDF robot's link names), in the order the groups first appear in robot.shapes.
+const GROUP_PALETTE = [0x8d939c, 0x3f6fb0, 0xd64541, 0x3fa34d, 0xe8912d, 0x8b5fc7, 0x2f8f8f,
+  0xb5651d, 0x6b7fd7, 0x9c4f96, 0x7a9a3a, 0xc9a227];
+export function groupColours(view) {
+  const colours = new Map();
+  for (const s of view.robot.shapes)
+    if (!colours.has(s.group)) colours.set(s.group, GROUP_PALETTE[colours.size % GROUP_PALETTE.length]);
+  return colours;
+}
 const OBSTACLE_COLOUR = 0xc4bcae;
 const GHOST_COLOUR = 0x2bb3d9;
 const GOAL_COMPONENT_COLOUR = 0xd6336c;
@@ -89,8 +90,9 @@ function solid(colour, extra = {}) {
 
 function buildRobot(view, world) {
   const materials = new Map();
+  const colours = groupColours(view);
   view.robot.shapes.forEach((s, i) => {
-    const colour = GROUP_COLOURS[s.group] ?? OTHER_GROUP_COLOUR;
+    const colour = colours.get(s.group);
     if (!materials.has(colour)) materials.set(colour, solid(colour, s.shape === 'mesh' ? { side: THREE.DoubleSide } : {}));
     const geometry = shapeGeometry(s);
     const mesh = new THREE.Mesh(geometry, materials.get(colour));

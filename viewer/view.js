@@ -4,7 +4,6 @@
 
 export const FORMAT = 'pcaprm-view/1';
 export const SHAPES = ['box', 'capsule', 'cylinder', 'sphere', 'mesh'];
-export const GROUPS = ['arm', 'palm', 'thumb', 'index', 'mid', 'ring'];
 
 export class ViewError extends Error {
   constructor(message) {

@@ -26,12 +26,16 @@ add_test(NAME urdf_planar_arm_tip_regions_plan
                  -DSEEDS=3 -DMIN=2 -P ${_src}/tests/cmake/success_count.cmake)
 
 # The Panda (data/robots/panda) in two MotionBenchMaker problems: planned, verified, written.
+# The viewer files go to viewer-data/ for the browser test (viewer_browser, cli_tests.cmake).
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/viewer-data)
 foreach(scene panda-table-pick panda-bookshelf)
+  set(_out ${CMAKE_BINARY_DIR}/viewer-data/${scene})
   add_test(NAME urdf_${scene}_plans
-           COMMAND sh -c "rm -f '${scene}-path.json' '${scene}-view.json' && \"$0\" --scene '${_src}/data/examples/${scene}.json' --seed 1 --smooth 50 --out '${scene}-path.json' --viewer-out '${scene}-view.json' && test -s '${scene}-path.json' && test -s '${scene}-view.json' && echo files-written"
+           COMMAND sh -c "rm -f '${_out}-path.json' '${_out}-view.json' && \"$0\" --scene '${_src}/data/examples/${scene}.json' --seed 1 --smooth 50 --out '${_out}-path.json' --viewer-out '${_out}-view.json' && test -s '${_out}-path.json' && test -s '${_out}-view.json' && echo files-written"
                    ${_plan})
   set_tests_properties(urdf_${scene}_plans PROPERTIES
-    PASS_REGULAR_EXPRESSION "\"robot\":\"panda\".*\"solved\":true.*\"verified\":true.*files-written")
+    PASS_REGULAR_EXPRESSION "\"robot\":\"panda\".*\"solved\":true.*\"verified\":true.*files-written"
+    FIXTURES_SETUP viewer_file_${scene})
 endforeach()
 
 # Bad scene files of a URDF robot: one line naming the file and the field, exit 2, nothing written.

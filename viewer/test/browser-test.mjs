@@ -157,6 +157,14 @@ async function testFile(browser, server, file, screenshot, extended) {
     });
     if (!loaded) return;
 
+    await check(`${name}: the legend lists the file's robot groups`, async () => {
+      const groups = [...new Set(view.robot.shapes.map((s) => s.group))];
+      const items = await page.locator('#legend li').allTextContents();
+      expect(items.length === groups.length + 3, `${items.length} legend items, the file has ${groups.length} groups (+3 overlays)`);
+      groups.forEach((g, i) => expect(items[i] === g, `legend item ${i} is "${items[i]}", expected "${g}"`));
+      return groups.join(', ');
+    });
+
     await check(`${name}: scene graph matches the file`, async () => {
       const c = await sceneCounts(page);
       const want = { robot: view.robot.shapes.length, scene: view.scene.shapes.length, ghost: view.robot.shapes.length };
