@@ -451,21 +451,6 @@ TEST_CASE("urdf: tip IK reaches random reachable positions and poses, refuses 5 
                                      Eigen::Vector3d(pi / 2, 0, 0), rng);
     REQUIRE(x);
     CHECK((arm.tip_position(*x) - Eigen::Vector3d(1.2, 0.75, 0)).norm() <= 1e-4);
-    CHECK(error_of([&] {
-              robots::ik_options bad;
-              bad.max_iterations = 0;
-              (void)robots::solve_tip(arm, Eigen::Vector3d::Zero(), std::nullopt,
-                                      Eigen::Vector3d::Zero(), rng, bad);
-          }).find("ik_options::max_iterations must be in [1, 1000000], got 0") !=
-          std::string::npos);
-    CHECK(error_of([&] {
-              (void)robots::solve_tip(arm, Eigen::Vector3d(NAN, 0, 0), std::nullopt,
-                                      Eigen::Vector3d::Zero(), rng);
-          }).find("not finite: IK target position contains NaN or Inf") != std::string::npos);
-    CHECK(error_of([&] {
-              (void)robots::solve_tip(arm, Eigen::Vector3d::Zero(), std::nullopt,
-                                      Eigen::Vector2d::Zero(), rng);
-          }).find("IK seed has dimension 2, expected 3") != std::string::npos);
 }
 
 TEST_CASE("urdf: IK success rate and time on 1000 random Panda targets (printed)") {
@@ -562,25 +547,31 @@ bool has(const std::string& message, const std::string& part) {
 }
 } // namespace
 
-TEST_CASE("urdf errors: missing files") {
-    CHECK(has(load_error("nothing.urdf"), "pcaprm: i/o error: "));
-    CHECK(has(load_error("nothing.urdf"), "nothing.urdf: URDF file missing or not a file"));
+// One TEST_CASE per row of docs/errors.md, "URDF and SRDF files".
+
+TEST_CASE("urdf error u1: URDF or SRDF file missing") {
+    CHECK(has(load_error("nothing.urdf"),
+              "pcaprm: i/o error: " + (data_dir / "nothing.urdf").string() +
+                  ": URDF file missing or not a file"));
     CHECK(has(load_error("planar_arm.urdf", "nothing.srdf"),
               "nothing.srdf: SRDF file missing or not a file"));
 }
 
-TEST_CASE("urdf errors: malformed XML, with the line; what urdfdom refuses") {
+TEST_CASE("urdf error u2: malformed XML, with tinyxml2's line") {
     CHECK(has(load_error("bad/malformed.urdf"),
               "malformed.urdf:3: malformed XML (XML_ERROR_MISMATCHED_ELEMENT)"));
     CHECK(has(load_error("planar_arm.urdf", "bad/malformed.srdf"),
               "malformed.srdf:4: malformed XML (XML_ERROR_MISMATCHED_ELEMENT)"));
-    CHECK(has(load_error("bad/urdfdom_rejects.urdf"),
-              "urdfdom_rejects.urdf: urdfdom cannot read the URDF: malformed XML or URDF "
-              "structure"));
     CHECK(has(load_error("meshes/wedge.obj"), "wedge.obj:1: malformed XML"));
 }
 
-TEST_CASE("urdf errors: joint types, limits, mimic") {
+TEST_CASE("urdf error u3: well-formed XML that urdfdom refuses") {
+    CHECK(has(load_error("bad/urdfdom_rejects.urdf"),
+              "urdfdom_rejects.urdf: urdfdom cannot read the URDF: malformed XML or URDF "
+              "structure"));
+}
+
+TEST_CASE("urdf error u4: unknown joint type; floating and planar refused by name") {
     CHECK(has(load_error("bad/unknown_joint_type.urdf"),
               "unknown_joint_type.urdf:5: <joint name=\"ball\">: unknown joint type 'spherical' "
               "(revolute, continuous, prismatic, fixed)"));
@@ -589,6 +580,9 @@ TEST_CASE("urdf errors: joint types, limits, mimic") {
               "supported"));
     CHECK(has(load_error("bad/planar_joint.urdf"),
               "<joint name=\"slide2d\">: joint type 'planar' is not supported"));
+}
+
+TEST_CASE("urdf error u5: limits missing, incomplete or inverted") {
     CHECK(has(load_error("bad/no_limit.urdf"),
               "<joint name=\"j\">: a revolute joint needs <limit lower upper>"));
     CHECK(has(load_error("bad/no_effort.urdf"),
@@ -596,19 +590,28 @@ TEST_CASE("urdf errors: joint types, limits, mimic") {
     CHECK(has(load_error("bad/bad_limits.urdf"),
               "bad_limits.urdf:5: <joint name=\"j\">: <limit lower=\"1\" upper=\"-1\">: the limits "
               "must be finite numbers, lower <= upper"));
-    CHECK(has(load_error("bad/mimic_cycle.urdf"),
-              "mimic_cycle.urdf:6: <joint name=\"j1\">: the <mimic> joints form a cycle"));
-    CHECK(has(load_error("bad/bad_mimic.urdf"),
-              "<joint name=\"j\">: <mimic joint=\"nobody\">: unknown joint"));
 }
 
-TEST_CASE("urdf errors: the tree: two roots, a cycle, two parents, an unknown link") {
+TEST_CASE("urdf error u6: mimic of an unknown joint; mimic cycle") {
+    CHECK(has(load_error("bad/bad_mimic.urdf"),
+              "<joint name=\"j\">: <mimic joint=\"nobody\">: unknown joint"));
+    CHECK(has(load_error("bad/mimic_cycle.urdf"),
+              "mimic_cycle.urdf:6: <joint name=\"j1\">: the <mimic> joints form a cycle"));
+}
+
+TEST_CASE("urdf error u7: two root links (a link without parent)") {
     CHECK(has(load_error("bad/two_roots.urdf"),
               "two_roots.urdf: 2 root links 'a', 'orphan' (links without a parent joint; a URDF "
               "has exactly one)"));
+}
+
+TEST_CASE("urdf error u8: a cycle of joints") {
     CHECK(has(load_error("bad/cycle.urdf"),
               "cycle.urdf: the links 'c', 'd' are on a cycle of joints (not reachable from the "
               "root link 'a')"));
+}
+
+TEST_CASE("urdf error u9: a link with two parents; a joint naming an unknown link") {
     CHECK(has(load_error("bad/two_parents.urdf"),
               "two_parents.urdf:11: <joint name=\"j2\">: link 'c' already has the parent joint "
               "'j1'"));
@@ -617,7 +620,7 @@ TEST_CASE("urdf errors: the tree: two roots, a cycle, two parents, an unknown li
               "URDF"));
 }
 
-TEST_CASE("urdf errors: SRDF groups and names") {
+TEST_CASE("urdf error u10: an SRDF group naming an unknown joint, link, group; a bad chain") {
     CHECK(has(load_error("planar_arm.urdf", "bad/unknown_joint.srdf", "arm"),
               "unknown_joint.srdf:5: <group name=\"arm\">: unknown joint 'joint9'"));
     CHECK(has(load_error("planar_arm.urdf", "bad/unknown_link.srdf", "arm"),
@@ -627,15 +630,14 @@ TEST_CASE("urdf errors: SRDF groups and names") {
               "base_link 'link3'"));
     CHECK(has(load_error("planar_arm.urdf", "bad/group_cycle.srdf", "arm"),
               "<group name=\"arm\">: contains itself (through 'arm', 'arm2')"));
+}
+
+TEST_CASE("urdf error u11: the group option: not in the SRDF, no SRDF, with a joint list") {
     CHECK(has(load_error("planar_arm.urdf", "planar_arm.srdf", "legs"),
               "planar_arm.srdf: no <group name=\"legs\"> (groups: 'arm', 'shoulder', "
               "'elbow_wrist', 'nested')"));
-    CHECK(has(error_of([] {
-                  urdf_robot_options o;
-                  o.group = "hand";
-                  (void)panda(o);
-              }),
-              "panda.urdf: the planning group 'hand' has no movable joint"));
+    CHECK(has(load_error("planar_arm.urdf", std::nullopt, "arm"),
+              "urdf_robot_options: group 'arm' needs an SRDF"));
     CHECK(has(error_of([] {
                   urdf_robot_options o;
                   o.srdf = data_dir / "planar_arm.srdf";
@@ -644,8 +646,9 @@ TEST_CASE("urdf errors: SRDF groups and names") {
                   (void)planar(o);
               }),
               "urdf_robot_options: give a group or a joint list, not both"));
-    CHECK(has(load_error("planar_arm.urdf", std::nullopt, "arm"),
-              "urdf_robot_options: group 'arm' needs an SRDF"));
+}
+
+TEST_CASE("urdf error u12: disable_collisions and group_state names and values") {
     CHECK(has(load_error("planar_arm.urdf", "bad/bad_disable.srdf", "arm"),
               "bad_disable.srdf:6: <disable_collisions>: unknown link 'link9'"));
     CHECK(has(load_error("planar_arm.urdf", "bad/bad_state.srdf", "arm"),
@@ -653,64 +656,83 @@ TEST_CASE("urdf errors: SRDF groups and names") {
               "limits [-3.141592654, 3.141592654]"));
 }
 
-TEST_CASE("urdf errors: explicit joints, tip, fixed values") {
-    const auto with = [](auto&& set) {
-        urdf_robot_options o;
-        o.urdf = data_dir / "planar_arm.urdf";
-        set(o);
-        return error_of([&] { (void)load_urdf_robot(o); });
-    };
-    CHECK(has(with([](auto& o) {
+namespace {
+std::string planar_error(auto&& set) {
+    urdf_robot_options o;
+    o.urdf = data_dir / "planar_arm.urdf";
+    set(o);
+    return error_of([&] { (void)load_urdf_robot(o); });
+}
+} // namespace
+
+TEST_CASE("urdf error u13: the joint list: unknown, fixed, mimic, twice; no movable joint") {
+    CHECK(has(planar_error([](auto& o) {
                   o.joints = {"joint1", "joint9"};
               }),
               "planar_arm.urdf: joints: unknown joint 'joint9'"));
-    CHECK(has(with([](auto& o) { o.joints = {"tip_joint"}; }),
+    CHECK(has(planar_error([](auto& o) { o.joints = {"tip_joint"}; }),
               "planar_arm.urdf: joints: joint 'tip_joint' is fixed"));
-    CHECK(has(with([](auto& o) {
+    CHECK(has(planar_error([](auto& o) {
                   o.joints = {"joint1", "joint1"};
               }),
               "planar_arm.urdf: joints: joint 'joint1' is listed twice"));
-    CHECK(has(with([](auto& o) {
-                  o.fixed = {{"tip_joint", 0.0}};
-              }),
-              "fixed: joint 'tip_joint' is a fixed joint"));
-    CHECK(has(with([](auto& o) { o.tip = "hand"; }), "planar_arm.urdf: tip: unknown link 'hand'"));
-    CHECK(has(with([](auto& o) {
-                  o.fixed = {{"joint7", 0.0}};
-              }),
-              "planar_arm.urdf: fixed: unknown joint 'joint7'"));
-    CHECK(has(with([](auto& o) {
-                  o.joints = {"joint1"};
-                  o.fixed = {{"joint2", 4.0}};
-              }),
-              "planar_arm.urdf: fixed: joint 'joint2' = 4 is outside its limits [-3.141592654, "
-              "3.141592654]"));
-    CHECK(has(with([](auto& o) {
-                  o.fixed = {{"joint2", 0.0}};
-              }),
-              "fixed: joint 'joint2' is in the planning group"));
     urdf_robot_options m;
     m.urdf = data_dir / "mixed_joints.urdf";
     m.package_path = {data_dir / "pkgroot"};
     m.joints = {"follow"};
     CHECK(has(error_of([&] { (void)load_urdf_robot(m); }),
               "joints: joint 'follow' mimics 'spin' (plan that one)"));
+    CHECK(has(error_of([] {
+                  urdf_robot_options o;
+                  o.group = "hand";
+                  (void)panda(o);
+              }),
+              "panda.urdf: the planning group 'hand' has no movable joint"));
 }
 
-TEST_CASE("urdf errors: meshes: missing (every path tried), malformed, bad scale") {
+TEST_CASE("urdf error u14: an unknown tip link") {
+    CHECK(has(planar_error([](auto& o) { o.tip = "hand"; }),
+              "planar_arm.urdf: tip: unknown link 'hand'"));
+}
+
+TEST_CASE("urdf error u15: fixed values: unknown, fixed or planned joint, out of limits") {
+    CHECK(has(planar_error([](auto& o) {
+                  o.fixed = {{"joint7", 0.0}};
+              }),
+              "planar_arm.urdf: fixed: unknown joint 'joint7'"));
+    CHECK(has(planar_error([](auto& o) {
+                  o.fixed = {{"tip_joint", 0.0}};
+              }),
+              "fixed: joint 'tip_joint' is a fixed joint"));
+    CHECK(has(planar_error([](auto& o) {
+                  o.fixed = {{"joint2", 0.0}};
+              }),
+              "fixed: joint 'joint2' is in the planning group"));
+    CHECK(has(planar_error([](auto& o) {
+                  o.joints = {"joint1"};
+                  o.fixed = {{"joint2", 4.0}};
+              }),
+              "planar_arm.urdf: fixed: joint 'joint2' = 4 is outside its limits [-3.141592654, "
+              "3.141592654]"));
+}
+
+TEST_CASE("urdf error u16: a collision mesh not found: every path tried, in order") {
     const std::string missing = load_error("bad/missing_mesh.urdf");
+    CHECK(has(missing, "pcaprm: i/o error: "));
     CHECK(has(missing, "missing_mesh.urdf:4: <link name=\"a\"> <collision>: mesh "
                        "'package://nowhere/meshes/gone.obj' not found; tried: "));
     CHECK(has(missing, (data_dir / "bad" / "meshes" / "gone.obj").string() + ", " +
                            (data_dir / "meshes" / "gone.obj").string() + ", " +
                            (data_dir / "bad" / "nowhere" / "meshes" / "gone.obj").string()));
+}
+
+TEST_CASE("urdf error u17: a malformed collision mesh") {
     CHECK(has(load_error("bad/bad_mesh.urdf"),
               "bad_mesh.urdf:4: <link name=\"a\"> <collision>: mesh 'broken.obj': "));
     CHECK(has(load_error("bad/bad_mesh.urdf"), "broken.obj:4: face index 9 out of range"));
-    for (const char* f : {"bad/zero_scale.urdf", "bad/negative_scale.urdf", "bad/nan_scale.urdf"})
-        CHECK(has(load_error(f), ":4: <link name=\"a\"> <collision> <mesh>: scale must be 1 or 3 "
-                                 "finite numbers > 0, got '"));
-    CHECK(has(load_error("bad/zero_scale.urdf"), "got '1 0 1'"));
+}
+
+TEST_CASE("urdf error u17a: a collision without geometry, an unknown one, an unreadable size") {
     CHECK(has(load_error("bad/no_geometry.urdf"),
               "no_geometry.urdf:4: <link name=\"a\"> <collision>: no <geometry> with a box, "
               "cylinder, sphere or mesh"));
@@ -720,7 +742,66 @@ TEST_CASE("urdf errors: meshes: missing (every path tried), malformed, bad scale
     CHECK(has(load_error("bad/box_two_numbers.urdf"),
               "box_two_numbers.urdf:4: <link name=\"a\"> <collision>: <box> needs size = 3 "
               "numbers, got '0.1 0.2'"));
+}
+
+TEST_CASE("urdf error u18: a zero, negative or NaN mesh scale; a zero box side") {
+    for (const char* f : {"bad/zero_scale.urdf", "bad/negative_scale.urdf", "bad/nan_scale.urdf"})
+        CHECK(has(load_error(f), ":4: <link name=\"a\"> <collision> <mesh>: scale must be 1 or 3 "
+                                 "finite numbers > 0, got '"));
+    CHECK(has(load_error("bad/zero_scale.urdf"), "got '1 0 1'"));
+    CHECK(has(load_error("bad/negative_scale.urdf"), "got '-1'"));
+    CHECK(has(load_error("bad/nan_scale.urdf"), "got 'nan 1 1'"));
     CHECK(has(load_error("bad/zero_box.urdf"),
               "zero_box.urdf:3: <link name=\"a\"> <collision>: <box size> must be finite and > 0, "
               "got 0"));
+}
+
+TEST_CASE("urdf error u19: a configuration of the wrong dimension") {
+    const auto arm = planar();
+    urdf_robot::frames_type f;
+    CHECK(has(error_of([&] { arm.link_frames(Eigen::Vector2d(0, 0), f); }),
+              "pcaprm: dimension mismatch: robot 'planar_arm': configuration has dimension 2, "
+              "expected 3"));
+    CHECK(has(error_of([&] { (void)arm.tip_pose(Eigen::VectorXd::Zero(4)); }),
+              "configuration has dimension 4, expected 3"));
+}
+
+TEST_CASE("urdf error u20: IK options out of range; a NaN target, a seed of the wrong size") {
+    const auto arm = planar();
+    std::mt19937_64 rng(1);
+    const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+    robots::ik_options bad;
+    bad.max_iterations = 0;
+    CHECK(has(error_of([&] { (void)robots::solve_tip(arm, zero, std::nullopt, zero, rng, bad); }),
+              "ik_options::max_iterations must be in [1, 1000000], got 0"));
+    bad = {};
+    bad.position_tolerance = 0.0;
+    CHECK(has(error_of([&] { (void)robots::solve_tip(arm, zero, std::nullopt, zero, rng, bad); }),
+              "ik_options::position_tolerance must be > 0"));
+    CHECK(has(error_of([&] {
+                  (void)robots::solve_tip(arm, Eigen::Vector3d(NAN, 0, 0), std::nullopt, zero, rng);
+              }),
+              "pcaprm: not finite: IK target position contains NaN or Inf"));
+    CHECK(has(error_of([&] {
+                  (void)robots::solve_tip(arm, zero, std::nullopt, Eigen::Vector2d::Zero(), rng);
+              }),
+              "IK seed has dimension 2, expected 3"));
+}
+
+TEST_CASE("urdf error u21: an unknown named state") {
+    urdf_robot_options o;
+    o.srdf = data_dir / "planar_arm.srdf";
+    o.group = "arm";
+    const auto arm = planar(o);
+    CHECK(has(error_of([&] { (void)arm.named_state("down"); }),
+              "robot 'planar_arm': unknown named state 'down' (known: 'up')"));
+}
+
+TEST_CASE("urdf error u22: a target out of reach is no error: nullopt") {
+    const auto p = panda();
+    std::mt19937_64 rng(4);
+    const Eigen::VectorXd ready = p.named_state("ready");
+    CHECK_FALSE(robots::solve_tip(p, Eigen::Vector3d(5, 0, 0), std::nullopt, ready, rng));
+    const robots::tip_position_lift lift{std::make_shared<const urdf_robot>(p)};
+    CHECK_FALSE(lift(Eigen::Vector3d(5, 0, 0), ready, rng));
 }
