@@ -21,7 +21,7 @@
 
 namespace pcaprm::apps {
 
-namespace detail {
+namespace file_detail {
 [[nodiscard]] inline std::filesystem::path folder_of(const std::filesystem::path& file) {
     const auto parent = file.parent_path();
     return parent.empty() ? std::filesystem::path(".") : parent;
@@ -29,13 +29,13 @@ namespace detail {
 [[noreturn]] inline void io_failure(const std::string& what, int err) {
     throw error(errc::io_error, what + ": " + std::strerror(err));
 }
-} // namespace detail
+} // namespace file_detail
 
 // Call before the work that produces the file: the folder must exist and be writable, and the
 // target must not be a folder. Throws errc::io_error naming the path.
 inline void check_output_file(const std::filesystem::path& file) {
     if (file.empty()) throw error(errc::io_error, "output file name is empty");
-    const auto folder = detail::folder_of(file);
+    const auto folder = file_detail::folder_of(file);
     std::error_code ec;
     if (!std::filesystem::is_directory(folder, ec))
         throw error(errc::io_error, "cannot write " + file.string() + ": folder " +
@@ -43,7 +43,7 @@ inline void check_output_file(const std::filesystem::path& file) {
     if (std::filesystem::is_directory(file, ec))
         throw error(errc::io_error, "cannot write " + file.string() + ": it is a folder");
     if (::access(folder.c_str(), W_OK) != 0)
-        detail::io_failure("cannot write " + file.string() + " (folder " + folder.string() + ")",
+        file_detail::io_failure("cannot write " + file.string() + " (folder " + folder.string() + ")",
                            errno);
 }
 
@@ -51,14 +51,14 @@ inline void check_output_file(const std::filesystem::path& file) {
 inline void write_file_atomically(const std::filesystem::path& file, std::string_view content) {
     check_output_file(file);
     std::string tmp =
-        (detail::folder_of(file) / ("." + file.filename().string() + ".tmp-XXXXXX")).string();
+        (file_detail::folder_of(file) / ("." + file.filename().string() + ".tmp-XXXXXX")).string();
     const int fd = ::mkstemp(tmp.data());
-    if (fd < 0) detail::io_failure("cannot create a temporary file for " + file.string(), errno);
+    if (fd < 0) file_detail::io_failure("cannot create a temporary file for " + file.string(), errno);
     const auto fail = [&](const std::string& what) {
         const int err = errno;
         ::close(fd);
         ::unlink(tmp.c_str());
-        detail::io_failure(what + " " + file.string(), err);
+        file_detail::io_failure(what + " " + file.string(), err);
     };
     // Keep an existing file's permissions; a new one gets 0666 minus the umask, as open(2) would.
     struct stat st {};
@@ -81,12 +81,12 @@ inline void write_file_atomically(const std::filesystem::path& file, std::string
     if (::close(fd) != 0) {
         const int err = errno;
         ::unlink(tmp.c_str());
-        detail::io_failure("cannot close " + file.string(), err);
+        file_detail::io_failure("cannot close " + file.string(), err);
     }
     if (::rename(tmp.c_str(), file.c_str()) != 0) {
         const int err = errno;
         ::unlink(tmp.c_str());
-        detail::io_failure("cannot rename the temporary file onto " + file.string(), err);
+        file_detail::io_failure("cannot rename the temporary file onto " + file.string(), err);
     }
 }
 

@@ -51,7 +51,7 @@ namespace pcaprm::collision {
 using robots::link_model;
 using robots::link_count_of;
 
-namespace detail {
+namespace fcl_detail {
 
 [[nodiscard]] inline std::shared_ptr<fcl::CollisionGeometryd> make_geometry(const primitive& p) {
     const auto& s = p.size;
@@ -211,7 +211,7 @@ struct placed {
     return segment_distance2(a.p0, a.p1, b.p0, b.p1) <= rr * rr;
 }
 
-} // namespace detail
+} // namespace fcl_detail
 
 // ---------------------------------------------------------------------------------------------
 // The checker
@@ -319,7 +319,7 @@ public:
         for (const auto& pr : pairs_) {
             const auto& a = robot_[pr.i];
             const auto& b = pr.scene ? scene_[pr.j] : robot_[pr.j];
-            if (detail::aabb_gap(a, b) >= best.distance) continue;
+            if (fcl_detail::aabb_gap(a, b) >= best.distance) continue;
             double d = 0.0;
             fcl::CollisionResultd cres;
             if (fcl::collide(a.geometry.get(), a.tf, b.geometry.get(), b.tf, creq, cres) > 0) {
@@ -354,9 +354,9 @@ private:
         bool scene;
     };
 
-    [[nodiscard]] static detail::placed make_placed(const primitive& p) {
-        detail::placed s;
-        s.geometry = detail::make_geometry(p);
+    [[nodiscard]] static fcl_detail::placed make_placed(const primitive& p) {
+        fcl_detail::placed s;
+        s.geometry = fcl_detail::make_geometry(p);
         s.kind = p.kind;
         s.size = p.size;
         s.offset = p.offset;
@@ -375,7 +375,7 @@ private:
     [[nodiscard]] bool collides(const shape_pair& pr) {
         const auto& a = robot_[pr.i];
         const auto& b = pr.scene ? scene_[pr.j] : robot_[pr.j];
-        if (!detail::may_touch(a, b)) return false;
+        if (!fcl_detail::may_touch(a, b)) return false;
         result_.clear();
         return fcl::collide(a.geometry.get(), a.tf, b.geometry.get(), b.tf, request_, result_) > 0;
     }
@@ -383,11 +383,11 @@ private:
     Model model_;
     std::size_t link_count_ = 0;
     frames_type frames_{};
-    std::vector<detail::placed> robot_;
+    std::vector<fcl_detail::placed> robot_;
     std::vector<std::size_t> robot_link_;
     std::vector<Eigen::Isometry3d> robot_offset_;
     std::vector<std::string> robot_name_;
-    std::vector<detail::placed> scene_;
+    std::vector<fcl_detail::placed> scene_;
     std::vector<std::string> scene_name_; // owned: scene names may come from a file
     std::vector<shape_pair> pairs_;
     fcl::CollisionRequestd request_;

@@ -1,10 +1,10 @@
 #pragma once
-// The adaptive PCA sampler (Algorithm 1) inside OMPL 1.5 (component pcaprm::ompl).
+// The adaptive PCA sampler (Algorithm 1) inside OMPL 1.5 (CMake component pcaprm::ompl, namespace pcaprm::ompl_bridge).
 //
 //   namespace ob = ompl::base;
-//   pcaprm::ompl::pca_sampler_options opt;
+//   pcaprm::ompl_bridge::pca_sampler_options opt;
 //   opt.goal = goal_vector;                          // S starts as free samples near the goal
-//   si->setValidStateSamplerAllocator(pcaprm::ompl::pca_valid_state_sampler_allocator(opt));
+//   si->setValidStateSamplerAllocator(pcaprm::ompl_bridge::pca_valid_state_sampler_allocator(opt));
 //   ompl::geometric::PRM prm(si);                    // any planner that uses valid samplers
 //
 // pca_valid_state_sampler (an ob::ValidStateSampler) draws from V_S with probability
@@ -33,7 +33,7 @@
 #include "../sampling/adaptive_pca_sampler.hpp"
 #include "../space/box_space.hpp"
 
-namespace pcaprm::ompl {
+namespace pcaprm::ompl_bridge {
 
 namespace ob = ::ompl::base;
 
@@ -41,7 +41,7 @@ namespace ob = ::ompl::base;
 [[nodiscard]] inline std::size_t real_vector_dimension(const ob::StateSpace& space) {
     if (dynamic_cast<const ob::RealVectorStateSpace*>(&space) == nullptr)
         throw error(errc::invalid_parameter,
-                    "pcaprm::ompl needs an ompl::base::RealVectorStateSpace, got '" +
+                    "pcaprm::ompl_bridge needs an ompl::base::RealVectorStateSpace, got '" +
                         space.getName() + "'");
     return space.getDimension();
 }
@@ -241,4 +241,4 @@ pca_state_sampler_allocator(std::shared_ptr<adaptive_pca_sampler<>> vs,
     };
 }
 
-} // namespace pcaprm::ompl
+} // namespace pcaprm::ompl_bridge

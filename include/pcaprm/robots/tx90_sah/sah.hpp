@@ -37,35 +37,35 @@ inline constexpr std::size_t thumb_rotation = 0;
 }
 
 // Limits, Kautham TX90_RHand.dh.
-namespace detail {
+namespace sah_detail {
 inline constexpr double base_lo = -15.0 * deg, base_hi = 15.0 * deg;
 inline constexpr double prox_lo = -75.0 * deg, prox_hi = 4.0 * deg;
 inline constexpr double med_lo = -75.0 * deg, med_hi = -4.0 * deg; // Med and Dist alike
-} // namespace detail
+} // namespace sah_detail
 
 inline constexpr std::array<double, joint_count> lower{
     -90.0 * deg,                                                       // Thumb (palm rotation)
-    detail::base_lo, detail::prox_lo, detail::med_lo, detail::med_lo,  // Thumb
-    detail::base_lo, detail::prox_lo, detail::med_lo, detail::med_lo,  // Index
-    detail::base_lo, detail::prox_lo, detail::med_lo, detail::med_lo,  // Mid
-    detail::base_lo, detail::prox_lo, detail::med_lo, detail::med_lo}; // Ring
+    sah_detail::base_lo, sah_detail::prox_lo, sah_detail::med_lo, sah_detail::med_lo,  // Thumb
+    sah_detail::base_lo, sah_detail::prox_lo, sah_detail::med_lo, sah_detail::med_lo,  // Index
+    sah_detail::base_lo, sah_detail::prox_lo, sah_detail::med_lo, sah_detail::med_lo,  // Mid
+    sah_detail::base_lo, sah_detail::prox_lo, sah_detail::med_lo, sah_detail::med_lo}; // Ring
 inline constexpr std::array<double, joint_count> upper{0.0,            // Thumb (palm rotation)
-                                                       detail::base_hi,
-                                                       detail::prox_hi,
-                                                       detail::med_hi,
-                                                       detail::med_hi, // Thumb
-                                                       detail::base_hi,
-                                                       detail::prox_hi,
-                                                       detail::med_hi,
-                                                       detail::med_hi, // Index
-                                                       detail::base_hi,
-                                                       detail::prox_hi,
-                                                       detail::med_hi,
-                                                       detail::med_hi, // Mid
-                                                       detail::base_hi,
-                                                       detail::prox_hi,
-                                                       detail::med_hi,
-                                                       detail::med_hi}; // Ring
+                                                       sah_detail::base_hi,
+                                                       sah_detail::prox_hi,
+                                                       sah_detail::med_hi,
+                                                       sah_detail::med_hi, // Thumb
+                                                       sah_detail::base_hi,
+                                                       sah_detail::prox_hi,
+                                                       sah_detail::med_hi,
+                                                       sah_detail::med_hi, // Index
+                                                       sah_detail::base_hi,
+                                                       sah_detail::prox_hi,
+                                                       sah_detail::med_hi,
+                                                       sah_detail::med_hi, // Mid
+                                                       sah_detail::base_hi,
+                                                       sah_detail::prox_hi,
+                                                       sah_detail::med_hi,
+                                                       sah_detail::med_hi}; // Ring
 
 // ---------------------------------------------------------------------------------------------
 // Control mapping, Kautham TX90_6dof_RHand_thumb4PMD.cntr:
@@ -147,7 +147,7 @@ inline constexpr double med_a = 0.0678; // proximal phalanx length
 inline constexpr double dist_a = 0.030; // middle phalanx length
 inline constexpr double dist_theta_offset = -90.0 * deg;
 
-namespace detail {
+namespace sah_detail {
 
 [[nodiscard]] inline Eigen::Isometry3d mount_transform(const mount& m) noexcept {
     Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
@@ -159,7 +159,7 @@ namespace detail {
 
 using robots::modified_dh; // robots/modified_dh.hpp
 
-} // namespace detail
+} // namespace sah_detail
 
 // Link frames in world given the palm frame in world: frames[0] = thumb module (after the Thumb
 // joint), then Base, Prox, Med, Dist of Thumb (1..4), Index (5..8), Mid (9..12), Ring (13..16).
@@ -168,17 +168,17 @@ using robots::modified_dh; // robots/modified_dh.hpp
 inline void hand_frames(const Eigen::Isometry3d& palm, const joints& q,
                         std::array<Eigen::Isometry3d, joint_count>& frames) noexcept {
     frames[0] =
-        palm * detail::mount_transform(thumb_module) * detail::modified_dh(0.0, 0.0, q(0), 0.0);
+        palm * sah_detail::mount_transform(thumb_module) * sah_detail::modified_dh(0.0, 0.0, q(0), 0.0);
     for (std::size_t f = 0; f < finger_count; ++f) {
         const std::size_t j = 1 + 4 * f;
         const auto k = static_cast<Eigen::Index>(j);
         const Eigen::Isometry3d& parent = f == thumb_finger ? frames[0] : palm;
-        frames[j] = parent * detail::mount_transform(finger_mount[f]) *
-                    detail::modified_dh(0.0, 0.0, q(k), 0.0);
-        frames[j + 1] = frames[j] * detail::modified_dh(prox_alpha, 0.0, q(k + 1), 0.0);
-        frames[j + 2] = frames[j + 1] * detail::modified_dh(0.0, med_a, q(k + 2), 0.0);
+        frames[j] = parent * sah_detail::mount_transform(finger_mount[f]) *
+                    sah_detail::modified_dh(0.0, 0.0, q(k), 0.0);
+        frames[j + 1] = frames[j] * sah_detail::modified_dh(prox_alpha, 0.0, q(k + 1), 0.0);
+        frames[j + 2] = frames[j + 1] * sah_detail::modified_dh(0.0, med_a, q(k + 2), 0.0);
         frames[j + 3] =
-            frames[j + 2] * detail::modified_dh(0.0, dist_a, dist_theta_offset + q(k + 3), 0.0);
+            frames[j + 2] * sah_detail::modified_dh(0.0, dist_a, dist_theta_offset + q(k + 3), 0.0);
     }
 }
 

@@ -68,7 +68,7 @@ inline constexpr double c1 = 0.478, c2 = 0.425, c3 = 0.425, c4 = 0.100;
     return true;
 }
 
-namespace detail {
+namespace tx90_detail {
 
 using robots::modified_dh; // robots/modified_dh.hpp
 
@@ -78,7 +78,7 @@ using robots::modified_dh; // robots/modified_dh.hpp
     return x <= -std::numbers::pi ? x + 2.0 * std::numbers::pi : x;
 }
 
-} // namespace detail
+} // namespace tx90_detail
 
 // Frames after joints 1..6 in world coordinates; frames[5] is the flange.
 inline void forward_kinematics(const vector6& q, const Eigen::Isometry3d& base,
@@ -86,7 +86,7 @@ inline void forward_kinematics(const vector6& q, const Eigen::Isometry3d& base,
     Eigen::Isometry3d t = base;
     for (std::size_t i = 0; i < joint_count; ++i) {
         const dh_row& r = dh[i];
-        t = t * detail::modified_dh(r.alpha, r.a, r.theta_offset + q(static_cast<Eigen::Index>(i)),
+        t = t * tx90_detail::modified_dh(r.alpha, r.a, r.theta_offset + q(static_cast<Eigen::Index>(i)),
                                     r.d);
         frames[i] = t;
     }
@@ -150,7 +150,7 @@ struct ik_result {
     }
 };
 
-namespace detail {
+namespace tx90_detail {
 
 // Slack for solutions that sit on a joint limit or a reachability boundary up to rounding.
 inline constexpr double limit_slack = 1e-12;
@@ -255,7 +255,7 @@ static_assert(opw::a2 == 0.0 && opw::c2 == opw::c3);
     return best;
 }
 
-} // namespace detail
+} // namespace tx90_detail
 
 // All 8 candidate solutions for a flange pose in world (base = world pose of the robot base).
 // Joint 4 and 6 values are wrapped to (-pi, pi] (always within their +-270 deg range); at a wrist
@@ -268,13 +268,13 @@ static_assert(opw::a2 == 0.0 && opw::c2 == opw::c3);
     for (int i = 0; i < branch_count; ++i) {
         const auto k = static_cast<std::size_t>(i);
         vector6& q = res.q[k];
-        if (!detail::solve_local(local, branch::from_index(i), 0.0, q)) {
+        if (!tx90_detail::solve_local(local, branch::from_index(i), 0.0, q)) {
             q.setZero();
             res.solution[k] = solution_status::unreachable;
             continue;
         }
         any_reachable = true;
-        const bool ok = detail::clamp_to_limits(q);
+        const bool ok = tx90_detail::clamp_to_limits(q);
         any_ok = any_ok || ok;
         res.solution[k] = ok ? solution_status::ok : solution_status::out_of_limits;
     }
@@ -292,10 +292,10 @@ static_assert(opw::a2 == 0.0 && opw::c2 == opw::c3);
                                                          const vector6& q_reference) noexcept {
     const Eigen::Isometry3d local = base.inverse(Eigen::Isometry) * pose_in_world;
     vector6 q;
-    if (!detail::solve_local(local, br, q_reference(3), q)) return std::nullopt;
-    q(3) = detail::nearest_representative(q(3), q_reference(3), 3);
-    q(5) = detail::nearest_representative(q(5), q_reference(5), 5);
-    if (!detail::clamp_to_limits(q)) return std::nullopt;
+    if (!tx90_detail::solve_local(local, br, q_reference(3), q)) return std::nullopt;
+    q(3) = tx90_detail::nearest_representative(q(3), q_reference(3), 3);
+    q(5) = tx90_detail::nearest_representative(q(5), q_reference(5), 5);
+    if (!tx90_detail::clamp_to_limits(q)) return std::nullopt;
     return q;
 }
 
