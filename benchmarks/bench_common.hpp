@@ -84,7 +84,7 @@ template <class Rng>
 [[nodiscard]] pcaprm::plan_result<configuration>
 plan_grasp_timed(const pcaprm::tasks::task& t, pcaprm::apps::sampler_kind kind, Rng& rng,
                  const pcaprm::apps::grasp_options& o, double& collision_s) {
-    auto base = pcaprm::robots::make_tx90_sah_checker(t, o.level);
+    auto base = pcaprm::apps::make_tx90_sah_checker(t, o.level);
     timed_checker<decltype(base)> checker{&base};
     auto r = pcaprm::apps::plan_grasp(checker, t, kind, rng, o);
     collision_s = checker.seconds;
@@ -204,16 +204,16 @@ template <class T>
         return "INTEGER";
 }
 
-// The options of a job: its profile for its task and sampler, then its --set overrides, then
-// the effective k_VS, k_MS and budget it records.
+// The options of a job: its profile for its task and sampler, the task file's rows for that
+// profile (planner.profiles) and settings, then its --set overrides.
 [[nodiscard]] inline pcaprm::apps::grasp_options job_options(const job& j) {
     using namespace pcaprm::apps;
-    const auto task = load_task(j.task);
+    const auto scene = load_task_scene(j.task);
     const auto kind = sampler_kind_from_name(j.sampler);
     const auto profile = grasp_profile_from_name(j.profile);
     if (!kind) throw std::invalid_argument("unknown sampler " + j.sampler);
     if (!profile) throw std::invalid_argument("unknown profile " + j.profile);
-    return options_with_settings(*profile, task, *kind, j.settings);
+    return options_with_settings(*profile, scene, *kind, j.settings);
 }
 
 // A job with its effective k_VS, k_MS and budget filled in from its options; explicit values
@@ -624,6 +624,8 @@ inline void add_run_options(CLI::App& app, run_options& o, const char* ompl_log_
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
         return app.exit(e);
+    } catch (const CLI::Success&) { // --list-settings (CallForHelp is a Success too)
+        return 0;
     } catch (const CLI::ParseError& e) {
         (void)app.exit(e);
         return 2;

@@ -37,28 +37,6 @@ using path_type = std::vector<configuration>;
 // Each try costs up to one motion check: above this, --smooth is a typo, not a request.
 constexpr std::uint64_t max_smooth_tries = 1'000'000;
 
-// Random shortcutting: `tries` times pick two waypoints i < j - 1 and replace the waypoints
-// between them by the straight segment if it is collision-free at `resolution`.
-template <class Rng>
-std::size_t shortcut(path_type& path, const pcaprm::tasks::task& t,
-                     pcaprm::robots::self_collision level, double resolution, int tries, Rng& rng) {
-    const auto space = pcaprm::box_space<tx90_sah::dimension>::unit_cube();
-    auto checker = pcaprm::robots::make_tx90_sah_checker(t, level);
-    pcaprm::discrete_motion_validator motion(space, checker, resolution);
-    std::size_t applied = 0;
-    for (int k = 0; k < tries && path.size() > 2; ++k) {
-        std::uniform_int_distribution<std::size_t> pick(0, path.size() - 1);
-        std::size_t i = pick(rng), j = pick(rng);
-        if (i > j) std::swap(i, j);
-        if (j < i + 2) continue;
-        if (!motion.is_valid(path[i], path[j])) continue;
-        path.erase(path.begin() + static_cast<std::ptrdiff_t>(i) + 1,
-                   path.begin() + static_cast<std::ptrdiff_t>(j));
-        ++applied;
-    }
-    return applied;
-}
-
 nlohmann::json vec_json(const auto& v, double scale = 1.0) {
     nlohmann::json a = nlohmann::json::array();
     for (Eigen::Index i = 0; i < v.size(); ++i)
@@ -69,7 +47,7 @@ nlohmann::json vec_json(const auto& v, double scale = 1.0) {
 nlohmann::json path_json(const pcaprm::tasks::task& t, const path_type& path,
                          const std::string& sampler, std::uint64_t seed, const char* level) {
     constexpr double rad2deg = 180.0 / 3.14159265358979323846;
-    const tx90_sah model = pcaprm::robots::make_tx90_sah(t);
+    const tx90_sah model = pcaprm::apps::make_tx90_sah(t);
     nlohmann::json j;
     j["task"] = std::string(t.name);
     j["sampler"] = sampler;
@@ -165,19 +143,16 @@ int main(int argc, char** argv) {
     std::optional<tx90_sah_checker> checker; // built once: the start/goal check, then planning
     try {
         app.parse(argc, argv);
-        std::vector<std::string> all_settings;
-        // A shipped task is a scene file too: one code path.
+        // A shipped task is a scene file too: one code path. The options: the profile's rows,
+        // the file's rows for that profile (planner.profiles), its planner.settings, then --set
+        // and the shortcut flags.
         auto scene = scene_path.empty() ? pcaprm::apps::load_task_scene(task_name)
                                         : pcaprm::apps::load_scene(scene_path);
+        if (scene.profile && profile_option->count() == 0) profile_name = *scene.profile;
+        opt = pcaprm::apps::options_with_settings(*grasp_profile_from_name(profile_name), scene,
+                                                  *sampler_kind_from_name(sampler_name), settings);
         task = std::move(scene.task);
         task_name = task.name;
-        if (scene.profile && profile_option->count() == 0) profile_name = *scene.profile;
-        for (const auto& x : scene.settings)
-            all_settings.push_back(x);
-        all_settings.insert(all_settings.end(), settings.begin(), settings.end());
-        opt = pcaprm::apps::options_with_settings(*grasp_profile_from_name(profile_name), task,
-                                                  *sampler_kind_from_name(sampler_name),
-                                                  all_settings);
         opt.level = *self_collision_from_name(level_name);
         // A colliding start or goal is named now, with what it collides with.
         checker.emplace(make_tx90_sah_checker(task, opt.level));
@@ -195,6 +170,8 @@ int main(int argc, char** argv) {
         if (!viewer_file.empty()) pcaprm::apps::check_output_file(viewer_file);
     } catch (const CLI::CallForHelp& e) {
         return app.exit(e);
+    } catch (const CLI::Success&) { // --list-settings (CallForHelp is a Success too)
+        return 0;
     } catch (const CLI::ParseError& e) {
         (void)app.exit(e);
         return 2;
@@ -234,7 +211,8 @@ int main(int argc, char** argv) {
             // Shortcuts are checked in control space, at the planning step or 0.005, the finer.
             const double step =
                 opt.metric == edge_metric::controls ? std::min(opt.prm.resolution, 0.005) : 0.005;
-            const std::size_t applied = shortcut(path, task, opt.level, step, smooth, rng);
+            const std::size_t applied = pcaprm::apps::shortcut(path, task, opt.level, step,
+                                                               static_cast<std::size_t>(smooth), rng);
             std::printf("smoothing: %d tries, %zu shortcuts, %zu waypoints, length %.4f -> %.4f\n",
                         smooth, applied, path.size(), raw, path_length(path));
         }

@@ -23,7 +23,7 @@ if(PCAPRM_WITH_FCL)
   # The application layer: profiles, settings, scene files (reads data/tasks of the source tree).
   find_package(nlohmann_json 3 REQUIRED)
   pcaprm_add_test(test_profiles SOURCES test_profiles.cpp test_scene_file.cpp test_view_file.cpp
-                  LIBS pcaprm::pcaprm nlohmann_json::nlohmann_json)
+                  LIBS pcaprm::pcaprm nlohmann_json::nlohmann_json CLI11::CLI11)
   target_compile_definitions(test_profiles PRIVATE PCAPRM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 

@@ -6,7 +6,11 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
+#include <map>
 #include <memory>
+#include <set>
+#include <string>
+#include <vector>
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/PlannerTerminationCondition.h>
@@ -49,7 +53,7 @@ struct slot_problem {
         auto c = checks;
         si->setStateValidityChecker([w, c](const ob::State* s) {
             ++*c;
-            return w.is_valid(pcaprm::ompl::to_eigen(s, D));
+            return w.is_valid(pcaprm::ompl_bridge::to_eigen(s, D));
         });
         si->setStateValidityCheckingResolution(0.005 / std::sqrt(double(D))); // of the extent
         si->setup();
@@ -60,18 +64,18 @@ struct slot_problem {
 TEST_CASE("OMPL adapters: conversions, bounds, and only valid states from the PCA sampler") {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     slot_problem p;
-    const auto box = pcaprm::ompl::make_box_space(p.space->getBounds());
+    const auto box = pcaprm::ompl_bridge::make_box_space(p.space->getBounds());
     CHECK(box.dim() == D);
-    pcaprm::ompl::pca_sampler_options opt;
+    pcaprm::ompl_bridge::pca_sampler_options opt;
     opt.goal = p.world.goal();
-    pcaprm::ompl::pca_valid_state_sampler vss(p.si.get(), opt);
+    pcaprm::ompl_bridge::pca_valid_state_sampler vss(p.si.get(), opt);
     CHECK(vss.pca().ready());
     ob::ScopedState<> s(p.space);
     int got = 0;
     for (int i = 0; i < 300; ++i)
         if (vss.sample(s.get())) {
             ++got;
-            CHECK(p.world.is_valid(pcaprm::ompl::to_eigen(s.get(), D)));
+            CHECK(p.world.is_valid(pcaprm::ompl_bridge::to_eigen(s.get(), D)));
             CHECK(p.space->satisfiesBounds(s.get()));
         }
     CHECK(got == 300);
@@ -83,15 +87,15 @@ TEST_CASE("OMPL adapters: conversions, bounds, and only valid states from the PC
         q[i % D] += 0.001 * (i + 1);
         vs->add(q);
     }
-    pcaprm::ompl::pca_state_sampler ss(p.space.get(), vs, 1.0);
+    pcaprm::ompl_bridge::pca_state_sampler ss(p.space.get(), vs, 1.0);
     for (int i = 0; i < 100; ++i) {
         ss.sampleUniform(s.get());
         CHECK(p.space->satisfiesBounds(s.get()));
-        CHECK(vs->box().contains(pcaprm::ompl::to_eigen(s.get(), D)));
+        CHECK(vs->box().contains(pcaprm::ompl_bridge::to_eigen(s.get(), D)));
     }
     // Bad options name the problem.
     opt.goal = Eigen::VectorXd::Zero(3);
-    CHECK_THROWS_WITH_AS(pcaprm::ompl::pca_valid_state_sampler(p.si.get(), opt),
+    CHECK_THROWS_WITH_AS(pcaprm::ompl_bridge::pca_valid_state_sampler(p.si.get(), opt),
                          doctest::Contains("goal has dimension 3"), pcaprm::error);
 }
 
@@ -106,15 +110,15 @@ TEST_CASE("OMPL's PRM on the 6-D slot: the PCA sampler raises success at a fixed
         for (int run = 0; run < runs; ++run) {
             slot_problem p;
             if (pca) {
-                pcaprm::ompl::pca_sampler_options opt;
+                pcaprm::ompl_bridge::pca_sampler_options opt;
                 opt.goal = p.world.goal();
                 p.si->setValidStateSamplerAllocator(
-                    pcaprm::ompl::pca_valid_state_sampler_allocator(opt));
+                    pcaprm::ompl_bridge::pca_valid_state_sampler_allocator(opt));
             }
             auto pdef = std::make_shared<ob::ProblemDefinition>(p.si);
             ob::ScopedState<> start(p.space), goal(p.space);
-            pcaprm::ompl::to_state(p.world.start(), start.get());
-            pcaprm::ompl::to_state(p.world.goal(), goal.get());
+            pcaprm::ompl_bridge::to_state(p.world.start(), start.get());
+            pcaprm::ompl_bridge::to_state(p.world.goal(), goal.get());
             pdef->setStartAndGoalStates(start, goal);
             og::PRM prm(p.si);
             prm.setProblemDefinition(pdef);
@@ -136,8 +140,8 @@ namespace {
 std::shared_ptr<ob::ProblemDefinition> slot_query(const slot_problem& p) {
     auto pdef = std::make_shared<ob::ProblemDefinition>(p.si);
     ob::ScopedState<> start(p.space), goal(p.space);
-    pcaprm::ompl::to_state(p.world.start(), start.get());
-    pcaprm::ompl::to_state(p.world.goal(), goal.get());
+    pcaprm::ompl_bridge::to_state(p.world.start(), start.get());
+    pcaprm::ompl_bridge::to_state(p.world.goal(), goal.get());
     pdef->setStartAndGoalStates(start, goal);
     return pdef;
 }
@@ -149,7 +153,7 @@ TEST_CASE("RegionPRM as an ompl::base::Planner: solves the 6-D slot, exports its
     int solved = 0;
     for (int run = 0; run < runs; ++run) {
         slot_problem p;
-        auto planner = pcaprm::ompl::make_region_prm(p.si);
+        auto planner = pcaprm::ompl_bridge::make_region_prm(p.si);
         CHECK(planner->getName() == "RegionPRM");
         planner->parameters().max_samples = 20000; // the budget ends a run, not the clock
         const auto pdef = slot_query(p);
@@ -178,9 +182,9 @@ TEST_CASE("RegionPRM as an ompl::base::Planner: solves the 6-D slot, exports its
         CHECK(path->check());
         for (std::size_t i = 0; i + 1 < path->getStateCount(); ++i)
             CHECK(p.si->checkMotion(path->getState(i), path->getState(i + 1)));
-        CHECK((pcaprm::ompl::to_eigen(path->getState(0), D) - p.world.start()).norm() == 0.0);
+        CHECK((pcaprm::ompl_bridge::to_eigen(path->getState(0), D) - p.world.start()).norm() == 0.0);
         CHECK(
-            (pcaprm::ompl::to_eigen(path->getState(path->getStateCount() - 1), D) - p.world.goal())
+            (pcaprm::ompl_bridge::to_eigen(path->getState(path->getStateCount() - 1), D) - p.world.goal())
                 .norm() == 0.0);
     }
     MESSAGE("RegionPRM through OMPL, 6-D slot, 20,000 samples, OMPL seed " << seed << ": " << solved
@@ -191,7 +195,7 @@ TEST_CASE("RegionPRM as an ompl::base::Planner: solves the 6-D slot, exports its
 TEST_CASE("RegionPRM: the termination condition stops it; parameters; wrong spaces refused") {
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     slot_problem p;
-    auto planner = pcaprm::ompl::make_region_prm(p.si);
+    auto planner = pcaprm::ompl_bridge::make_region_prm(p.si);
     planner->setProblemDefinition(slot_query(p));
     planner->setup();
     CHECK(planner->solve(ob::plannerAlwaysTerminatingCondition()) == ob::PlannerStatus::TIMEOUT);
@@ -208,12 +212,52 @@ TEST_CASE("RegionPRM: the termination condition stops it; parameters; wrong spac
     (void)planner->params().setParam("delta_r", "-1");
     CHECK(planner->parameters().delta_r == delta_r);
     // A fixed-size planner on a space of another size.
-    CHECK_THROWS_WITH_AS((pcaprm::ompl::region_prm_planner<pcaprm::ball_regions<Eigen::Vector3d>,
+    CHECK_THROWS_WITH_AS((pcaprm::ompl_bridge::region_prm_planner<pcaprm::ball_regions<Eigen::Vector3d>,
                                                            pcaprm::pca_sampling<3>, 3>(p.si)),
                          doctest::Contains("OMPL bounds have dimension 6, expected 3"),
                          pcaprm::error);
     // Only real-vector spaces.
     auto so2 = std::make_shared<ob::SpaceInformation>(std::make_shared<ob::SO2StateSpace>());
-    CHECK_THROWS_WITH_AS(pcaprm::ompl::make_region_prm(so2),
+    CHECK_THROWS_WITH_AS(pcaprm::ompl_bridge::make_region_prm(so2),
                          doctest::Contains("RealVectorStateSpace"), pcaprm::error);
+}
+
+TEST_CASE("RegionPRM: an OMPL parameter for every registry key of region_prm_parameters") {
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    slot_problem p;
+    auto planner = pcaprm::ompl_bridge::make_region_prm(p.si);
+    std::vector<std::string> declared;
+    planner->params().getParamNames(declared);
+    std::set<std::string> expected;
+    pcaprm::apps::for_each_setting<pcaprm::apps::region_prm_options>([&](const auto& e) {
+        if (e.info.key != "resolution") expected.insert(std::string(e.info.key)); // OMPL's own
+    });
+    CHECK(std::set<std::string>(declared.begin(), declared.end()) == expected);
+    CHECK(expected.size() == 17);
+    // The registry's parsing and words: 1e1 is an integer, 1.5 is not; the old value stays.
+    CHECK(planner->params().setParam("k_vs", "1e1"));
+    CHECK(planner->parameters().k_vs == 10);
+    CHECK_FALSE(planner->params().setParam("k_vs", "1.5"));
+    CHECK(planner->parameters().k_vs == 10);
+    CHECK(planner->params().setParam("neighbours", "33"));
+    CHECK(planner->parameters().roadmap.neighbors == 33);
+    CHECK(planner->params().setParam("restart", "goal_region"));
+    CHECK(planner->parameters().restart == pcaprm::delta_m_restart::goal_region);
+    CHECK_FALSE(planner->params().setParam("restart", "sometimes"));
+    CHECK(planner->params().setParam("count_free_vs", "true"));
+    CHECK(planner->parameters().count_free_vs);
+    // validate() too: k_VS and k_MS not both 0.
+    CHECK(planner->params().setParam("k_ms", "0"));
+    CHECK_FALSE(planner->params().setParam("k_vs", "0"));
+    CHECK(planner->parameters().k_vs == 10);
+    // Values read back as the registry writes them, with OMPL's range hints.
+    std::map<std::string, std::string> values;
+    planner->params().getParams(values);
+    CHECK(values["k_vs"] == "10");
+    CHECK(values["delta_r"] == "0.15");
+    CHECK(values["restart"] == "goal_region");
+    CHECK(planner->params().getParam("k_vs")->getRangeSuggestion() == "0:1000000");
+    CHECK(planner->params().getParam("restart")->getRangeSuggestion() ==
+          "query_distance,goal_region");
+    CHECK(planner->params().getParam("goal_bias")->getRangeSuggestion() == "0.0:1.0");
 }

@@ -113,7 +113,8 @@ TEST_CASE("scene forms: degrees, quaternions, axis-angle, joint angles, planner 
     CHECK(s.profile == "paper");
     REQUIRE(s.settings.size() == 3);
     // Settings keep their values: applied on top of a profile they set what they say.
-    auto o = apps::options_with_settings(apps::grasp_profile::paper, s, apps::sampler_kind::pca, {});
+    auto o =
+        apps::options_with_settings(apps::grasp_profile::paper, s, apps::sampler_kind::pca, {});
     CHECK(o.prm.k_vs == 5);
     CHECK(o.prm.delta_r == 0.2);
     CHECK(o.prm.count_free_vs);

@@ -31,6 +31,10 @@ s = copy.deepcopy(example); s["obstacles"][0] = {"name": "m", "shape": "mesh", "
 bad.append(("mesh without a file", s))
 s = copy.deepcopy(example); s["query"]["goal"] = {"wrist": {"position": [0, 0, 1], "branch": 9}, "hand": [0.5] * 5}
 bad.append(("wrist branch 9", s))
+s = copy.deepcopy(example); s["planner"]["settings"]["colour"] = "red"; bad.append(("unknown setting", s))
+s = copy.deepcopy(example); s["planner"]["settings"]["k_vs"] = 1.5; bad.append(("k_vs 1.5", s))
+s = copy.deepcopy(example); s["planner"]["profiles"]["fast"] = {"settings": {"k_vs": 5}}; bad.append(("profile fast", s))
+s = copy.deepcopy(example); s["planner"]["profiles"]["strict"]["gaussian"] = {}; bad.append(("profile rows gaussian", s))
 for name, scene in bad:
     assert list(validator.iter_errors(scene)), f"the schema accepts a scene with a {name}"
 print(f"{len(good)} scene files follow the schema; {len(bad)} bad ones are refused")

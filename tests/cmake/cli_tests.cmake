@@ -14,20 +14,29 @@ pcaprm_cli_error(seed_negative ${_demo} "'-1' is not an integer" --seed=-1)
 pcaprm_cli_error(seed_empty ${_demo} "--seed: 1 required" --seed=)
 pcaprm_cli_error(seed_overflow ${_demo} "'18446744073709551616' is out of range" --seed 18446744073709551616)
 pcaprm_cli_error(seed_text ${_demo} "'abc' is not an integer" --seed abc)
-pcaprm_cli_error(max_samples_zero ${_demo} "'0' is out of range \\[1," --max-samples 0)
-pcaprm_cli_error(k_vs_too_large ${_demo} "'1000001' is out of range \\[0, 1000000\\]" --k-vs 1000001)
+pcaprm_cli_error(max_samples_zero ${_demo} "--max-samples: setting max_samples: '0' is not an integer in \\[1, 1000000000\\]" --max-samples 0)
+# Settings: --set, the shortcut flags and scene files share the registry's words (docs/settings.md).
+pcaprm_cli_error(k_vs_too_large ${_demo} "--k-vs: setting k_vs: '1000001' is not an integer in \\[0, 1000000\\]" --k-vs 1000001)
+pcaprm_cli_error(setting_k_vs_too_large ${_demo} "error: pcaprm: invalid parameter: setting k_vs: '1000001' is not an integer in \\[0, 1000000\\]" --set k_vs=1000001)
+pcaprm_cli_error(k_vs_not_integer ${_demo} "--k-vs: setting k_vs: '1.5' is not an integer in \\[0, 1000000\\]" --k-vs 1.5)
+pcaprm_cli_error(setting_k_vs_not_integer ${_demo} "error: pcaprm: invalid parameter: setting k_vs: '1.5' is not an integer in \\[0, 1000000\\]" --set k_vs=1.5)
+pcaprm_cli_error(delta_i_text ${_demo} "--delta-i: setting delta_i: 'abc' is not a number" --delta-i abc)
+pcaprm_cli_error(setting_delta_i_text ${_demo} "error: pcaprm: invalid parameter: setting delta_i: 'abc' is not a number" --set delta_i=abc)
+pcaprm_cli_error(baseline_unknown_name ${_demo} "--baseline: setting baseline: 'sideways' is not component_ball, authors_2013 or fixed_goal_ball" --baseline sideways)
+pcaprm_cli_error(setting_unknown_key ${_demo} "error: pcaprm: invalid parameter: unknown setting 'colour'" --set colour=red)
+pcaprm_cli_error(setting_not_key_value ${_demo} "error: pcaprm: invalid parameter: setting 'baseline' is not of the form key=value" --set baseline)
 pcaprm_cli_error(k_both_zero ${_demo} "k_VS and k_MS must be >= 0 and not both 0" --k-vs 0 --k-ms 0)
-pcaprm_cli_error(neighbors_zero ${_demo} "'0' is out of range" --neighbors 0)
+pcaprm_cli_error(neighbors_zero ${_demo} "--neighbors: setting neighbours: '0' is not an integer in \\[1, 100000\\]" --neighbors 0)
 pcaprm_cli_error(smooth_unbounded ${_demo} "'2147483647' is out of range \\[0, 1000000\\]" --smooth 2147483647)
 pcaprm_cli_error(resolution_tiny ${_demo} "max_checks_per_motion" --resolution 1e-20 --max-samples 50)
-pcaprm_cli_error(resolution_inf ${_demo} "--resolution: .inf. is not a finite number" --resolution inf)
-pcaprm_cli_error(resolution_nan ${_demo} "--resolution: .nan. is not a finite number" --resolution nan)
-pcaprm_cli_error(resolution_text ${_demo} "--resolution: .0.01m. is not a number" --resolution 0.01m)
-pcaprm_cli_error(resolution_negative ${_demo} "resolution" --resolution -0.1)
-pcaprm_cli_error(delta_r_negative ${_demo} "delta-r" --delta-r -1)
-pcaprm_cli_error(half_width_zero ${_demo} "half-width-sigmas" --half-width-sigmas 0)
-pcaprm_cli_error(setting_inf ${_demo} "delta_r" --set delta_r=inf)
-pcaprm_cli_error(setting_unknown_value ${_demo} "baseline" --set baseline=sideways)
+pcaprm_cli_error(resolution_inf ${_demo} "--resolution: setting resolution: 'inf' is not a finite number" --resolution inf)
+pcaprm_cli_error(resolution_nan ${_demo} "--resolution: setting resolution: 'nan' is not a finite number" --resolution nan)
+pcaprm_cli_error(resolution_text ${_demo} "--resolution: setting resolution: '0.01m' is not a number" --resolution 0.01m)
+pcaprm_cli_error(resolution_negative ${_demo} "--resolution: setting resolution: '-0.1' is not a finite number > 0" --resolution -0.1)
+pcaprm_cli_error(delta_r_negative ${_demo} "--delta-r: setting delta_r: '-1' is not a finite number > 0" --delta-r -1)
+pcaprm_cli_error(half_width_zero ${_demo} "--half-width-sigmas: setting half_width_sigmas: '0' is not a finite number > 0" --half-width-sigmas 0)
+pcaprm_cli_error(setting_inf ${_demo} "error: pcaprm: invalid parameter: setting delta_r: 'inf' is not a finite number" --set delta_r=inf)
+pcaprm_cli_error(setting_unknown_value ${_demo} "error: pcaprm: invalid parameter: setting baseline: 'sideways' is not component_ball, authors_2013 or fixed_goal_ball" --set baseline=sideways)
 pcaprm_cli_error(task_unknown ${_demo} "unknown task 'shelf-of-doom': no [^ ]*/data/tasks/shelf-of-doom.json \\(shipped: t-object, " --task shelf-of-doom)
 pcaprm_cli_error(profile_unknown ${_demo} "--profile" --profile fast)
 pcaprm_cli_error(out_folder_missing ${_demo} "folder [^ ]*no_such_folder does not exist"
@@ -99,7 +108,9 @@ foreach(case
     "mesh_zero_scale|mesh_zero_scale.json: /obstacles/1/scale/1: must be a finite number > 0, got 0"
     "goal_unreachable|goal_unreachable.json: /query/goal/wrist: pose unreachable by the TX90 IK: the wrist centre is out of the arm's reach"
     "init_wrist_nearest|init_wrist_nearest.json: /query/init/wrist/branch: .nearest. means nearest init: give init's branch, 0..7"
-    "bad_setting|bad_setting.json: /planner/settings/k_vs: setting k_vs: '-1' is not an integer"
+    "bad_setting|bad_setting.json: /planner/settings/k_vs: setting k_vs: '-1' is not an integer in .0, 1000000."
+    "bad_profile_setting|bad_profile_setting.json: /planner/profiles/strict/pca/k_ms: setting k_ms: '1.5' is not an integer in .0, 1000000."
+    "unknown_profile_rows|unknown_profile_rows.json: /planner/profiles/fast: unknown profile 'fast' .strict, paper, kautham-2013."
     "unknown_profile|unknown_profile.json: /planner/profile: unknown profile 'fastest'"
     "two_goal_forms|two_goal_forms.json: /query/goal: give either controls or arm_deg with hand"
     "missing_file|no_such_scene.json: cannot read the file")
@@ -122,6 +133,29 @@ if(TARGET ${_demo})
                      -DSCENE=${PROJECT_SOURCE_DIR}/data/tasks/${t}.json -DTASK=${t}
                      -P ${CMAKE_CURRENT_LIST_DIR}/scene_same_run.cmake)
   endforeach()
+endif()
+
+# A renamed copy of yellow-can (its file carries its strict tuning) plans the same run: the settings
+# travel with the file's content, not its name (seed 1; every JSON field but task and time).
+if(TARGET ${_demo})
+  add_test(NAME scene_renamed_plans_like_original_yellow-can
+           COMMAND ${CMAKE_COMMAND} -DDEMO=$<TARGET_FILE:${_demo}>
+                   -DSCENE=${PROJECT_SOURCE_DIR}/data/tasks/yellow-can.json
+                   -DWORK=${CMAKE_BINARY_DIR}/renamed-scenes
+                   -P ${CMAKE_CURRENT_LIST_DIR}/renamed_scene_same_run.cmake)
+  # An integer key takes 1e1 as it takes 10, from a flag as from --set.
+  add_test(NAME cli_integer_in_scientific_form
+           COMMAND ${_demo} --k-vs 1e1 --set k_ms=1e0 --max-samples 2e2 --seed 1)
+  set_tests_properties(cli_integer_in_scientific_form PROPERTIES
+    PASS_REGULAR_EXPRESSION "\"status\":" FAIL_REGULAR_EXPRESSION "error")
+  # --list-settings: every key of the registry, with its type and range (docs/settings.md).
+  add_test(NAME cli_list_settings COMMAND ${_demo} --list-settings)
+  set_tests_properties(cli_list_settings PROPERTIES
+    PASS_REGULAR_EXPRESSION "k_vs=VALUE +an integer in \\[0, 1000000\\].*metric=NAME +controls or joint_radians")
+endif()
+if(TARGET bench_table1)
+  add_test(NAME cli_bench_list_settings COMMAND bench_table1 --list-settings)
+  set_tests_properties(cli_bench_list_settings PROPERTIES PASS_REGULAR_EXPRESSION "neighbours=VALUE")
 endif()
 
 # --viewer-out: a consistent pcaprm-view/1 file, the same run; the browser test's input.

@@ -1,9 +1,12 @@
 #pragma once
-// The planner flags the hand-arm programs share (tx90_sah_grasp, bench_table1). Each named flag is
-// a shortcut for `--set key=value` (apps::apply_setting) and lands in one list of settings, applied
-// on top of the parameter profile: first the --set values, then the named flags. No default is
-// repeated here: what no flag sets is the profile's (apps/grasp_profiles.hpp, the one source of
-// the parameter values), and `--help` says so. Needs CLI11.
+// The planner flags the hand-arm programs share (tx90_sah_grasp, bench_table1, bench_fig6), made
+// from the settings registry (apps/settings.hpp): `--set key=value`, `--list-settings`, and a
+// shortcut flag for every entry that names one (`--k-vs` is `--set k_vs=`), checked by the same
+// rule as --set and worded alike (`--k-vs: setting k_vs: '1.5' is not an integer in [0, ...]`).
+// Every value lands in one list of settings, applied on top of the parameter profile: first the
+// --set values, then the shortcuts. No default is repeated here: what no flag sets is the
+// profile's (apps/grasp_profiles.hpp), and `--help` says so. Needs CLI11.
+#include <cstdio>
 #include <span>
 #include <string>
 #include <string_view>
@@ -13,73 +16,74 @@
 
 #include "pcaprm/apps/cli.hpp"
 #include "pcaprm/apps/grasp_profiles.hpp"
-#include "pcaprm/planner/parameters.hpp"
+#include "pcaprm/apps/settings.hpp"
 
 namespace pcaprm::apps {
 
-// A command-line flag that stands for one setting key.
-struct setting_flag {
-    std::string_view flag; // "--k-vs"
-    std::string_view key;  // "k_vs", an apply_setting key
-    std::string_view help;
-};
-
-inline constexpr setting_flag planner_flags[] = {
-    {"--k-vs", "k_vs", "Samples from V_S (or G_S) per round"},
-    {"--k-ms", "k_ms", "Samples from M_S per round"},
-    {"--max-samples", "max_samples", "Sample budget (collision-checked samples)"},
-    {"--delta-r", "delta_r", "R_S radius [m of wrist position]"},
-    {"--delta-i", "delta_i", "I_S radius and M_S step [m]"},
-    {"--neighbors", "neighbours", "Nearest neighbours tried per new node"},
-    {"--resolution", "resolution",
-     "Motion check step [control units, or rad for the kautham-2013 joint metric]"},
-    {"--half-width-sigmas", "half_width_sigmas", "PCA box half-width in standard deviations"},
-};
-
-// The validator of a flag's value: the same bounds apply_setting enforces, checked by CLI11 so
-// that the message names the flag.
-[[nodiscard]] inline CLI::Validator setting_flag_check(std::string_view key) {
-    if (key == "k_vs" || key == "k_ms") return count_in(0, region_prm_parameters::max_k);
-    if (key == "max_samples") return count_in(1, 1'000'000'000);
-    if (key == "neighbours") return count_in(1, 100'000);
-    return positive_number();
+// The CLI11 validator of a setting's value: the registry's parse (type and range), its message.
+[[nodiscard]] inline CLI::Validator setting_check(const setting_info& info) {
+    return CLI::Validator(
+        [&info](std::string& s) -> std::string {
+            try {
+                (void)parse_setting_value(info, info.key, s);
+                return {};
+            } catch (const error& e) {
+                return error_message(e);
+            }
+        },
+        setting_expectation(info));
 }
 
-namespace detail {
-inline void add_setting_flags(CLI::App& app, std::vector<std::string>& settings,
-                              std::span<const std::string_view> which, bool all) {
+namespace cli_detail {
+template <class Options>
+void add_setting_flags(CLI::App& app, std::vector<std::string>& settings,
+                       std::span<const std::string_view> which, bool all) {
     app.add_option_function<std::vector<std::string>>(
         "--set",
         [&settings](const std::vector<std::string>& v) {
             settings.insert(settings.end(), v.begin(), v.end());
         },
-        "key=value on top of the profile (e.g. neighbours=20, baseline=authors_2013; keys: "
-        "pcaprm::apps::apply_setting)");
-    for (const auto& f : planner_flags) {
+        "key=value on top of the profile (e.g. neighbours=20, baseline=authors_2013); "
+        "--list-settings lists the keys (docs/settings.md)");
+    app.add_flag_callback(
+        "--list-settings",
+        [] {
+            std::fputs(settings_listing<Options>().c_str(), stdout);
+            throw CLI::Success();
+        },
+        "Print every --set key with its type, range, unit and shortcut, and exit");
+    for_each_setting<Options>([&](const auto& e) {
+        const setting_info& info = e.info;
+        if (info.flag.empty()) return;
         bool wanted = all;
         for (const auto w : which)
-            wanted = wanted || w == f.flag;
-        if (!wanted) continue;
-        const std::string key(f.key);
+            wanted = wanted || w == info.flag;
+        if (!wanted) return;
+        const std::string key(info.key);
+        std::string help(info.doc);
+        if (!info.unit.empty()) help += " [" + std::string(info.unit) + "]";
         app.add_option_function<std::string>(
-               std::string(f.flag),
+               std::string(info.flag),
                [&settings, key](const std::string& v) { settings.push_back(key + "=" + v); },
-               std::string(f.help) + " (default: the profile's; = --set " + key + "=VALUE)")
-            ->check(setting_flag_check(f.key));
-    }
+               help + " (default: the profile's; = --set " + key + "=VALUE)")
+            ->check(setting_check(info));
+    });
 }
-} // namespace detail
+} // namespace cli_detail
 
-// Adds --set and the named flags of `which` (e.g. {"--k-vs", "--max-samples"}; empty: --set
-// only). Every value is appended to `settings` as key=value: the --set values, then the flags.
-inline void add_setting_flags(CLI::App& app, std::vector<std::string>& settings,
-                              std::span<const std::string_view> which) {
-    detail::add_setting_flags(app, settings, which, false);
+// Adds --set, --list-settings and the shortcut flags of `which` (e.g. {"--k-vs",
+// "--max-samples"}; empty: none). Every value is appended to `settings` as key=value: the --set
+// values, then the flags. --list-settings throws CLI::Success after printing (exit code 0).
+template <class Options = grasp_options>
+void add_setting_flags(CLI::App& app, std::vector<std::string>& settings,
+                       std::span<const std::string_view> which) {
+    cli_detail::add_setting_flags<Options>(app, settings, which, false);
 }
 
-// Adds --set and every flag of planner_flags.
-inline void add_setting_flags(CLI::App& app, std::vector<std::string>& settings) {
-    detail::add_setting_flags(app, settings, {}, true);
+// Adds --set, --list-settings and every shortcut flag of the registry that applies to Options.
+template <class Options = grasp_options>
+void add_setting_flags(CLI::App& app, std::vector<std::string>& settings) {
+    cli_detail::add_setting_flags<Options>(app, settings, {}, true);
 }
 
 } // namespace pcaprm::apps

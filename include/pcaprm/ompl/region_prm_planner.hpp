@@ -3,8 +3,8 @@
 // ompl::base::Planner named "RegionPRM", so that OMPL users, and everything that picks planners
 // through OMPL (SimpleSetup, Benchmark, MoveIt's OMPL interface), can select it like PRM.
 //
-//   auto planner = pcaprm::ompl::make_region_prm(si);                // identity projection
-//   auto planner = pcaprm::ompl::make_region_prm(si, my_regions);    // wrist projection + lifts
+//   auto planner = pcaprm::ompl_bridge::make_region_prm(si);                // identity projection
+//   auto planner = pcaprm::ompl_bridge::make_region_prm(si, my_regions);    // wrist projection + lifts
 //   ss.setPlanner(planner); ss.solve(10.0);
 //
 // The regions I_S, R_S, M_S are a pcaprm::region_family over Eigen::VectorXd (the projection
@@ -14,7 +14,10 @@
 // termination condition fires (polled before every draw), or at parameters().max_samples
 // (default here: no sample budget, the termination condition decides). getPlannerData() exports
 // the last query's roadmap, start and goal tagged. The PRM's draws come from an engine seeded from
-// ompl::RNG, so ompl::RNG::setSeed makes runs repeat.
+// ompl::RNG, so ompl::RNG::setSeed makes runs repeat. Its OMPL parameters (params()) are the
+// settings registry's keys of region_prm_parameters (apps/settings.hpp, docs/settings.md), but
+// resolution, which is OMPL's: setParam("neighbours", "20"), as `--set neighbours=20`.
+#include <cmath>
 #include <cstddef>
 #include <limits>
 #include <memory>
@@ -31,6 +34,7 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
 
+#include "../apps/settings.hpp" // core types only: the settings registry
 #include "../planner/goal_sampling.hpp"
 #include "../planner/parameters.hpp"
 #include "../planner/region_family.hpp"
@@ -38,17 +42,16 @@
 #include "../planner/result.hpp"
 #include "pca_sampler.hpp"
 
-namespace pcaprm::ompl {
+namespace pcaprm::ompl_bridge {
 
 namespace ob = ::ompl::base;
 namespace og = ::ompl::geometric;
 
-namespace detail {
-// OMPL's logging macros name ompl::msg unqualified, which pcaprm::ompl hides.
-inline void log(::ompl::msg::LogLevel level, const std::string& planner, const std::string& what) {
+// A line of OMPL's log, naming the planner.
+inline void ompl_log(::ompl::msg::LogLevel level, const std::string& planner,
+                     const std::string& what) {
     ::ompl::msg::log(__FILE__, __LINE__, level, "%s: %s", planner.c_str(), what.c_str());
 }
-} // namespace detail
 
 // The defaults of an OMPL-driven region PRM: the paper's, except that the termination condition,
 // not a sample count, ends a query.
@@ -82,18 +85,7 @@ public:
         // The motion resolution is OMPL's (a fraction of the space's extent), in control units.
         settings_.resolution =
             si->getStateValidityCheckingResolution() * si->getStateSpace()->getMaximumExtent();
-        ob::Planner::params().declareParam<double>(
-            "delta_r", [this](double v) { set_parameter(&region_prm_parameters::delta_r, v); },
-            [this] { return settings_.delta_r; });
-        ob::Planner::params().declareParam<double>(
-            "delta_i", [this](double v) { set_parameter(&region_prm_parameters::delta_i, v); },
-            [this] { return settings_.delta_i; });
-        ob::Planner::params().declareParam<int>(
-            "k_vs", [this](int v) { set_parameter(&region_prm_parameters::k_vs, v); },
-            [this] { return settings_.k_vs; });
-        ob::Planner::params().declareParam<int>(
-            "k_ms", [this](int v) { set_parameter(&region_prm_parameters::k_ms, v); },
-            [this] { return settings_.k_ms; });
+        declare_parameters();
     }
 
     // The parameters of the next solve() (validated there).
@@ -111,12 +103,12 @@ public:
         checkValidity();
         const ob::State* start = pis_.nextStart();
         if (start == nullptr) {
-            detail::log(::ompl::msg::LOG_ERROR, getName(), "no valid start state");
+            ompl_log(::ompl::msg::LOG_ERROR, getName(), "no valid start state");
             return ob::PlannerStatus::INVALID_START;
         }
         const ob::State* goal_state = pis_.nextGoal(ptc);
         if (goal_state == nullptr) {
-            detail::log(::ompl::msg::LOG_ERROR, getName(), "no valid goal state");
+            ompl_log(::ompl::msg::LOG_ERROR, getName(), "no valid goal state");
             return ob::PlannerStatus::INVALID_GOAL;
         }
         const std::size_t dim = si_->getStateDimension();
@@ -130,7 +122,7 @@ public:
                 init, goal, engine, [&ptc] { return static_cast<bool>(ptc()); },
                 [this](const auto& roadmap) { keep(roadmap); });
         } catch (const error& e) {
-            detail::log(::ompl::msg::LOG_ERROR, getName(), e.what());
+            ompl_log(::ompl::msg::LOG_ERROR, getName(), e.what());
             return ob::PlannerStatus::ABORT;
         }
         switch (last_.status) {
@@ -154,7 +146,7 @@ public:
         case plan_status::sampling_stalled:
             break;
         }
-        detail::log(::ompl::msg::LOG_INFO, getName(), last_.message);
+        ompl_log(::ompl::msg::LOG_INFO, getName(), last_.message);
         return ob::PlannerStatus::TIMEOUT;
     }
 
@@ -192,16 +184,54 @@ public:
     region_prm_planner& operator=(const region_prm_planner&) = delete;
 
 private:
-    template <class Field, class Value>
-    void set_parameter(Field region_prm_parameters::*field, Value v) {
-        region_prm_parameters p = settings_;
-        p.*field = static_cast<Field>(v);
-        try {
-            p.validate();
-            settings_ = p;
-        } catch (const error& e) { // OMPL's setters cannot fail: keep the old value, say why
-            detail::log(::ompl::msg::LOG_ERROR, getName(), e.what());
+    // One OMPL parameter per registry key of region_prm_parameters (apps/settings.hpp), as text
+    // parsed by the registry: setParam("k_vs", "1e1") sets 10, as --set k_vs=1e1 does. A value
+    // refused by the registry or by validate() keeps the old one; setParam returns false and
+    // OMPL warns with the reason. `resolution` is not one: it is OMPL's state validity checking
+    // resolution times the space's extent (setup()).
+    void declare_parameters() {
+        apps::for_each_setting<apps::region_prm_options>([this](const auto& e) {
+            if (e.info.key == "resolution") return;
+            const std::string key(e.info.key);
+            ob::Planner::params().declareParam<std::string>(
+                key,
+                [this, &e](const std::string& text) {
+                    apps::region_prm_options o{settings_};
+                    apps::write_setting(e, o, apps::parse_setting_value(e.info, e.info.key, text));
+                    o.prm.validate(); // throws pcaprm::error, a std::invalid_argument for OMPL
+                    settings_ = o.prm;
+                },
+                [this, &e] {
+                    return apps::format_setting(e, apps::region_prm_options{settings_});
+                });
+            ob::Planner::params().getParam(key)->setRangeSuggestion(range_suggestion(e.info));
+        });
+    }
+
+    // OMPL's range hint: "0,1" for booleans, the names for named values, "lo:hi" for bounded
+    // numbers (reals with a decimal point), nothing for unbounded ones.
+    [[nodiscard]] static std::string range_suggestion(const apps::setting_info& s) {
+        switch (s.type) {
+        case apps::setting_type::boolean:
+            return "0,1";
+        case apps::setting_type::named: {
+            std::string out;
+            for (const auto n : s.names)
+                out += (out.empty() ? "" : ",") + std::string(n);
+            return out;
         }
+        case apps::setting_type::integer:
+            return apps::setting_value_text(s, s.range.lo) + ":" +
+                   apps::setting_value_text(s, s.range.hi);
+        case apps::setting_type::number:
+            break;
+        }
+        if (!std::isfinite(s.range.lo) || !std::isfinite(s.range.hi)) return {};
+        const auto real = [](double x) {
+            std::string t = apps::settings_detail::shortest(x);
+            return t.find_first_of(".e") == std::string::npos ? t + ".0" : t;
+        };
+        return real(s.range.lo) + ":" + real(s.range.hi);
     }
 
     template <class Roadmap>
@@ -240,4 +270,4 @@ make_region_prm(const ob::SpaceInformationPtr& si, Regions regions = Regions()) 
     return std::make_shared<region_prm_planner<Regions>>(si, std::move(regions));
 }
 
-} // namespace pcaprm::ompl
+} // namespace pcaprm::ompl_bridge
