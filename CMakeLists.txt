@@ -78,6 +78,20 @@ if(PCAPRM_WITH_URDF)
   target_link_libraries(pcaprm_urdf INTERFACE pcaprm_core urdfdom::urdfdom_model tinyxml2::tinyxml2)
 endif()
 
+# The application layer (include/pcaprm/apps: scene and view files, planning a scene's robot, the
+# programs' CLI pieces): FCL, the URDF robots, nlohmann-json and CLI11. Exported in its own set;
+# find_package(pcaprm COMPONENTS apps) looks for all of them.
+option(PCAPRM_WITH_APPS "Provide the application layer (pcaprm::apps: needs FCL, urdf, nlohmann-json, CLI11)" ON)
+if(PCAPRM_WITH_APPS AND PCAPRM_WITH_FCL AND PCAPRM_WITH_URDF)
+  find_package(nlohmann_json 3 REQUIRED) # Debian: nlohmann-json3-dev
+  find_package(CLI11 REQUIRED)           # Debian: libcli11-dev
+  add_library(pcaprm_apps INTERFACE)
+  add_library(pcaprm::apps ALIAS pcaprm_apps)
+  set_target_properties(pcaprm_apps PROPERTIES EXPORT_NAME apps)
+  target_link_libraries(pcaprm_apps INTERFACE pcaprm_fcl pcaprm_urdf nlohmann_json::nlohmann_json
+                                              CLI11::CLI11)
+endif()
+
 # OMPL adapters (include/pcaprm/ompl): built and tested when OMPL 1.5 is found. Not part of the
 # exported targets: find_package(pcaprm COMPONENTS ompl) creates pcaprm::ompl (see the config).
 option(PCAPRM_WITH_OMPL "Provide pcaprm::ompl if OMPL is found" ON)
@@ -123,6 +137,13 @@ if(PCAPRM_WITH_URDF)
 endif()
 set(PCAPRM_WITH_FCL_VALUE ${PCAPRM_WITH_FCL})
 set(PCAPRM_WITH_URDF_VALUE ${PCAPRM_WITH_URDF})
+if(TARGET pcaprm_apps)
+  install(TARGETS pcaprm_apps EXPORT pcaprmAppsTargets)
+  install(EXPORT pcaprmAppsTargets NAMESPACE pcaprm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pcaprm)
+  set(PCAPRM_WITH_APPS_VALUE ON)
+else()
+  set(PCAPRM_WITH_APPS_VALUE OFF)
+endif()
 configure_package_config_file(cmake/pcaprmConfig.cmake.in
   ${PROJECT_BINARY_DIR}/pcaprmConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pcaprm)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/pcaprmConfigVersion.cmake

@@ -23,3 +23,11 @@ if("urdf" IN_LIST COMPONENTS)
   add_executable(consumer_urdf urdf_main.cpp)
   target_link_libraries(consumer_urdf PRIVATE pcaprm::urdf)
 endif()
+if("apps" IN_LIST COMPONENTS)
+  # Configure-time only (the application layer's headers are heavy to compile): the target and
+  # its dependencies are there.
+  if(NOT TARGET pcaprm::apps OR NOT TARGET nlohmann_json::nlohmann_json OR NOT TARGET CLI11::CLI11)
+    message(FATAL_ERROR "pcaprm::apps or its dependencies missing")
+  endif()
+  message(STATUS "pcaprm::apps with fcl, urdf, nlohmann-json and CLI11")
+endif()
