@@ -134,7 +134,7 @@ std::vector<ompl_planner> ompl_planners(const ompl_tuning& tu) {
          {}},
         {"ompl_regionprm", // pcaprm's region PRM through OMPL's Planner interface (identity pos)
          [](const ob::SpaceInformationPtr& si, const pcaprm::tasks::task&) {
-             return pcaprm::ompl::make_region_prm(si);
+             return pcaprm::ompl_bridge::make_region_prm(si);
          },
          {}},
         // The same, with the flagship's wrist regions, lifts and strict profile: what pcaprm_pca
@@ -146,7 +146,7 @@ std::vector<ompl_planner> ompl_planners(const ompl_tuning& tu) {
              const auto o =
                  profile_options(grasp_profile::strict, load_task_scene(t.name), sampler_kind::pca);
              using planner =
-                 pcaprm::ompl::region_prm_planner<grasp_regions, pcaprm::pca_sampling<11>, 11>;
+                 pcaprm::ompl_bridge::region_prm_planner<grasp_regions, pcaprm::pca_sampling<11>, 11>;
              return std::make_shared<planner>(
                  si, make_grasp_regions(t, o),
                  pcaprm::pca_sampling<11>(

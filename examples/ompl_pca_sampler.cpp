@@ -1,7 +1,7 @@
 // pcaprm's PCA sampler inside OMPL's planners, next to OMPL's own samplers: PRM (valid-state
 // sampler) and RRTConnect (state sampler), on the 6-D oblique slot and on the T-object grasp
 // (TX90 + SAH, 11-D, FCL), same seeds and the same time budget per run; and pcaprm's region PRM
-// itself as an OMPL planner (pcaprm::ompl::RegionPRM, identity projection: it knows nothing of
+// itself as an OMPL planner (pcaprm::ompl_bridge::RegionPRM, identity projection: it knows nothing of
 // the wrist), picked like any other.
 //
 //   ompl_pca_sampler [--runs 10] [--time 2] [--tasks slot,t-object]
@@ -54,30 +54,30 @@ outcome run(const problem& pb, const std::string& planner, bool pca, int runs, d
         space->setBounds(0.0, 1.0);
         auto si = std::make_shared<ob::SpaceInformation>(space);
         si->setStateValidityChecker(
-            [&pb](const ob::State* s) { return pb.valid(pcaprm::ompl::to_eigen(s, pb.dim)); });
+            [&pb](const ob::State* s) { return pb.valid(pcaprm::ompl_bridge::to_eigen(s, pb.dim)); });
         si->setStateValidityCheckingResolution(pb.resolution / space->getMaximumExtent());
         std::shared_ptr<pcaprm::adaptive_pca_sampler<>> vs; // for RRTConnect's state sampler
         if (pca) {
-            pcaprm::ompl::pca_sampler_options opt;
+            pcaprm::ompl_bridge::pca_sampler_options opt;
             opt.goal = pb.goal; // S starts as free samples near the goal
-            si->setValidStateSamplerAllocator(pcaprm::ompl::pca_valid_state_sampler_allocator(opt));
+            si->setValidStateSamplerAllocator(pcaprm::ompl_bridge::pca_valid_state_sampler_allocator(opt));
             // RRT-style planners take unchecked targets: seed a V_S from the valid sampler.
-            pcaprm::ompl::pca_valid_state_sampler seeded(si.get(), opt);
+            pcaprm::ompl_bridge::pca_valid_state_sampler seeded(si.get(), opt);
             vs = std::make_shared<pcaprm::adaptive_pca_sampler<>>(seeded.pca());
-            space->setStateSamplerAllocator(pcaprm::ompl::pca_state_sampler_allocator(vs));
+            space->setStateSamplerAllocator(pcaprm::ompl_bridge::pca_state_sampler_allocator(vs));
         }
         si->setup();
         // ----------------------------------------------------------------------------------
         auto pdef = std::make_shared<ob::ProblemDefinition>(si);
         ob::ScopedState<> start(space), goal(space);
-        pcaprm::ompl::to_state(pb.start, start.get());
-        pcaprm::ompl::to_state(pb.goal, goal.get());
+        pcaprm::ompl_bridge::to_state(pb.start, start.get());
+        pcaprm::ompl_bridge::to_state(pb.goal, goal.get());
         pdef->setStartAndGoalStates(start, goal);
         ob::PlannerPtr p;
         if (planner == "PRM")
             p = std::make_shared<og::PRM>(si);
         else if (planner == "RegionPRM")
-            p = pcaprm::ompl::make_region_prm(si); // its own PCA sampling, no sampler set
+            p = pcaprm::ompl_bridge::make_region_prm(si); // its own PCA sampling, no sampler set
         else
             p = std::make_shared<og::RRTConnect>(si);
         p->setProblemDefinition(pdef);

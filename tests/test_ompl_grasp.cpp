@@ -24,7 +24,7 @@ TEST_CASE("RegionPRM with the wrist regions solves t-object and yellow-can throu
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
     using namespace pcaprm::apps;
     using planner_type =
-        pcaprm::ompl::region_prm_planner<grasp_regions, pcaprm::pca_sampling<dimension>, dimension>;
+        pcaprm::ompl_bridge::region_prm_planner<grasp_regions, pcaprm::pca_sampling<dimension>, dimension>;
     for (const auto* name : {"t-object", "yellow-can"}) {
         const auto scene = pcaprm::apps::load_task_scene(name);
         const auto& t = scene.task;
@@ -38,14 +38,14 @@ TEST_CASE("RegionPRM with the wrist regions solves t-object and yellow-can throu
             auto checker = std::make_shared<pcaprm::apps::tx90_sah_checker>(
                 pcaprm::apps::make_tx90_sah_checker(t));
             si->setStateValidityChecker([checker](const ob::State* s) {
-                return checker->is_valid(pcaprm::ompl::to_vector<dimension>(s));
+                return checker->is_valid(pcaprm::ompl_bridge::to_vector<dimension>(s));
             });
             si->setStateValidityCheckingResolution(o.prm.resolution / space->getMaximumExtent());
             si->setup();
             auto pdef = std::make_shared<ob::ProblemDefinition>(si);
             ob::ScopedState<> start(space), goal(space);
-            pcaprm::ompl::to_state(t.init, start.get());
-            pcaprm::ompl::to_state(t.goal, goal.get());
+            pcaprm::ompl_bridge::to_state(t.init, start.get());
+            pcaprm::ompl_bridge::to_state(t.goal, goal.get());
             pdef->setStartAndGoalStates(start, goal);
             planner_type planner(si, make_grasp_regions(t, o),
                                  pcaprm::pca_sampling<dimension>(
@@ -64,7 +64,7 @@ TEST_CASE("RegionPRM with the wrist regions solves t-object and yellow-can throu
             const auto* p = pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
             std::vector<configuration> path;
             for (std::size_t i = 0; i < p->getStateCount(); ++i)
-                path.push_back(pcaprm::ompl::to_vector<dimension>(p->getState(i)));
+                path.push_back(pcaprm::ompl_bridge::to_vector<dimension>(p->getState(i)));
             CHECK(path.front() == t.init);
             CHECK(path.back() == t.goal);
             CHECK(verify_path(t, self_collision::full, path, strict_verification_resolution).valid);

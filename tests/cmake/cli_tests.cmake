@@ -196,10 +196,16 @@ if(PCAPRM_NODE AND PCAPRM_CHROMIUM AND EXISTS ${PROJECT_SOURCE_DIR}/viewer/node_
     list(APPEND _views --view ${CMAKE_BINARY_DIR}/viewer-data/${t}-view.json
                        --screenshot ${CMAKE_BINARY_DIR}/viewer-data/${t}.png)
   endforeach()
+  set(_view_fixtures "viewer_file_t-object;viewer_file_yellow-can;viewer_file_t-object-mesh")
+  if(TARGET pcaprm_plan) # a URDF robot: the Panda's meshes (tests/cmake/robot_tests.cmake)
+    list(APPEND _views --view ${CMAKE_BINARY_DIR}/viewer-data/panda-bookshelf-view.json
+                       --screenshot ${CMAKE_BINARY_DIR}/viewer-data/panda-bookshelf.png)
+    list(APPEND _view_fixtures viewer_file_panda-bookshelf)
+  endif()
   add_test(NAME viewer_browser
            COMMAND ${PCAPRM_NODE} ${PROJECT_SOURCE_DIR}/viewer/test/browser-test.mjs ${_views})
   set_tests_properties(viewer_browser PROPERTIES
-    FIXTURES_REQUIRED "viewer_file_t-object;viewer_file_yellow-can;viewer_file_t-object-mesh"
+    FIXTURES_REQUIRED "${_view_fixtures}"
     ENVIRONMENT "CHROMIUM=${PCAPRM_CHROMIUM}" TIMEOUT 300)
 else()
   message(STATUS "viewer browser tests skipped: needs node (${PCAPRM_NODE}), chromium "

@@ -15,9 +15,9 @@ int main() {
         return s->as<ob::RealVectorStateSpace::StateType>()->values[0] < 0.5;
     });
     si->setup();
-    pcaprm::ompl::pca_sampler_options opt;
+    pcaprm::ompl_bridge::pca_sampler_options opt;
     opt.goal = Eigen::Vector2d(0.25, 0.5);
-    auto sampler = pcaprm::ompl::pca_valid_state_sampler_allocator(opt)(si.get());
+    auto sampler = pcaprm::ompl_bridge::pca_valid_state_sampler_allocator(opt)(si.get());
     ob::State* s = si->allocState();
     int valid = 0;
     for (int i = 0; i < 50; ++i)
