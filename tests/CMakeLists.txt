@@ -96,13 +96,23 @@ if(TARGET pcaprm_urdf) # the urdf component: found and used; its message when ur
   set_tests_properties(package_component_urdf_missing PROPERTIES FIXTURES_REQUIRED pcaprm_installed
     PASS_REGULAR_EXPRESSION "Component urdf: urdfdom not found.*exit=1")
 endif()
+if(TARGET pcaprm_apps) # configure only: the application layer finds what its headers include
+  add_test(NAME package_component_apps
+           COMMAND sh -c "${_consumer} -B '${_pkg}/apps' -DCOMPONENTS=apps")
+  set_tests_properties(package_component_apps PROPERTIES FIXTURES_REQUIRED pcaprm_installed
+    PASS_REGULAR_EXPRESSION "pcaprm::apps with fcl, urdf, nlohmann-json and CLI11")
+  add_test(NAME package_component_apps_missing
+           COMMAND sh -c "${_consumer} -B '${_pkg}/apps_missing' -DCOMPONENTS=apps -DCMAKE_DISABLE_FIND_PACKAGE_nlohmann_json=ON 2>&1; echo exit=$?")
+  set_tests_properties(package_component_apps_missing PROPERTIES FIXTURES_REQUIRED pcaprm_installed
+    PASS_REGULAR_EXPRESSION "Component apps: nlohmann-json 3 not found.*exit=1")
+endif()
 add_test(NAME package_add_subdirectory
          COMMAND sh -c "'${CMAKE_COMMAND}' -S '${CMAKE_CURRENT_SOURCE_DIR}/package' -B '${_pkg}/sub' -DPCAPRM_SOURCE_DIR='${PROJECT_SOURCE_DIR}' -DCMAKE_BUILD_TYPE=Release >/dev/null && '${CMAKE_COMMAND}' --build '${_pkg}/sub' --target consumer && '${_pkg}/sub/consumer'")
 
 # Layering: pcaprm::core's umbrella header and the hand-arm regions include no FCL and no OMPL
 # header (the checker and the planning setup are in pcaprm::fcl's collision/ and apps/).
 set(_deps_cmd "")
-foreach(h pcaprm.hpp robots/hand_arm_regions.hpp robots/tx90_sah.hpp tasks/task.hpp)
+foreach(h pcaprm.hpp robots/robot.hpp robots/tx90_sah/regions.hpp robots/tx90_sah/model.hpp robots/tx90_sah/geometry.hpp tasks/task.hpp)
   string(APPEND _deps_cmd "'${CMAKE_CXX_COMPILER}' -std=c++20 -M -I'${PROJECT_SOURCE_DIR}/include' -isystem '${_eigen_inc}' -x c++ '${PROJECT_SOURCE_DIR}/include/pcaprm/${h}' && ")
 endforeach()
 add_test(NAME layering_core_needs_no_fcl_or_ompl
@@ -118,4 +128,13 @@ if(TARGET pcaprm_urdf)
   add_test(NAME layering_urdf_needs_no_fcl_or_ompl
            COMMAND sh -c "{ ${_urdf_deps_cmd} true; } > urdf_deps.txt && grep -q urdf_parser.h urdf_deps.txt && grep -q tinyxml2.h urdf_deps.txt && if grep -qE '/(fcl|ompl[^/]*)/' urdf_deps.txt; then grep -oE '[^ ]*/(fcl|ompl[^/]*)/[^ ]*' urdf_deps.txt | head -3; echo layering-broken; else echo layering-ok; fi")
   set_tests_properties(layering_urdf_needs_no_fcl_or_ompl PROPERTIES PASS_REGULAR_EXPRESSION "layering-ok")
+endif()
+
+# No pcaprm namespace hides another: with every pcaprm namespace opened, `ompl::`, urdfdom's
+# `urdf::` and pcaprm's `detail::` still resolve (tests/compile_ok/namespaces.cpp).
+if(TARGET pcaprm::ompl AND TARGET pcaprm::urdf AND PCAPRM_WITH_FCL)
+  add_test(NAME namespaces_hide_nothing
+           COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -I${PROJECT_SOURCE_DIR}/include
+                   -isystem ${_eigen_inc} -isystem ${OMPL_INCLUDE_DIRS} -DPCAPRM_DATA_DIR="x"
+                   ${CMAKE_CURRENT_SOURCE_DIR}/compile_ok/namespaces.cpp)
 endif()
