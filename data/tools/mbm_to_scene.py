@@ -79,6 +79,11 @@ class Refused(Exception):
     """Bad input: one line for stderr."""
 
 
+def one_line(e):
+    lines = str(e).strip().splitlines()
+    return lines[0].rstrip(":") if lines else type(e).__name__
+
+
 def refuse(file, field, problem):
     raise Refused(f"{file}: {field}: {problem}" if field else f"{file}: {problem}")
 
@@ -437,7 +442,8 @@ class Problems:
     def add(self, cls, num, what, name, loader):
         entry = self.items.setdefault((cls, num), {})
         if what in entry:
-            refuse(name, None, f"{cls} problem {num} given twice (also {entry[what][0]})")
+            also = "" if entry[what][0] == name else f" (also as {entry[what][0]})"
+            refuse(name, None, f"{cls} problem {num} given twice{also}")
         entry[what] = (name, loader)
 
 
@@ -483,8 +489,10 @@ def add_tarball(problems, path):
     try:
         tar = tarfile.open(path, "r:*")
         members = tar.getmembers()
+    except tarfile.ReadError:
+        refuse(path, None, "not a tar archive (plain, gzip, bzip2 or xz), or a damaged one")
     except (tarfile.TarError, OSError, EOFError, ValueError) as e:
-        refuse(path, None, f"not a readable tar archive ({e})")
+        refuse(path, None, f"not a readable tar archive ({one_line(e)})")
     found = False
     for m in members:
         base = m.name.rstrip("/").split("/")
@@ -526,7 +534,7 @@ def prefetch(loaders):
         try:
             x.data = x.tar.extractfile(x.member).read(MAX_BYTES + 1)
         except (tarfile.TarError, OSError, EOFError, ValueError) as e:
-            refuse(x.name, None, f"cannot read it from the archive ({e})")
+            refuse(x.name, None, f"cannot read it from the archive ({one_line(e)})")
 
 
 def stat_file_any_size(path):
@@ -570,6 +578,9 @@ def convert(args):
                       "--problems problems.tar.bz2)")
     urdf = os.path.join(args.robot_dir, "panda.urdf")
     srdf = os.path.join(args.robot_dir, "panda.srdf")
+    for f in (urdf, srdf):
+        if not os.path.exists(f):
+            refuse(f, None, "missing (--robot-dir names the folder of panda.urdf and panda.srdf)")
     robot = read_robot(urdf)
     stat_file(srdf)
     rel = lambda p: os.path.relpath(os.path.abspath(p), os.path.abspath(out)).replace(os.sep, "/")
@@ -674,7 +685,7 @@ def main(argv=None):
         args = p.parse_args(argv)
         texts = convert(args)
     except Refused as e:
-        print(str(e).splitlines()[0] if str(e) else "mbm_to_scene.py: error", file=sys.stderr)
+        print(one_line(e), file=sys.stderr)
         return 2
     except Exception as e:  # pylint: disable=broad-except
         # Not bad input but a fault of this script: still one line, exit 2, nothing written (the

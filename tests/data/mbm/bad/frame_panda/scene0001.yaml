@@ -1,0 +1,10 @@
+world:
+  collision_objects:
+    - id: table
+      header: {frame_id: panda_hand}
+      primitives:
+        - type: box
+          dimensions: [0.5, 0.5, 0.02]
+      primitive_poses:
+        - position: [0.6, 0, 0.2]
+          orientation: [0, 0, 0, 1]
