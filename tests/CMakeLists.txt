@@ -10,7 +10,7 @@ endfunction()
 
 find_package(CLI11 REQUIRED)
 pcaprm_add_test(test_core SOURCES test_concepts.cpp test_pca.cpp test_regions.cpp test_neighbors.cpp
-                test_apps.cpp LIBS pcaprm::core CLI11::CLI11)
+                test_apps.cpp test_output_files.cpp LIBS pcaprm::core CLI11::CLI11)
 pcaprm_add_test(test_planner SOURCES test_prm.cpp test_errors.cpp test_baselines.cpp test_composition.cpp
                 LIBS pcaprm::core)
 # The statistical narrow-passage tests (tens of seconds): not part of the sanitizer run.

@@ -76,7 +76,7 @@ TEST_CASE("a missing folder or a folder as target is reported before any work, b
         CHECK(std::string(e.what()).find("no_such_folder does not exist") != std::string::npos);
     }
     CHECK_THROWS_AS(write_file_atomically(missing, std::string_view("x")), pcaprm::error);
-    CHECK_THROWS_WITH_AS(pcaprm::apps::check_output_file(s.dir), doctest::Contains("is a folder"),
+    CHECK_THROWS_WITH_AS(pcaprm::apps::check_output_file(s.dir), doctest::Contains("not a regular file (a directory)"),
                          pcaprm::error);
     CHECK_NOTHROW(pcaprm::apps::check_output_file("relative_name_in_cwd.json"));
 }
