@@ -14,7 +14,6 @@
 
 #include <pcaprm/apps/atomic_file.hpp>
 #include <pcaprm/apps/cli.hpp>
-#include <pcaprm/apps/grasp_cli.hpp>
 #include <pcaprm/apps/robot_planning.hpp>
 #include <pcaprm/apps/scene_file.hpp>
 #include <pcaprm/apps/settings.hpp>
@@ -71,20 +70,26 @@ int main(int argc, char** argv) {
     using namespace pcaprm::apps;
     CLI::App app{"Plan the query of a scene file with a URDF robot (the region PRM with the "
                  "adaptive PCA-based sampling of Rosell et al. 2013, or a baseline)."};
-    std::string scene_path, sampler_name = "pca", out_file, viewer_file;
+    std::string scene_path, sampler_name = "pca", regions_name, out_file, viewer_file;
     std::uint64_t seed = 1;
     std::uint64_t smooth = 0;
     double viewer_step = default_view_step;
-    std::vector<std::string> settings; // --set and the shortcut flags (--regions, ...), in order
+    std::vector<std::string> settings;
+    bool list_settings = false;
     app.add_option("--scene", scene_path, "The scene and query file (docs/scene-format.md)");
     app.add_option("--sampler", sampler_name, "Strategy in the V_S slot")
         ->check(CLI::IsMember(std::vector<std::string>(std::begin(sampler_kind_names),
                                                        std::end(sampler_kind_names))))
         ->capture_default_str();
+    app.add_option("--regions", regions_name,
+                   "Where the regions are balls: joint (configurations, rad) or tip (tip "
+                   "positions, m, with the IK lift); default: the scene's, else joint")
+        ->check(CLI::IsMember({"joint", "tip"}));
     app.add_option("--seed", seed, "Seed of the std::mt19937_64 used for every draw")
         ->check(count_in(0))
         ->capture_default_str();
-    add_setting_flags<robot_plan_options>(app, settings);
+    app.add_option("--set", settings, "key=value on top of the defaults (--list-settings)");
+    app.add_flag("--list-settings", list_settings, "List the setting keys and exit");
     app.add_option("--smooth", smooth, "Random shortcutting tries (0: none)")
         ->check(count_in(0, max_smooth_tries))
         ->capture_default_str();
@@ -100,6 +105,10 @@ int main(int argc, char** argv) {
     std::optional<robot_checker> checker;
     try {
         app.parse(argc, argv);
+        if (list_settings) {
+            std::cout << settings_listing<robot_plan_options>();
+            return 0;
+        }
         if (scene_path.empty()) throw CLI::RequiredError("--scene");
         const auto scene = load_scene(scene_path);
         if (!scene.urdf)
@@ -114,14 +123,11 @@ int main(int argc, char** argv) {
                   << task.robot->self_collision_pairs().size() << " self pairs\n";
         if (!task.robot->self_collision_notes().empty())
             std::cout << task.robot->self_collision_notes() << "\n";
-        // The scene's settings, then the command line's; the region space first, since the
-        // defaults depend on it (robot_plan_options::default_prm).
+        const auto space_kind =
+            regions_name.empty() ? region_space::joint : *region_space_from_name(regions_name);
+        opt = default_robot_options(space_kind);
         std::vector<std::string> all = scene.settings;
         all.insert(all.end(), settings.begin(), settings.end());
-        robot_plan_options scratch;
-        for (const auto& s : all)
-            apply_setting(s, scratch);
-        opt = default_robot_options(scratch.region_kind);
         for (const auto& s : all)
             apply_setting(s, opt);
         opt.prm.validate();
@@ -153,8 +159,6 @@ int main(int argc, char** argv) {
         if (!viewer_file.empty()) check_output_file(viewer_file);
     } catch (const CLI::CallForHelp& e) {
         return app.exit(e);
-    } catch (const CLI::Success&) { // --list-settings
-        return 0;
     } catch (const CLI::ParseError& e) {
         (void)app.exit(e);
         return 2;
@@ -174,7 +178,7 @@ int main(int argc, char** argv) {
         return 2;
     }
     std::printf("scene %s, robot %s, sampler %s, regions %s, seed %llu\n", task.name.c_str(),
-                task.robot->name().c_str(), sampler_name.c_str(), to_string(opt.region_kind),
+                task.robot->name().c_str(), sampler_name.c_str(), to_string(opt.regions),
                 static_cast<unsigned long long>(seed));
     std::printf("status: %s%s%s\n", pcaprm::to_string(r.status), r.message.empty() ? "" : ": ",
                 r.message.c_str());
@@ -231,7 +235,7 @@ int main(int argc, char** argv) {
     j["task"] = task.name;
     j["robot"] = task.robot->name();
     j["sampler"] = sampler_name;
-    j["regions"] = to_string(opt.region_kind);
+    j["regions"] = to_string(opt.regions);
     j["seed"] = seed;
     j["solved"] = r.solved();
     j["verified"] = verified;
