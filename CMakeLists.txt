@@ -169,5 +169,6 @@ endif()
 if(PCAPRM_BUILD_TESTS)
   include(tests/cmake/cli_tests.cmake) # needs the programs' targets
   include(tests/cmake/robot_tests.cmake)
+  include(tests/cmake/mbm_tests.cmake)
   include(tests/cmake/reliability_tests.cmake)
 endif()

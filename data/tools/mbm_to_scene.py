@@ -490,7 +490,8 @@ def add_tarball(problems, path):
         tar = tarfile.open(path, "r:*")
         members = tar.getmembers()
     except tarfile.ReadError:
-        refuse(path, None, "not a tar archive (plain, gzip, bzip2 or xz), or a damaged one")
+        refuse(path, None, "not a readable tar archive (not a tar file, plain or gzip, bzip2 "
+               "or xz compressed, or a damaged one)")
     except (tarfile.TarError, OSError, EOFError, ValueError) as e:
         refuse(path, None, f"not a readable tar archive ({one_line(e)})")
     found = False

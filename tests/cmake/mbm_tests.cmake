@@ -1,0 +1,130 @@
+# MotionBenchMaker problems (docs/mbm.md): the converter data/tools/mbm_to_scene.py reproduces the
+# shipped scene files and refuses each bad input of docs/errors.md ("MotionBenchMaker converter")
+# with one line and exit code 2, writing nothing; pcaprm_plan plans the first shipped problem of
+# each class. Included from the top-level CMakeLists.txt after robot_tests.cmake.
+set(_src ${PROJECT_SOURCE_DIR})
+set(_mbm_tool ${_src}/data/tools/mbm_to_scene.py)
+set(_mbm_run ${_src}/tests/cmake/mbm_run_converter.cmake)
+set(_mbm_good ${_src}/tests/data/mbm/cage_panda)
+set(_mbm_bad ${_src}/tests/data/mbm/bad)
+set(_mbm_robot ${_src}/data/robots/panda)
+
+# The converter needs python3 with PyYAML (Debian: python3-yaml, in .ci/deps).
+execute_process(COMMAND python3 -c "import yaml" RESULT_VARIABLE _mbm_no_yaml OUTPUT_QUIET ERROR_QUIET)
+if(NOT _mbm_no_yaml EQUAL 0)
+  message(STATUS "MotionBenchMaker converter tests skipped: needs python3 with PyYAML "
+                 "(Debian: python3-yaml)")
+else()
+  # It compiles (without writing __pycache__ into the source tree).
+  add_test(NAME mbm_converter_compiles
+           COMMAND python3 -c "import sys; compile(open(sys.argv[1]).read(), sys.argv[1], 'exec')"
+                   ${_mbm_tool})
+
+  # (a) One problem's original YAML gives the shipped file, byte for byte: as two files, as its
+  # class folder, and from an archive made of it.
+  add_test(NAME mbm_convert_reproduces_shipped
+           COMMAND ${CMAKE_COMMAND} -DTOOL=${_mbm_tool} -DWORK=${CMAKE_BINARY_DIR}/mbm/reproduce
+                   -DROBOT=${_mbm_robot}
+                   "-DARGS=${_mbm_good}/scene0001.yaml;${_mbm_good}/request0001.yaml"
+                   -DCOMPARE=${_src}/data/mbm/panda -DCOUNT=1 -P ${_mbm_run})
+  add_test(NAME mbm_convert_folder_reproduces_shipped
+           COMMAND ${CMAKE_COMMAND} -DTOOL=${_mbm_tool} -DWORK=${CMAKE_BINARY_DIR}/mbm/folder
+                   -DROBOT=${_mbm_robot} -DARGS=${_mbm_good}
+                   -DCOMPARE=${_src}/data/mbm/panda -DCOUNT=1 -P ${_mbm_run})
+  add_test(NAME mbm_convert_tarball_reproduces_shipped
+           COMMAND ${CMAKE_COMMAND} -DTOOL=${_mbm_tool} -DWORK=${CMAKE_BINARY_DIR}/mbm/tarball
+                   -DROBOT=${_mbm_robot} -DSETUP=tarball -DPROBLEM=${_mbm_good}
+                   "-DARGS=--problems;${CMAKE_BINARY_DIR}/mbm/tarball/problems.tar.bz2"
+                   -DCOMPARE=${_src}/data/mbm/panda -DCOUNT=1 -P ${_mbm_run})
+  # VAMP's archive itself (not in the repository: -DPCAPRM_MBM_TARBALL=.../problems.tar.bz2)
+  # gives the 21 shipped files.
+  set(PCAPRM_MBM_TARBALL "" CACHE FILEPATH
+      "VAMP's resources/panda/problems.tar.bz2, to check data/mbm/panda against (optional)")
+  if(PCAPRM_MBM_TARBALL)
+    add_test(NAME mbm_convert_vamp_archive_reproduces_shipped
+             COMMAND ${CMAKE_COMMAND} -DTOOL=${_mbm_tool} -DWORK=${CMAKE_BINARY_DIR}/mbm/vamp
+                     -DROBOT=${_mbm_robot}
+                     "-DARGS=--problems;${PCAPRM_MBM_TARBALL};--first;3"
+                     -DCOMPARE=${_src}/data/mbm/panda -DCOUNT=21 -P ${_mbm_run})
+  endif()
+
+  # (b) Bad inputs: tests/data/mbm/bad/<case>_panda/ (scene0001.yaml + request0001.yaml).
+  foreach(case
+      "truncated|truncated_panda/scene0001.yaml:7: not valid YAML: did not find expected node content"
+      "empty|empty_panda/scene0001.yaml: /: expected a YAML mapping \\(a MoveIt message\\), got an empty file"
+      "not_mapping|not_mapping_panda/scene0001.yaml: /: expected a YAML mapping \\(a MoveIt message\\), got list"
+      "duplicate_key|duplicate_key_panda/scene0001.yaml:4: not valid YAML: duplicate key 'id'"
+      "orphan_scene|orphan_scene_panda/scene0001.yaml: scene without its request \\(request0001.yaml missing\\)"
+      "orphan_request|orphan_request_panda/request0001.yaml: request without its scene \\(scene0001.yaml missing\\)"
+      "missing_world|missing_world_panda/scene0001.yaml: /: missing field 'world'"
+      "unknown_type|unknown_type_panda/scene0001.yaml: /world/collision_objects/0/primitives/0/type: unknown primitive type 'cone' \\(box, cylinder, sphere\\)"
+      "mesh|mesh_panda/scene0001.yaml: /world/collision_objects/0/primitives/0/type: meshes are not converted"
+      "bad_dimensions|bad_dimensions_panda/scene0001.yaml: /world/collision_objects/0/primitives/0/dimensions/1: must be > 0, got -0.5"
+      "zero_quaternion|zero_quaternion_panda/scene0001.yaml: /world/collision_objects/0/primitive_poses/0/orientation: must not be zero"
+      "nan_position|nan_position_panda/scene0001.yaml: /world/collision_objects/0/primitive_poses/0/position/1: must be a finite number, got nan"
+      "frame|frame_panda/scene0001.yaml: /world/collision_objects/0/header/frame_id: frame 'panda_hand' is not the world"
+      "duplicate_id|duplicate_id_panda/scene0001.yaml: /world/collision_objects/1/id: duplicate obstacle name 'table'"
+      "unknown_joint|unknown_joint_panda/request0001.yaml: /goal_constraints/0/joint_constraints/6/joint_name: unknown joint 'panda_joint9' \\(the URDF's panda_arm joints: panda_joint1, "
+      "missing_joint|missing_joint_panda/request0001.yaml: /goal_constraints/0/joint_constraints: missing joint 'panda_joint7'"
+      "goal_out_of_limits|goal_out_of_limits_panda/request0001.yaml: /goal_constraints/0/joint_constraints/3/position: panda_joint4 = 0.2 is outside the URDF's limits \\[-3.1416, 0.0873\\]"
+      "start_out_of_limits|start_out_of_limits_panda/request0001.yaml: /start_state/joint_state/position/6: panda_joint7 = 3.0 is outside the URDF's limits \\[-2.9671, 2.9671\\]"
+      "finger|finger_panda/request0001.yaml: /start_state/joint_state/position/7: panda_finger_joint1 = 0.04, but the URDF fixes this joint at 0.065"
+      "pose_goal|pose_goal_panda/request0001.yaml: /goal_constraints/0/position_constraints: only joint goals are converted"
+      "mixed|mixed_panda/scene0002.yaml: /world/collision_objects/0/primitives/0/type: unknown primitive type 'cone'")
+    string(REPLACE "|" ";" parts "${case}")
+    list(GET parts 0 name)
+    list(GET parts 1 regex)
+    add_test(NAME mbm_bad_${name}
+             COMMAND ${CMAKE_COMMAND} -DTOOL=${_mbm_tool} -DWORK=${CMAKE_BINARY_DIR}/mbm/bad_${name}
+                     -DARGS=${_mbm_bad}/${name}_panda "-DEXPECT_ERROR=${regex}" -P ${_mbm_run})
+  endforeach()
+
+  # Bad inputs made at test time: name|SETUP|arguments, separated by ^ (@W@ = the test's
+  # folder)|regex.
+  foreach(case
+      "fifo|fifo|@W@/fifo_panda|fifo_panda/scene0001.yaml: not a regular file \\(a FIFO\\)"
+      "fifo_named|fifo|@W@/fifo_panda/scene0001.yaml^@W@/fifo_panda/request0001.yaml|fifo_panda/scene0001.yaml: not a regular file \\(a FIFO\\)"
+      "folder_as_file|dir|@W@/dir_panda|dir_panda/scene0001.yaml: not a regular file \\(a folder\\)"
+      "device|none|/dev/null|/dev/null: not a regular file \\(a character device\\)"
+      "too_big|big|@W@/big_panda|big_panda/scene0001.yaml: 17825792 bytes, above the 16777216 byte limit"
+      "empty_folder|empty|@W@/empty_panda|empty_panda: no problem files"
+      "no_class_folder|plain|@W@/plain/scene0001.yaml^@W@/plain/request0001.yaml|plain/scene0001.yaml: cannot tell the problem's class: the folder must be named <class>_panda"
+      "not_tarball|none|--problems^${_mbm_good}/scene0001.yaml|scene0001.yaml: not a readable tar archive \\(not a tar file"
+      "truncated_tarball|truncated_tarball|--problems^@W@/problems.tar.bz2|problems.tar.bz2: not a readable tar archive \\("
+      "unknown_class|tarball|--problems^@W@/problems.tar.bz2^--classes^boxes|--classes: no problems of class 'boxes' \\(found: cage\\)"
+      "first_zero|none|${_mbm_good}^--first^0|--first: must be >= 1, got 0"
+      "given_twice|none|${_mbm_good}^${_mbm_good}/scene0001.yaml|cage_panda/scene0001.yaml: cage problem 0001 given twice"
+      "nothing|none||mbm_to_scene.py: nothing to convert"
+      "robot_dir_missing|none|${_mbm_good}^--robot-dir^@W@/nowhere|nowhere/panda.urdf: missing \\(--robot-dir names the folder of panda.urdf and panda.srdf\\)")
+    string(REPLACE "|" ";" parts "${case}")
+    list(GET parts 0 name)
+    list(GET parts 1 setup)
+    list(GET parts 2 args)
+    list(GET parts 3 regex)
+    set(_mbm_w ${CMAKE_BINARY_DIR}/mbm/bad_${name})
+    string(REPLACE "@W@" "${_mbm_w}" args "${args}")
+    string(REPLACE "^" ";" args "${args}")
+    add_test(NAME mbm_bad_${name}
+             COMMAND ${CMAKE_COMMAND} -DTOOL=${_mbm_tool} -DWORK=${_mbm_w} -DSETUP=${setup}
+                     -DPROBLEM=${_mbm_good} "-DARGS=${args}" "-DEXPECT_ERROR=${regex}" -P ${_mbm_run})
+  endforeach()
+  # The output folder must exist (not created: a typo would scatter files).
+  add_test(NAME mbm_bad_out_missing
+           COMMAND sh -c "python3 \"$0\" \"$1\" --out \"$2\" 2>&1; echo \"exit=$?\""
+                   ${_mbm_tool} ${_mbm_good} ${CMAKE_BINARY_DIR}/mbm/no/such/folder)
+  set_tests_properties(mbm_bad_out_missing PROPERTIES PASS_REGULAR_EXPRESSION
+                       "no/such/folder: --out: the folder does not exist\nexit=2\n")
+endif()
+
+# (c) pcaprm_plan plans the first shipped problem of each class (each well under 3 s here:
+# docs/mbm.md) and verifies the path.
+if(TARGET pcaprm_plan)
+  foreach(cls bookshelf_small bookshelf_tall bookshelf_thin box cage table_pick table_under_pick)
+    add_test(NAME mbm_plan_${cls}-0001
+             COMMAND pcaprm_plan --scene ${_src}/data/mbm/panda/${cls}-0001.json --seed 1
+                     --set max_samples=20000)
+    set_tests_properties(mbm_plan_${cls}-0001 PROPERTIES
+      PASS_REGULAR_EXPRESSION "\"solved\":true.*\"task\":\"${cls}-0001\".*\"verified\":true"
+      TIMEOUT 120)
+  endforeach()
+endif()
