@@ -62,6 +62,7 @@ import tempfile
 import xml.etree.ElementTree as ET
 
 MAX_BYTES = 16 * 1024 * 1024          # one YAML file
+MAX_DEPTH = 100                       # nesting levels of a YAML file (MoveIt messages: < 10)
 MAX_TOTAL_BYTES = 256 * 1024 * 1024   # the problems selected from an archive, read into memory
 WORLD_FRAMES = ("", "world", "panda_link0")
 GROUP = "panda_arm"
@@ -124,6 +125,17 @@ def parse_yaml(name, data):
     except UnicodeDecodeError as e:
         refuse(name, None, f"not UTF-8 text (byte {e.start})")
     try:
+        # The nesting depth first, from the event stream (iterative): the C composer recurses
+        # once per level and a deep enough file would crash the interpreter.
+        depth = 0
+        for ev in yaml.parse(text, Loader=Loader):
+            if isinstance(ev, (yaml.MappingStartEvent, yaml.SequenceStartEvent)):
+                depth += 1
+                if depth > MAX_DEPTH:
+                    raise Refused(f"{name}:{ev.start_mark.line + 1}: not valid YAML for a MoveIt "
+                                  f"message: nested deeper than {MAX_DEPTH} levels")
+            elif isinstance(ev, (yaml.MappingEndEvent, yaml.SequenceEndEvent)):
+                depth -= 1
         doc = yaml.load(text, Loader=Loader)  # nosec: a safe loader
     except yaml.YAMLError as e:
         mark = getattr(e, "problem_mark", None) or getattr(e, "context_mark", None)
@@ -235,9 +247,14 @@ def number(name, v, at):
     if isinstance(v, bool) or not isinstance(v, (int, float)):
         refuse(name, at, f"expected a number, got {kind(v)}"
                + (f" '{v}'" if isinstance(v, str) else ""))
-    x = float(v)
+    try:
+        x = float(v)
+    except OverflowError:
+        x = math.inf
     if not math.isfinite(x):
-        refuse(name, at, f"must be a finite number, got {v}")
+        text_ = str(v)
+        refuse(name, at, "must be a finite number, got "
+               + (text_ if len(text_) <= 40 else text_[:20] + f"... ({len(text_)} digits)"))
     return x
 
 
