@@ -68,7 +68,8 @@ TEST_CASE("the shipped task files read back as themselves through the writer") {
         const auto back = apps::parse_scene(nlohmann::json::parse(text), "written");
         check_same_task(back.task, scene.task);
         CHECK(apps::scene_text(back) == text); // the planner section too
-        for (const auto& [profile, rows] : scene.profiles) {
+        for (const auto& [name_of_profile, rows] : scene.profiles) {
+            const std::string profile = name_of_profile; // (clang 14: no lambda captures a binding)
             CAPTURE(profile);
             REQUIRE(back.profiles.count(profile));
             CHECK(back.profiles.at(profile).settings == rows.settings);

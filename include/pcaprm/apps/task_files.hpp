@@ -62,12 +62,13 @@ namespace pcaprm::apps {
                                    : " (shipped: " + known + ")"));
 }
 
-// A shipped task's scene file (task, profile, settings).
+// A shipped task's scene file (task, profile, its tunings of the profiles, settings): what
+// profile_options(profile, scene, sampler) needs (a shipped task's tuned rows are in its file).
 [[nodiscard]] inline scene_file load_task_scene(std::string_view name) {
     return load_scene(task_file(name).string());
 }
 
-// A shipped task.
+// A shipped task (the scene without its planner section: for options, use load_task_scene).
 [[nodiscard]] inline tasks::task load_task(std::string_view name) {
     return load_task_scene(name).task;
 }
