@@ -2,7 +2,8 @@
 """Convert a Kautham problem file (TX90 + SAH) into a pcaprm-scene/1 JSON file.
 
 Usage: kautham_to_scene.py PROBLEM.xml [--name NAME] [--query N] [--rename OLD=NEW ...]
-                           [--stand-in FILE=cylinder:RADIUS:HEIGHT ...] [--path DIR ...] > scene.json
+                           [--stand-in FILE=cylinder:RADIUS:HEIGHT ...] [--path DIR ...]
+                           [--out scene.json]     (default: stdout)
 
 Reads the problem XML and the Inventor (.iv) obstacle files it names, from the XML's folder and
 then each --path DIR (a path such as "obstacles/stick.iv" is tried as written, then as its base
@@ -35,17 +36,33 @@ a Kautham problem file", states the conventions; in short:
   repeats; a file with several shapes gives "STEM-1", "STEM-2", ...; --rename changes them.
 - The first <Query> (or --query N): <Init> and <Goal> are the 11 controls. Planner parameters
   are not converted (the planner profiles set them); they are listed on stderr.
+
+Bad input (docs/errors.md, "The Kautham converter"): one line `error: kautham_to_scene: FILE:
+ELEMENT: problem` on stderr, exit code 2, nothing written; never a traceback. The problem file and
+every obstacle file must be regular files (checked with os.stat before opening; a FIFO, a device
+such as /dev/zero, a directory is refused unopened) of at most 16 MB (MAX_INPUT_BYTES, checked
+before reading); XML elements and Inventor groups nest at most 64 deep (MAX_DEPTH); every number
+must parse and be finite (1e999, inf and nan are refused by element), and so must every number
+written (an overflow in the placement is refused by obstacle). The output is strict JSON
+(allow_nan=False); --out writes it atomically with the rules of the C++ programs (a temporary file
+in the target's folder renamed over it; a symbolic link is followed; a device, FIFO, socket or
+directory is refused).
 """
 import argparse
 import json
 import math
 import os
 import re
+import stat
 import sys
+import tempfile
 import xml.etree.ElementTree as ET
+import xml.parsers.expat
 
 MM = 1e-3  # metres per millimetre, as pcaprm::tasks::detail::mm
 TOL = 1e-9
+MAX_INPUT_BYTES = 16 * 1024 * 1024  # a problem or obstacle file; the shipped ones are < 10 KB
+MAX_DEPTH = 64  # XML element and Inventor group nesting; the shipped files nest 4 deep at most
 
 ROBOT_FILE = "TX90_RHand.dh"
 CONTROLS_FILE = "TX90_6dof_RHand_thumb4PMD.cntr"
@@ -63,6 +80,71 @@ BUILTIN_STAND_INS = {
 
 class ConversionError(Exception):
     pass
+
+
+def file_kind(mode):
+    for test, kind in ((stat.S_ISDIR, "a directory"), (stat.S_ISCHR, "a character device"),
+                       (stat.S_ISBLK, "a block device"), (stat.S_ISFIFO, "a FIFO"),
+                       (stat.S_ISSOCK, "a socket")):
+        if test(mode):
+            return kind
+    return "not a file"
+
+
+def read_input(path, what, via=None):
+    """The bytes of an input file: a regular file of at most MAX_INPUT_BYTES. os.stat first, so a
+    FIFO or a device is refused without being opened (opening a FIFO blocks until a writer comes;
+    /dev/zero never ends); the file is then opened non-blocking and checked again (fstat), in case
+    it was replaced in between, and read up to the limit."""
+    where = f"{via}: {path}" if via else path
+    try:
+        st = os.stat(path)
+    except OSError as e:
+        raise ConversionError(f"{where}: cannot read the {what}: {e.strerror}")
+    if not stat.S_ISREG(st.st_mode):
+        raise ConversionError(f"{where}: not a regular file ({file_kind(st.st_mode)}): refusing to read the {what}")
+    if st.st_size > MAX_INPUT_BYTES:
+        raise ConversionError(f"{where}: {st.st_size} bytes, above the {MAX_INPUT_BYTES} byte limit for the {what}")
+    try:
+        fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0))
+    except OSError as e:
+        raise ConversionError(f"{where}: cannot read the {what}: {e.strerror}")
+    try:
+        st = os.fstat(fd)
+        if not stat.S_ISREG(st.st_mode):
+            raise ConversionError(f"{where}: not a regular file ({file_kind(st.st_mode)}): refusing to read the {what}")
+        chunks, size = [], 0
+        while size <= MAX_INPUT_BYTES:
+            chunk = os.read(fd, min(1 << 20, MAX_INPUT_BYTES + 1 - size))
+            if not chunk:
+                break
+            chunks.append(chunk)
+            size += len(chunk)
+    except OSError as e:
+        raise ConversionError(f"{where}: cannot read the {what}: {e.strerror}")
+    finally:
+        os.close(fd)
+    if size > MAX_INPUT_BYTES:
+        raise ConversionError(f"{where}: more than {MAX_INPUT_BYTES} bytes, the limit for the {what}")
+    return b"".join(chunks)
+
+
+def finite(text, where):
+    """A number of the input: parses, and is finite (float('1e999') is inf: refused)."""
+    try:
+        x = float(text)
+    except (TypeError, ValueError):
+        raise ConversionError(f"{where}: '{text}' is not a number")
+    if not math.isfinite(x):
+        raise ConversionError(f"{where}: '{text}' is not a finite number")
+    return x
+
+
+def check_finite(values, where, what):
+    """Numbers computed from the input (a placement can overflow: 1e300 mm scaled by 1e300)."""
+    for x in values:
+        if not math.isfinite(x):
+            raise ConversionError(f"{where}: {what} is not finite ({x}; a number of the file overflows)")
 
 
 # ---------------------------------------------------------------------------------------------
@@ -162,8 +244,10 @@ def tokenize(text, where):
     return [t for t in TOKEN.findall(text) if not t.startswith("#")]
 
 
-def parse_nodes(tokens, pos, where, closing=None):
+def parse_nodes(tokens, pos, where, closing=None, depth=0, group=None):
     """Nodes up to the closing brace (or the end): a list of (type, fields, children, def_name)."""
+    if depth > MAX_DEPTH:
+        raise ConversionError(f"{where}: {group}: groups nested more than {MAX_DEPTH} deep")
     nodes = []
     while pos < len(tokens):
         tok = tokens[pos]
@@ -175,13 +259,16 @@ def parse_nodes(tokens, pos, where, closing=None):
         if tok in ("DEF", "USE"):
             if tok == "USE":
                 raise ConversionError(f"{where}: USE is not supported")
+            if pos + 2 >= len(tokens):
+                raise ConversionError(f"{where}: DEF without a node")
             def_name, pos = tokens[pos + 1], pos + 2
             tok = tokens[pos]
         if pos + 1 >= len(tokens) or tokens[pos + 1] != "{":
             raise ConversionError(f"{where}: expected '{{' after '{tok}'")
         node_type, pos = tok, pos + 2
         if node_type in ("Separator", "Group", "TransformSeparator"):
-            children, pos = parse_nodes(tokens, pos, where, closing="}")
+            children, pos = parse_nodes(tokens, pos, where, closing="}", depth=depth + 1,
+                                        group=node_type)
             nodes.append((node_type, {}, children, def_name))
             continue
         fields, pos = parse_fields(tokens, pos, where, node_type)
@@ -220,10 +307,7 @@ def parse_fields(tokens, pos, where, node_type):
 def numbers(fields, key, count, default, where, node_type):
     if key not in fields:
         return list(default)
-    try:
-        vals = [float(v) for v in fields[key]]
-    except ValueError:
-        raise ConversionError(f"{where}: {node_type}.{key}: expected numbers, got {fields[key]}")
+    vals = [finite(v, f"{where}: {node_type}.{key}") for v in fields[key]]
     if len(vals) != count:
         raise ConversionError(f"{where}: {node_type}.{key}: expected {count} numbers, got {len(vals)}")
     return vals
@@ -266,35 +350,35 @@ def transform_node(node_type, fields, where):
     return m, [(r[:3], r[3])]
 
 
-def shapes_of(path, stand_ins, seen):
+def shapes_of(path, stand_ins, seen, via=None, depth=0):
     """Primitive shapes of one obstacle file, each (kind, dims, (L, t, u), rotations, def_name,
-    file), in the file's own frame and units."""
+    file), in the file's own frame and units. via: the element that names the file."""
     base = os.path.basename(path)
     if base in stand_ins:
         kind, *dims = stand_ins[base]
         return [(kind, dims, IDENTITY_MAP, [], None, base)]
     if os.path.realpath(path) in seen:
         raise ConversionError(f"{path}: the file includes itself")
-    try:
-        with open(path, encoding="utf-8", errors="replace") as f:
-            text = f.read()
-    except OSError as e:
-        raise ConversionError(f"{path}: cannot read the obstacle file ({e.strerror}; looked in the "
-                              f"XML's folder and each --path); if it is a mesh, let a primitive "
-                              f"stand in for it with --stand-in {base}=...")
+    if depth > MAX_DEPTH:
+        raise ConversionError(f"{path}: File nodes nested more than {MAX_DEPTH} deep")
+    if not os.path.lexists(path):
+        raise ConversionError(f"{via + ': ' if via else ''}{path}: cannot read the obstacle file (no such "
+                              f"file; looked in the XML's folder and each --path); if it is a mesh, let "
+                              f"a primitive stand in for it with --stand-in {base}=...")
+    text = read_input(path, "obstacle file", via).decode("utf-8", errors="replace")
     tokens = tokenize(text, path)
     nodes, _ = parse_nodes(tokens, 0, path)
     out = []
-    walk(nodes, IDENTITY_MAP, [], path, stand_ins, seen | {os.path.realpath(path)}, out)
+    walk(nodes, IDENTITY_MAP, [], path, stand_ins, seen | {os.path.realpath(path)}, out, depth)
     return out
 
 
-def walk(nodes, m, rots, where, stand_ins, seen, out):
+def walk(nodes, m, rots, where, stand_ins, seen, out, depth=0):
     for node_type, fields, children, def_name in nodes:
         if node_type in ("Separator", "TransformSeparator"):
-            walk(children, m, list(rots), where, stand_ins, seen, out)
+            walk(children, m, list(rots), where, stand_ins, seen, out, depth)
         elif node_type == "Group":
-            m, rots = walk(children, m, rots, where, stand_ins, seen, out)
+            m, rots = walk(children, m, rots, where, stand_ins, seen, out, depth)
         elif node_type in ("Transform", "Translation", "Rotation", "Scale"):
             t, r = transform_node(node_type, fields, where)
             m, rots = compose(m, t), rots + r
@@ -314,7 +398,9 @@ def walk(nodes, m, rots, where, stand_ins, seen, out):
         elif node_type == "File":
             name = " ".join(fields.get("name", [])).strip('"')
             sub = os.path.join(os.path.dirname(where), name)
-            for kind, dims, sm, srots, sdef, swhere in shapes_of(sub, stand_ins, seen):
+            for kind, dims, sm, srots, sdef, swhere in shapes_of(sub, stand_ins, seen,
+                                                                 f'{where}: File {{ name "{name}" }}',
+                                                                 depth + 1):
                 out.append((kind, dims, compose(m, sm), rots + srots, sdef, swhere))
         elif node_type in APPEARANCE:
             pass
@@ -406,10 +492,8 @@ def attr_float(el, key, where):
     v = el.get(key)
     if v is None:
         raise ConversionError(f"{where}: <{el.tag}> has no attribute {key}")
-    try:
-        return float(v)
-    except ValueError:
-        raise ConversionError(f"{where}: <{el.tag} {key}=\"{v}\">: not a number")
+    x = finite(v, f"{where}: <{el.tag} {key}=\"{v}\">")
+    return x
 
 
 def home_of(el, where):
@@ -430,11 +514,32 @@ def find_file(folders, name):
     return os.path.join(folders[0], os.path.basename(name))
 
 
-def convert(xml_path, name, query_index, renames, stand_ins, search=()):
+def parse_problem(xml_path):
+    """The problem file's root element. The nesting depth is checked first by expat, which keeps
+    no tree (a deep file cannot exhaust the recursion or the memory of what reads the tree)."""
+    data = read_input(xml_path, "problem file")
+    depth = [0]
+    scan = xml.parsers.expat.ParserCreate()
+
+    def start(tag, _attrs):
+        depth[0] += 1
+        if depth[0] > MAX_DEPTH:
+            raise ConversionError(f"{xml_path}:{scan.CurrentLineNumber}: <{tag}>: elements nested "
+                                  f"more than {MAX_DEPTH} deep")
+
+    def end(_tag):
+        depth[0] -= 1
+
+    scan.StartElementHandler, scan.EndElementHandler = start, end
     try:
-        root = ET.parse(xml_path).getroot()
-    except (OSError, ET.ParseError) as e:
+        scan.Parse(data, True)
+        return ET.fromstring(data)
+    except (xml.parsers.expat.ExpatError, ET.ParseError) as e:
         raise ConversionError(f"{xml_path}: cannot read the problem file: {e}")
+
+
+def convert(xml_path, name, query_index, renames, stand_ins, search=()):
+    root = parse_problem(xml_path)
     folder = os.path.dirname(os.path.abspath(xml_path))
     if root.tag != "Problem":
         raise ConversionError(f"{xml_path}: the root element is <{root.tag}>, not <Problem>")
@@ -445,7 +550,7 @@ def convert(xml_path, name, query_index, renames, stand_ins, search=()):
     robot = robots[0]
     if os.path.basename(robot.get("robot", "")) != ROBOT_FILE:
         raise ConversionError(f"{xml_path}: robot '{robot.get('robot')}' is not {ROBOT_FILE} (tx90-sah)")
-    if float(robot.get("scale", "1")) != 1.0:
+    if finite(robot.get("scale", "1"), f"{xml_path}: <Robot scale>") != 1.0:
         raise ConversionError(f"{xml_path}: robot scale {robot.get('scale')}: only 1 is supported")
     controls = root.find("Controls")
     if controls is None or os.path.basename(controls.get("robot", "")) != CONTROLS_FILE:
@@ -472,12 +577,17 @@ def convert(xml_path, name, query_index, renames, stand_ins, search=()):
         pos, axis, angle = home_of(el, where)
         home = compose((axis_angle_matrix(axis, angle), pos, 1.0), (diag([scale] * 3), [0.0, 0.0, 0.0], scale))
         path = find_file([folder, *search], ref)
-        shapes = shapes_of(path, stand_ins, frozenset())
+        shapes = shapes_of(path, stand_ins, frozenset(), where)
         if not shapes:
             raise ConversionError(f"{where}: no shapes in {path}")
         stem = os.path.splitext(os.path.basename(ref))[0]
         for k, (kind, dims, m, rots, def_name, swhere) in enumerate(shapes, start=1):
             shape, fields, centre, rotation = place(kind, dims, compose(home, m), [(axis, angle)] + rots, swhere)
+            check_finite([x for v in fields.values() for x in (v if isinstance(v, list) else [v])]
+                         + [x * MM for x in centre] + [x * MM for x in fields.get("size", [])],
+                         where, f"the {shape}'s size or position")
+            if rotation:
+                check_finite(rotation["axis"] + [rotation["angle"]], where, f"the {shape}'s rotation")
             if def_name and def_name != "root":
                 label = def_name
             else:
@@ -505,7 +615,7 @@ def convert(xml_path, name, query_index, renames, stand_ins, search=()):
         el = queries[query_index].find(tag)
         if el is None:
             raise ConversionError(f"{xml_path}: query {query_index} has no <{tag}>")
-        vals = [float(v) for v in (el.text or "").split()]
+        vals = [finite(v, f"{xml_path}: <{tag}>") for v in (el.text or "").split()]
         if len(vals) != 11 or el.get("dim", "11") != "11":
             raise ConversionError(f"{xml_path}: <{tag}>: expected 11 controls, got {len(vals)}")
         bad = [v for v in vals if not 0.0 <= v <= 1.0]
@@ -523,8 +633,10 @@ def convert(xml_path, name, query_index, renames, stand_ins, search=()):
     if authors:
         reference["authors_file"] = authors
 
+    base = [c * MM for c in bpos]
+    check_finite(base + [byaw], f"{xml_path}: <Robot>", "the base position")
     return render(name or os.path.splitext(os.path.basename(xml_path))[0],
-                  [c * MM for c in bpos], byaw, obstacles, names, query, reference)
+                  base, byaw, obstacles, names, query, reference)
 
 
 def authors_file(params):
@@ -538,8 +650,10 @@ def authors_file(params):
     for key, (name, scale) in keys.items():
         try:
             v = float(params[name].rstrip('"'))
-        except (KeyError, ValueError):
+        except (KeyError, ValueError, AttributeError):
             return None
+        if not math.isfinite(v) or (scale is None and not -2**63 <= v < 2**63):
+            return None  # reference only: a non-finite value is left out, as a missing one
         out[key] = int(v) if scale is None else v * scale
     return out
 
@@ -547,9 +661,9 @@ def authors_file(params):
 def render(name, base, yaw, obstacles, names, query, reference=None):
     """The scene text in the layout of data/tasks/*.json (one obstacle a line, round-trip numbers)."""
     def dumps(v):
-        return json.dumps(v, separators=(",", ":"))
+        return json.dumps(v, separators=(",", ":"), allow_nan=False)  # strict JSON, never NaN
 
-    lines = ["{", ' "format": "pcaprm-scene/1",', f' "name": {json.dumps(name)},',
+    lines = ["{", ' "format": "pcaprm-scene/1",', f' "name": {dumps(name)},',
              f' "robot": {dumps({"model": "tx90-sah", "base": {"position": base, "yaw": yaw}})},',
              ' "obstacles": [']
     rows = []
@@ -573,6 +687,68 @@ def render(name, base, yaw, obstacles, names, query, reference=None):
     return "\n".join(lines) + "\n"
 
 
+def output_target(path):
+    """The file a write to path replaces: path, or the end of its chain of symbolic links."""
+    target = path
+    for _ in range(40):
+        if not os.path.islink(target):
+            return target
+        link = os.readlink(target)
+        target = link if os.path.isabs(link) else os.path.join(os.path.dirname(target), link)
+    raise ConversionError(f"{path}: more than 40 symbolic links (a loop?): refusing to write")
+
+
+def check_output(path, problem):
+    """--out: the rules of include/pcaprm/apps/atomic_file.hpp, checked before converting."""
+    if path == "":
+        raise ConversionError("--out '': the output file name is empty")
+    target = output_target(path)
+    name = path if target == path else f"{path} (a link to {target})"
+    try:
+        st = os.stat(target)
+        if not stat.S_ISREG(st.st_mode):
+            raise ConversionError(f"{name}: not a regular file ({file_kind(st.st_mode)}): refusing to write")
+        if os.path.samefile(target, problem):
+            raise ConversionError(f"--out {path} names the input problem file {problem}: refusing to overwrite it")
+    except FileNotFoundError:
+        pass
+    except OSError as e:
+        if not isinstance(e, FileNotFoundError):
+            raise ConversionError(f"{name}: cannot write: {e.strerror}")
+    folder = os.path.dirname(target) or "."
+    if not os.path.isdir(folder):
+        raise ConversionError(f"cannot write {name}: folder {folder} does not exist")
+    return target
+
+
+def write_atomically(path, text):
+    """A temporary file in the target's folder (a short name: it fits wherever the target's
+    fits), flushed, renamed over the target."""
+    target = check_output_target = output_target(path)
+    folder = os.path.dirname(check_output_target) or "."
+    fd, tmp = tempfile.mkstemp(prefix=".tmp-", dir=folder)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as f:
+            f.write(text)
+            f.flush()
+            os.fsync(f.fileno())
+        try:
+            os.chmod(tmp, stat.S_IMODE(os.stat(target).st_mode))
+        except FileNotFoundError:
+            umask = os.umask(0)
+            os.umask(umask)
+            os.chmod(tmp, 0o666 & ~umask)
+        os.replace(tmp, target)
+    except BaseException as e:
+        try:
+            os.unlink(tmp)
+        except OSError:
+            pass
+        if isinstance(e, OSError):
+            raise ConversionError(f"{path}: cannot write: {e.strerror}")
+        raise
+
+
 def parse_stand_in(text):
     m = re.match(r"^([^=]+)=(box|cylinder|sphere):(.*)$", text)
     if not m:
@@ -583,8 +759,8 @@ def parse_stand_in(text):
     except ValueError:
         raise argparse.ArgumentTypeError(f"'{text}': sizes must be numbers")
     need = {"box": 3, "cylinder": 2, "sphere": 1}[kind]
-    if len(dims) != need or min(dims) <= 0:
-        raise argparse.ArgumentTypeError(f"'{text}': {kind} needs {need} sizes > 0")
+    if len(dims) != need or not all(math.isfinite(d) and d > 0 for d in dims):
+        raise argparse.ArgumentTypeError(f"'{text}': {kind} needs {need} finite sizes > 0")
     return m.group(1), (kind, *dims)
 
 
@@ -604,6 +780,9 @@ def main(argv=None):
                     help="rename an obstacle (repeatable)")
     ap.add_argument("--path", action="append", default=[], metavar="DIR",
                     help="also look for obstacle files in DIR (repeatable; after the XML's folder)")
+    ap.add_argument("--out", metavar="FILE",
+                    help="write the scene to FILE atomically (default: stdout); a symbolic link is "
+                         "followed; a device, FIFO, socket or directory is refused")
     ap.add_argument("--stand-in", type=parse_stand_in, action="append", default=[],
                     metavar="FILE=SHAPE:SIZES",
                     help="primitive for a mesh file, in its own units and frame (Inventor axes: "
@@ -612,10 +791,24 @@ def main(argv=None):
     stand_ins = dict(BUILTIN_STAND_INS)
     stand_ins.update(dict(args.stand_in))
     try:
-        sys.stdout.write(convert(args.problem, args.name, args.query, dict(args.rename), stand_ins,
-                                 args.path))
+        if args.out is not None:
+            check_output(args.out, args.problem)
+        text = convert(args.problem, args.name, args.query, dict(args.rename), stand_ins, args.path)
+        json.loads(text)  # the output is one strict JSON document, or nothing is written
+        if args.out is not None:
+            write_atomically(args.out, text)
+        else:
+            try:
+                sys.stdout.write(text)
+                sys.stdout.flush()
+            except OSError as e:  # > /dev/full
+                raise ConversionError(f"stdout: cannot write the scene: {e.strerror}")
     except ConversionError as e:
         print(f"error: kautham_to_scene: {e}", file=sys.stderr)
+        return 2
+    except Exception as e:  # never a traceback: one line, exit 2
+        print(f"error: kautham_to_scene: {args.problem}: cannot convert the problem file "
+              f"({type(e).__name__}: {e})", file=sys.stderr)
         return 2
     return 0
 

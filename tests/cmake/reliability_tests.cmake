@@ -22,8 +22,10 @@ function(pcaprm_rel name program script regex)
            COMMAND sh -c "D=\"$1\"; P=\"$2\"; rm -rf \"$D\" && mkdir -p \"$D\" && cd \"$D\" && ${script}"
                    sh ${_rel}/${name} "${_p}")
   set_tests_properties(${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}" TIMEOUT 120)
-  if(regex MATCHES "exit=2")  # refused before any work: no planner status line
+  if(regex MATCHES "exit=2") # refused before any work: no planner status line
     set_tests_properties(${name} PROPERTIES FAIL_REGULAR_EXPRESSION "status: |Traceback")
+  else()
+    set_tests_properties(${name} PROPERTIES FAIL_REGULAR_EXPRESSION "Traceback")
   endif()
 endfunction()
 
@@ -80,3 +82,110 @@ pcaprm_rel(out_is_the_srdf pcaprm_plan
 pcaprm_rel(out_empty_name pcaprm_plan
   "${_run} --out '' 2>&1; echo \"exit=$?\""
   "error: pcaprm: invalid parameter: --out '': the output file name is empty\nexit=2")
+
+# ---------------------------------------------------------------------------------------------
+# The Kautham converter (data/tools/kautham_to_scene.py): every bad input gets one line
+# "error: kautham_to_scene: FILE: ELEMENT: problem", exit code 2, no traceback, nothing written
+# (--out out.json is not created). The bad files are tests/data/kautham_bad/ (each good.xml with
+# one change); FIFOs, 17 MB files and deep nesting are made at test time in $D.
+execute_process(COMMAND python3 --version RESULT_VARIABLE _no_python OUTPUT_QUIET ERROR_QUIET)
+if(_no_python)
+  return()
+endif()
+set(_conv "python3 ${_src}/data/tools/kautham_to_scene.py")
+set(_kb ${_src}/tests/data/kautham_bad)
+set(_k "timeout 60 $P")
+set(_none "; echo \"exit=$?\"; test -e out.json || echo nothing-written")
+set(_nothing "\nexit=2\nnothing-written")
+set(_e "error: kautham_to_scene: ")
+
+# The good file converts, to the same bytes as before (strict JSON; --out and stdout agree).
+pcaprm_rel(kautham_good_converts "${_conv}"
+  "${_k} ${_kb}/good.xml --out out.json; echo \"exit=$?\"; cmp out.json ${_kb}/good.json && ${_k} ${_kb}/good.xml | cmp - out.json && python3 -c 'import json,sys; json.load(open(sys.argv[1]), parse_constant=lambda c: sys.exit(c))' out.json && echo same"
+  "exit=0\nsame")
+# The shipped conversion reproduces exactly (needs the authors' files: PCAPRM_KAUTHAM_DIR, the
+# folder of TX90_RHand_PCA_TableSixCansGraspable.xml; docs/scene-format.md gives its source).
+set(PCAPRM_KAUTHAM_DIR /work/shared/reference/kautham-auro2013 CACHE PATH
+    "Folder of the authors' Kautham problem files (for the kautham_table_six_cans_reproduces CTest)")
+if(EXISTS ${PCAPRM_KAUTHAM_DIR}/TX90_RHand_PCA_TableSixCansGraspable.xml)
+  pcaprm_rel(kautham_table_six_cans_reproduces "${_conv}"
+    "${_k} ${PCAPRM_KAUTHAM_DIR}/TX90_RHand_PCA_TableSixCansGraspable.xml --name table-six-cans --rename cangoal=yellow-can --rename can=can-2-top --rename can-5=can-4-top --rename largestick=large-stick --rename sceneRevistaICRA09-1=floor --rename sceneRevistaICRA09-2=table --out out.json 2>/dev/null; echo \"exit=$?\"; cmp out.json ${_src}/data/tasks/table-six-cans.json && echo same"
+    "exit=0\nsame")
+endif()
+
+# Not a regular file, as the problem file: refused unopened (a FIFO would block, /dev/zero never
+# ends), by os.stat.
+pcaprm_rel(kautham_problem_fifo "${_conv}"
+  "mkfifo p.xml && ${_k} p.xml --out out.json 2>&1${_none}; test -p p.xml && echo still-a-fifo"
+  "${_e}p.xml: not a regular file \\(a FIFO\\): refusing to read the problem file${_nothing}\nstill-a-fifo")
+pcaprm_rel(kautham_problem_dev_zero "${_conv}"
+  "${_k} /dev/zero --out out.json 2>&1${_none}"
+  "${_e}/dev/zero: not a regular file \\(a character device\\): refusing to read the problem file${_nothing}")
+pcaprm_rel(kautham_problem_directory "${_conv}"
+  "${_k} ${_kb} --out out.json 2>&1${_none}"
+  "${_e}[^ ]*kautham_bad: not a regular file \\(a directory\\): refusing to read the problem file${_nothing}")
+# Above the 16 MB limit: refused before reading (a sparse file: no disk, no memory).
+pcaprm_rel(kautham_problem_too_large "${_conv}"
+  "truncate -s 17M big.xml && ${_k} big.xml --out out.json 2>&1${_none}"
+  "${_e}big.xml: 17825792 bytes, above the 16777216 byte limit for the problem file${_nothing}")
+# 100,000 nested elements: refused by depth (64), by line and element.
+pcaprm_rel(kautham_problem_deep_xml "${_conv}"
+  "python3 -c \"print('<Problem>' + '<a>' * 100000 + '</a>' * 100000 + '</Problem>')\" > deep.xml && ${_k} deep.xml --out out.json 2>&1${_none}"
+  "${_e}deep.xml:1: <a>: elements nested more than 64 deep${_nothing}")
+pcaprm_rel(kautham_problem_malformed "${_conv}"
+  "${_k} ${_kb}/malformed.xml --out out.json 2>&1${_none}"
+  "${_e}[^ ]*malformed.xml: cannot read the problem file: mismatched tag: line [0-9]+, column [0-9]+${_nothing}")
+
+# The same for an obstacle file, named with the <Obstacle> element that names it.
+pcaprm_rel(kautham_obstacle_fifo "${_conv}"
+  "cp ${_kb}/obstacle_fifo.xml . && mkfifo fifo.iv && ${_k} obstacle_fifo.xml --out out.json 2>&1${_none}; test -p fifo.iv && echo still-a-fifo"
+  "${_e}obstacle_fifo.xml: <Obstacle obstacle=\"fifo.iv\">: [^ ]*fifo.iv: not a regular file \\(a FIFO\\): refusing to read the obstacle file${_nothing}\nstill-a-fifo")
+pcaprm_rel(kautham_obstacle_dev_zero "${_conv}"
+  "${_k} ${_kb}/obstacle_dev_zero.xml --out out.json 2>&1${_none}"
+  "${_e}[^ ]*obstacle_dev_zero.xml: <Obstacle obstacle=\"/dev/zero\">: /dev/zero: not a regular file \\(a character device\\): refusing to read the obstacle file${_nothing}")
+pcaprm_rel(kautham_obstacle_directory "${_conv}"
+  "${_k} ${_kb}/obstacle_directory.xml --out out.json 2>&1${_none}"
+  "${_e}[^ ]*obstacle_directory.xml: <Obstacle obstacle=\".\">: [^ ]*: not a regular file \\(a directory\\): refusing to read the obstacle file${_nothing}")
+pcaprm_rel(kautham_obstacle_too_large "${_conv}"
+  "cp ${_kb}/obstacle_too_large.xml . && truncate -s 17M big.iv && ${_k} obstacle_too_large.xml --out out.json 2>&1${_none}"
+  "${_e}obstacle_too_large.xml: <Obstacle obstacle=\"big.iv\">: [^ ]*big.iv: 17825792 bytes, above the 16777216 byte limit for the obstacle file${_nothing}")
+# 3,000 nested Inventor Separators (the recursive reader used to die with a RecursionError).
+pcaprm_rel(kautham_obstacle_deep_iv "${_conv}"
+  "cp ${_kb}/obstacle_deep.xml . && python3 -c \"print('#Inventor V2.1 ascii'); print('Separator { ' * 3000 + 'Cube { }' + ' }' * 3000)\" > deep.iv && ${_k} obstacle_deep.xml --out out.json 2>&1${_none}"
+  "${_e}[^ ]*deep.iv: Separator: groups nested more than 64 deep${_nothing}")
+
+# Numbers: not numbers (used to print a traceback), not finite or overflowing (used to exit 0
+# with NaN or Infinity in the output: invalid JSON).
+foreach(case
+    "robot_scale_text|robot_scale_text.xml: <Robot scale>: 'one' is not a number"
+    "obstacle_scale_text|scale_text.xml: <Obstacle obstacle=\"box.iv\">: <Obstacle scale=\"big\">: 'big' is not a number"
+    "init_text|init_text.xml: <Init>: 'abc' is not a number"
+    "home_inf|home_inf.xml: <Home X=\"1e999\">: '1e999' is not a finite number"
+    "home_nan|home_nan.xml: <Obstacle obstacle=\"box.iv\">: <Home TH=\"nan\">: 'nan' is not a finite number"
+    "cube_inf|cube_inf.iv: Cube.width: '1e999' is not a finite number"
+    "overflow|overflow.xml: <Obstacle obstacle=\"cube_huge.iv\">: the box's size or position is not finite \\(inf. a number of the file overflows\\)")
+  string(REPLACE "|" ";" _c "${case}")
+  list(GET _c 0 _name)
+  list(GET _c 1 _regex)
+  string(REGEX MATCH "^[a-z_]+\\.xml" _file "${_regex}")
+  if(NOT _file)
+    set(_file ${_name}.xml)
+  endif()
+  pcaprm_rel(kautham_${_name} "${_conv}"
+    "${_k} ${_kb}/${_file} --out out.json 2>&1${_none}"
+    "${_e}[^ ]*${_regex}${_nothing}")
+endforeach()
+
+# Its output file follows the programs' rules (include/pcaprm/apps/atomic_file.hpp).
+pcaprm_rel(kautham_out_dev_full "${_conv}"
+  "${_k} ${_kb}/good.xml --out /dev/full 2>&1; echo \"exit=$?\"; test -c /dev/full && echo still-a-device"
+  "${_e}/dev/full: not a regular file \\(a character device\\): refusing to write\nexit=2\nstill-a-device")
+pcaprm_rel(kautham_out_is_the_problem "${_conv}"
+  "cp ${_kb}/good.xml ${_kb}/box.iv . && ${_k} good.xml --out good.xml 2>&1; echo \"exit=$?\"; cmp good.xml ${_kb}/good.xml && echo intact"
+  "${_e}--out good.xml names the input problem file good.xml: refusing to overwrite it\nexit=2\nintact")
+pcaprm_rel(kautham_out_empty_name "${_conv}"
+  "${_k} ${_kb}/good.xml --out '' 2>&1; echo \"exit=$?\""
+  "${_e}--out '': the output file name is empty\nexit=2")
+pcaprm_rel(kautham_stdout_full "${_conv}"
+  "${_k} ${_kb}/good.xml 2>&1 >/dev/full; echo \"exit=$?\""
+  "${_e}stdout: cannot write the scene: No space left on device\nexit=2")
