@@ -90,8 +90,9 @@ def refuse(file, field, problem):
 
 
 # ---------------------------------------------------------------------------------------------
-# YAML: PyYAML's safe loader (the C parser when there is one), refusing duplicate keys, reading
-# YAML 1.2 floats without a dot (1e-05) as numbers, as yaml-cpp (MoveIt) writes them.
+# YAML: PyYAML's safe loader (the C parser when there is one), refusing duplicate keys, and
+# reading floats without a dot (1e-05: YAML 1.2, as C++ writers such as yaml-cpp may write them)
+# as numbers, not as text (PyYAML follows YAML 1.1 there).
 try:
     import yaml
 except ImportError:  # pragma: no cover - a missing dependency is one line too
@@ -198,30 +199,42 @@ def read_robot(urdf):
         if parent is None or child is None:
             continue
         parent_joint[child.get("link")] = (j, parent.get("link"))
-    chain, link = [], TIP_LINK
+    chain, link, seen = [], TIP_LINK, set()
     while link != BASE_LINK:
-        if link not in parent_joint:
+        if link not in parent_joint or link in seen:
             refuse(urdf, None, f"no chain of joints from {BASE_LINK} to {TIP_LINK} "
                    f"(the group {GROUP})")
+        seen.add(link)
         j, link = parent_joint[link]
         chain.append(j)
     chain.reverse()
+
+    def floats(j, element, attribute, n):
+        e = j.find(element)
+        text_ = "0 " * n if e is None or e.get(attribute) is None else e.get(attribute)
+        try:
+            v = [float(x) for x in text_.split()]
+        except ValueError:
+            v = []
+        if len(v) != n or not all(math.isfinite(x) for x in v):
+            refuse(urdf, f"<joint name=\"{j.get('name')}\"> <{element} {attribute}>",
+                   f"expected {n} finite number{'s' if n > 1 else ''}, got '{text_}'")
+        return v
+
     joints = {}  # the group's movable joints, in chain order: name -> (lower, upper)
     fixed = {}   # fixed joints: name -> the value they are fixed at
     for j in root.iter("joint"):
         if j.get("type") == "fixed":
-            xyz = [float(x) for x in (j.find("origin").get("xyz", "0 0 0").split()
-                                      if j.find("origin") is not None else "0 0 0".split())]
-            axis = j.find("axis")
-            a = [float(x) for x in axis.get("xyz").split()] if axis is not None else [0, 0, 0]
-            fixed[j.get("name")] = sum(p * q for p, q in zip(xyz, a))
+            xyz, axis = floats(j, "origin", "xyz", 3), floats(j, "axis", "xyz", 3)
+            fixed[j.get("name")] = sum(p * q for p, q in zip(xyz, axis))
     for j in chain:
         if j.get("type") == "fixed":
             continue
         limit = j.find("limit")
         if limit is None or limit.get("lower") is None or limit.get("upper") is None:
             refuse(urdf, f"<joint name=\"{j.get('name')}\">", "no <limit lower upper>")
-        joints[j.get("name")] = (float(limit.get("lower")), float(limit.get("upper")))
+        lower, upper = floats(j, "limit", "lower", 1)[0], floats(j, "limit", "upper", 1)[0]
+        joints[j.get("name")] = (lower, upper)
     all_joints = {j.get("name") for j in root.iter("joint")}
     return joints, fixed, all_joints
 

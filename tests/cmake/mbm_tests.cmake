@@ -97,6 +97,9 @@ else()
       "first_zero|none|${_mbm_good}^--first^0|--first: must be >= 1, got 0"
       "given_twice|none|${_mbm_good}^${_mbm_good}/scene0001.yaml|cage_panda/scene0001.yaml: cage problem 0001 given twice"
       "nothing|none||mbm_to_scene.py: nothing to convert"
+      "robot_bad_limit|none|${_mbm_good}^--robot-dir^${_mbm_bad}/robot_bad_limit|robot_bad_limit/panda.urdf: <joint name=\"panda_joint1\"> <limit lower>: expected 1 finite number, got 'abc'"
+      "robot_no_chain|none|${_mbm_good}^--robot-dir^${_mbm_bad}/robot_no_chain|robot_no_chain/panda.urdf: no chain of joints from panda_link0 to panda_link8 \\(the group panda_arm\\)"
+      "robot_malformed|none|${_mbm_good}^--robot-dir^${_mbm_bad}/robot_malformed|robot_malformed/panda.urdf:4: malformed XML"
       "robot_dir_missing|none|${_mbm_good}^--robot-dir^@W@/nowhere|nowhere/panda.urdf: missing \\(--robot-dir names the folder of panda.urdf and panda.srdf\\)")
     string(REPLACE "|" ";" parts "${case}")
     list(GET parts 0 name)
