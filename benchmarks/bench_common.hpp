@@ -609,9 +609,15 @@ inline void add_run_options(CLI::App& app, run_options& o, const char* ompl_log_
         ->check(pcaprm::apps::count_in(1, 1024))
         ->capture_default_str();
     app.add_option("--shard", o.shard, "Run only jobs j with j % N == i")->capture_default_str();
-    app.add_option("--csv", o.csv, "Per-run records as CSV");
-    app.add_option("--json", o.json, "Per-run records and the configuration as JSON");
-    app.add_option("--ompl-log", o.ompl_log, ompl_log_help);
+    // An empty output name is refused (it used to write nothing, silently).
+    const CLI::Validator named(
+        [](std::string& s) {
+            return s.empty() ? std::string("the output file name is empty") : "";
+        },
+        "FILE");
+    app.add_option("--csv", o.csv, "Per-run records as CSV")->check(named);
+    app.add_option("--json", o.json, "Per-run records and the configuration as JSON")->check(named);
+    app.add_option("--ompl-log", o.ompl_log, ompl_log_help)->check(named);
     app.add_option("--merge", o.merge, "Merge these JSON outputs of shards instead of running")
         ->expected(1, -1);
     app.add_flag("--quiet", o.quiet, "No progress line");
@@ -656,6 +662,14 @@ struct experiment {
 // exit code: 0, or 2 after an error message.
 [[nodiscard]] inline int run_experiment(const experiment& e, const run_options& o) {
     try {
+        // Not one file twice, not a --merge input (docs/errors.md, "Output files").
+        std::vector<pcaprm::apps::file_argument> outputs, inputs;
+        for (const auto& [flag, file] : {std::pair{"--csv", &o.csv}, std::pair{"--json", &o.json},
+                                         std::pair{"--ompl-log", &o.ompl_log}})
+            if (!file->empty()) outputs.push_back({flag, *file});
+        for (const auto& m : o.merge)
+            inputs.push_back({"--merge", m});
+        pcaprm::apps::check_distinct_outputs(outputs, inputs);
         check_outputs({o.csv, o.json, o.ompl_log});
         nlohmann::json config;
         std::vector<record> records;

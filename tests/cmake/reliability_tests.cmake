@@ -83,6 +83,25 @@ pcaprm_rel(out_empty_name pcaprm_plan
   "${_run} --out '' 2>&1; echo \"exit=$?\""
   "error: pcaprm: invalid parameter: --out '': the output file name is empty\nexit=2")
 
+# The benchmarks' --json / --csv / --ompl-log (benchmarks/bench_common.hpp): the same rules,
+# checked before the runs (no progress line, no table).
+set(_bench "timeout 60 $P --tasks t-object --runs 1 --quiet")
+pcaprm_rel(bench_json_dev_full bench_table1
+  "${_bench} --json /dev/full 2>&1; echo \"exit=$?\"; test -c /dev/full && echo still-a-device"
+  "error: pcaprm: i/o error: /dev/full: not a regular file \\(a character device\\): refusing to write\nexit=2\nstill-a-device")
+pcaprm_rel(bench_ompl_log_fifo bench_table1
+  "mkfifo log.fifo && ${_bench} --ompl-log log.fifo 2>&1; echo \"exit=$?\"; test -p log.fifo && echo still-a-fifo"
+  "log.fifo: not a regular file \\(a FIFO\\): refusing to write\nexit=2\nstill-a-fifo")
+pcaprm_rel(bench_json_and_csv_same_file bench_table1
+  "${_bench} --json r.json --csv ./r.json 2>&1; echo \"exit=$?\"; test -e r.json || echo nothing-written"
+  "error: pcaprm: invalid parameter: --csv ./r.json and --json r.json name the same file \\([^)]*/r.json\\): one would be lost\nexit=2\nnothing-written")
+pcaprm_rel(bench_json_is_a_merge_input bench_table1
+  "echo '{}' > s0.json && ${_bench} --merge s0.json --json s0.json 2>&1; echo \"exit=$?\"; test \"$(cat s0.json)\" = '{}' && echo input-intact"
+  "error: pcaprm: invalid parameter: --json s0.json names the input --merge s0.json \\([^)]*/s0.json\\): refusing to overwrite it\nexit=2\ninput-intact")
+pcaprm_rel(bench_csv_empty_name bench_table1
+  "${_bench} --csv '' 2>&1; echo \"exit=$?\""
+  "--csv: the output file name is empty\n(.*\n)?exit=2")
+
 # ---------------------------------------------------------------------------------------------
 # The Kautham converter (data/tools/kautham_to_scene.py): every bad input gets one line
 # "error: kautham_to_scene: FILE: ELEMENT: problem", exit code 2, no traceback, nothing written
