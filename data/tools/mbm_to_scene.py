@@ -533,8 +533,10 @@ def add_tarball(problems, path):
             continue
         name = f"{path}:{m.name}"
         if not m.isfile():
-            refuse(name, None, "not a regular file (a tar entry of type "
-                   f"{m.type.decode(errors='replace') if isinstance(m.type, bytes) else m.type})")
+            what = ("a symbolic link" if m.issym() else "a hard link" if m.islnk() else
+                    "a folder" if m.isdir() else "a FIFO" if m.isfifo() else
+                    "a device" if m.isdev() else "an entry of an unknown type")
+            refuse(name, None, f"not a regular file ({what} in the archive)")
         if m.size > MAX_BYTES:
             refuse(name, None, f"{m.size} bytes, above the {MAX_BYTES} byte limit")
         problems.add(cm.group(1), mm.group(2), mm.group(1), name, TarMember(tar, m, name))

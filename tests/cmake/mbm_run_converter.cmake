@@ -1,7 +1,7 @@
 # Runs data/tools/mbm_to_scene.py once (ctest -P script, tests/cmake/mbm_tests.cmake).
 #   -DTOOL=mbm_to_scene.py -DWORK=<fresh folder> -DARGS=<;-list, without --out>
-#   -DSETUP=<none | fifo | dir | big | empty | plain | tarball | truncated_tarball> -DPROBLEM=<a
-#       problem folder: what SETUP copies into WORK>
+#   -DSETUP=<none | fifo | dir | big | empty | plain | tarball | truncated_tarball | tar_symlink>
+#       -DPROBLEM=<a problem folder: what SETUP copies into WORK>
 #   -DROBOT=<data/robots/panda>: links it as WORK/robots/panda and passes --robot-dir, so that
 #       the robot paths written (relative to WORK/mbm/panda) are those of data/mbm/panda
 # Then either
@@ -57,6 +57,23 @@ elseif(SETUP STREQUAL "tarball" OR SETUP STREQUAL "truncated_tarball")
     execute_process(COMMAND python3 -c
                     "import os, sys; f = sys.argv[1]; os.truncate(f, os.path.getsize(f) // 2)"
                     "${WORK}/problems.tar.bz2")
+  endif()
+elseif(SETUP STREQUAL "tar_symlink")
+  # An archive whose scene0001.yaml is a symbolic link (to the request beside it).
+  execute_process(COMMAND python3 -c [=[
+import io, sys, tarfile
+with tarfile.open(sys.argv[1], "w") as t:
+    data = open(sys.argv[2], "rb").read()
+    info = tarfile.TarInfo("problems/cage_panda/request0001.yaml")
+    info.size = len(data)
+    t.addfile(info, io.BytesIO(data))
+    link = tarfile.TarInfo("problems/cage_panda/scene0001.yaml")
+    link.type = tarfile.SYMTYPE
+    link.linkname = "request0001.yaml"
+    t.addfile(link)
+]=] "${WORK}/problems.tar" "${PROBLEM}/request0001.yaml" RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "making ${WORK}/problems.tar failed (${rc})")
   endif()
 elseif(NOT SETUP STREQUAL "none")
   message(FATAL_ERROR "unknown SETUP ${SETUP}")

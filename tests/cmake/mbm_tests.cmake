@@ -93,6 +93,7 @@ else()
       "no_class_folder|plain|@W@/plain/scene0001.yaml^@W@/plain/request0001.yaml|plain/scene0001.yaml: cannot tell the problem's class: the folder must be named <class>_panda"
       "not_tarball|none|--problems^${_mbm_good}/scene0001.yaml|scene0001.yaml: not a readable tar archive \\(not a tar file"
       "truncated_tarball|truncated_tarball|--problems^@W@/problems.tar.bz2|problems.tar.bz2: not a readable tar archive \\("
+      "tar_symlink|tar_symlink|--problems^@W@/problems.tar|problems.tar:problems/cage_panda/scene0001.yaml: not a regular file \\(a symbolic link in the archive\\)"
       "unknown_class|tarball|--problems^@W@/problems.tar.bz2^--classes^boxes|--classes: no problems of class 'boxes' \\(found: cage\\)"
       "first_zero|none|${_mbm_good}^--first^0|--first: must be >= 1, got 0"
       "given_twice|none|${_mbm_good}^${_mbm_good}/scene0001.yaml|cage_panda/scene0001.yaml: cage problem 0001 given twice"
