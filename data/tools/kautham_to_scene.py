@@ -62,7 +62,7 @@ import xml.parsers.expat
 MM = 1e-3  # metres per millimetre, as pcaprm::tasks::detail::mm
 TOL = 1e-9
 MAX_INPUT_BYTES = 16 * 1024 * 1024  # a problem or obstacle file; the shipped ones are < 10 KB
-MAX_DEPTH = 64  # XML element and Inventor group nesting; the shipped files nest 4 deep at most
+MAX_DEPTH = 64  # XML element and Inventor group nesting; the authors' files nest 5 and 3 deep
 
 ROBOT_FILE = "TX90_RHand.dh"
 CONTROLS_FILE = "TX90_6dof_RHand_thumb4PMD.cntr"
