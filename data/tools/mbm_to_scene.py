@@ -174,8 +174,17 @@ def stat_file(path):
 
 def read_file(path):
     stat_file(path)
+    # Opened without blocking and checked again on the descriptor: a file replaced by a FIFO
+    # after the stat must not hang the program.
     try:
-        with open(path, "rb") as f:
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_CLOEXEC", 0))
+    except OSError as e:
+        refuse(path, None, f"cannot read the file ({e.strerror})")
+    try:
+        with os.fdopen(fd, "rb") as f:
+            st = os.fstat(f.fileno())
+            if not stat.S_ISREG(st.st_mode):
+                refuse(path, None, f"not a regular file ({describe_mode(st.st_mode)})")
             data = f.read(MAX_BYTES + 1)
     except OSError as e:
         refuse(path, None, f"cannot read the file ({e.strerror})")
