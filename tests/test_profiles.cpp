@@ -272,10 +272,11 @@ TEST_CASE("registry: every key once; the text of every value reads back as the s
         CHECK_FALSE(e.info.doc.empty());
         CHECK((e.info.type == setting_type::named) == !e.info.names.empty());
     });
-    // Every entry applies to the hand-arm options; all of them round-trip, for every profile.
+    // The hand-arm options' entries (all but other robots'); each round-trips, every profile.
     std::size_t n = 0;
     for_each_setting<grasp_options>([&](const auto&) { ++n; });
-    CHECK(n == keys.size() - 1); // one alias
+    CHECK(n >= 30);
+    CHECK(n <= keys.size() - 1); // one alias
     for (const auto p : {grasp_profile::strict, grasp_profile::paper, grasp_profile::kautham_2013})
         for (const auto k : {sampler_kind::pca, sampler_kind::gaussian}) {
             const auto o = profile_options(p, scene("yellow-can"), k);
@@ -504,10 +505,12 @@ TEST_CASE("docs/settings.md is made from the registry") {
     const std::string actual((std::istreambuf_iterator<char>(in)), {});
     CHECK_MESSAGE(actual == expected, "docs/settings.md is out of date with the registry: run "
                                       "PCAPRM_WRITE_DOCS=1 test_profiles -tc='docs*'");
-    // Every key is in it, and the listing of --list-settings names every key too.
+    // Every key is in it (other robots' too), and --list-settings names every hand-arm key.
+    for_each_registered_setting([&](const auto& e) {
+        CHECK(actual.find("| `" + std::string(e.info.key) + "`") != std::string::npos);
+    });
     const auto listing = settings_listing<grasp_options>();
     for_each_setting<grasp_options>([&](const auto& e) {
-        CHECK(actual.find("| `" + std::string(e.info.key) + "`") != std::string::npos);
         CHECK(listing.find(std::string(e.info.key) + "=") != std::string::npos);
     });
 }
@@ -547,7 +550,7 @@ nlohmann::ordered_json setting_schema(const setting_info& s) {
 
 nlohmann::ordered_json settings_schema_properties() {
     nlohmann::ordered_json p = nlohmann::ordered_json::object();
-    for_each_setting<grasp_options>([&](const auto& e) {
+    for_each_registered_setting([&](const auto& e) { // a scene file may be any robot's
         p[std::string(e.info.key)] = setting_schema(e.info);
         if (!e.info.alias.empty()) p[std::string(e.info.alias)] = setting_schema(e.info);
     });

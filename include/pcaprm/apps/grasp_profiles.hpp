@@ -291,22 +291,27 @@ struct common_options {
         "`setting KEY: 'VALUE' is not ...`\n(docs/errors.md).\n\n"
         "Applies to: `all`: every robot's planner options (the members `prm`, "
         "`half_width_sigmas`,\n`min_half_width`, `pca_window`, `baseline`, `bridge_points`); "
-        "`TX90 + SAH`: `apps::grasp_options`\nonly; `OMPL`: also a parameter of `RegionPRM` "
-        "(ompl/region_prm_planner.hpp). Default: the value\nbefore any profile "
-        "(`apps::grasp_options_for(task)`, the paper's Table 1 values).\n\n"
+        "`TX90 + SAH`: `apps::grasp_options`\nonly; `other robots`: options with that member "
+        "only (e.g. URDF robots' `apps::robot_plan_options`);\n`OMPL`: also a parameter of "
+        "`RegionPRM` (ompl/region_prm_planner.hpp). Default: the hand-arm\nplanner's value "
+        "before any profile (`apps::grasp_options_for(task)`, the paper's Table 1 values).\n\n"
         "| key | value | unit | applies to | shortcut | default | description |\n"
         "|---|---|---|---|---|---|---|\n";
-    for_each_setting<grasp_options>([&](const auto& e) {
+    for_each_registered_setting([&](const auto& e) { // every entry, whatever it applies to
         using entry = std::remove_cvref_t<decltype(e)>;
         const setting_info& s = e.info;
-        std::string applies =
-            setting_of<profile_detail::common_options, entry> ? "all" : "TX90 + SAH";
+        std::string applies = setting_of<profile_detail::common_options, entry> ? "all"
+                              : setting_of<grasp_options, entry>                ? "TX90 + SAH"
+                                                                                : "other robots";
         if (setting_of<region_prm_options, entry> && s.key != "resolution") applies += ", OMPL";
+        std::string value; // before any profile, for the hand-arm planner
+        if constexpr (setting_of<const grasp_options, entry>)
+            value = "`" + format_setting(e, defaults) + "`";
         std::string key = "`" + std::string(s.key) + "`";
         if (!s.alias.empty()) key += " (`" + std::string(s.alias) + "`)";
         out += "| " + key + " | " + cell(setting_expectation(s)) + " | " + cell(s.unit) + " | " +
-               applies + " | " + (s.flag.empty() ? "" : "`" + std::string(s.flag) + "`") + " | `" +
-               format_setting(e, defaults) + "` | " + cell(s.doc) + " |\n";
+               applies + " | " + (s.flag.empty() ? "" : "`" + std::string(s.flag) + "`") + " | " +
+               value + " | " + cell(s.doc) + " |\n";
     });
     out += "\n## Profiles\n\n"
            "`--profile NAME` applies its rows in order, then the task file's rows for it\n"
