@@ -711,10 +711,9 @@ def check_output(path, problem):
         if os.path.samefile(target, problem):
             raise ConversionError(f"--out {path} names the input problem file {problem}: refusing to overwrite it")
     except FileNotFoundError:
-        pass
+        pass  # a new file (or a problem file that is missing: reported when it is read)
     except OSError as e:
-        if not isinstance(e, FileNotFoundError):
-            raise ConversionError(f"{name}: cannot write: {e.strerror}")
+        raise ConversionError(f"{name}: cannot write: {e.strerror}")
     folder = os.path.dirname(target) or "."
     if not os.path.isdir(folder):
         raise ConversionError(f"cannot write {name}: folder {folder} does not exist")
@@ -724,8 +723,8 @@ def check_output(path, problem):
 def write_atomically(path, text):
     """A temporary file in the target's folder (a short name: it fits wherever the target's
     fits), flushed, renamed over the target."""
-    target = check_output_target = output_target(path)
-    folder = os.path.dirname(check_output_target) or "."
+    target = output_target(path)
+    folder = os.path.dirname(target) or "."
     fd, tmp = tempfile.mkstemp(prefix=".tmp-", dir=folder)
     try:
         with os.fdopen(fd, "w", encoding="utf-8") as f:
