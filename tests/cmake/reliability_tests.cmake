@@ -76,9 +76,10 @@ pcaprm_rel(out_same_file_twice pcaprm_plan
 pcaprm_rel(out_is_the_scene pcaprm_plan
   "sed 's|\\.\\./robots|${_src}/data/robots|' ${_scene} > scene.json && sum1=$(cksum < scene.json) && timeout 60 $P --scene scene.json --out scene.json 2>&1; echo \"exit=$?\"; test \"$sum1\" = \"$(cksum < scene.json)\" && echo scene-intact"
   "--out scene.json names the input --scene scene.json \\([^)]*/scene.json\\): refusing to overwrite it\nexit=2\nscene-intact")
+# (On a copy of the SRDF: a regression must not overwrite the source tree's file.)
 pcaprm_rel(out_is_the_srdf pcaprm_plan
-  "${_run} --viewer-out ${_src}/data/robots/panda/panda.srdf 2>&1; echo \"exit=$?\""
-  "--viewer-out [^ ]*panda.srdf names the input --scene /robot/srdf [^ ]*panda.srdf [^\n]*refusing to overwrite it\nexit=2")
+  "cp ${_src}/data/robots/panda/panda.srdf . && sed -e 's|\\.\\./robots/panda/panda.srdf|'\"$D\"'/panda.srdf|' -e 's|\\.\\./robots|${_src}/data/robots|' ${_scene} > scene.json && sum1=$(cksum < panda.srdf) && timeout 60 $P --scene scene.json --viewer-out panda.srdf 2>&1; echo \"exit=$?\"; test \"$sum1\" = \"$(cksum < panda.srdf)\" && echo srdf-intact"
+  "--viewer-out panda.srdf names the input --scene /robot/srdf [^ ]*panda.srdf [^\n]*refusing to overwrite it\nexit=2\nsrdf-intact")
 pcaprm_rel(out_empty_name pcaprm_plan
   "${_run} --out '' 2>&1; echo \"exit=$?\""
   "error: pcaprm: invalid parameter: --out '': the output file name is empty\nexit=2")
