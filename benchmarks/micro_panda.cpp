@@ -40,8 +40,7 @@ const panda_case& panda_scene(std::size_t i) {
             std::mt19937_64 rng(7);
             const auto& r = *c.task.robot;
             for (int k = 0; k < 500; ++k)
-                c.configurations.push_back(c.task.init +
-                                           (k / 499.0) * (c.task.goal - c.task.init));
+                c.configurations.push_back(c.task.init + (k / 499.0) * (c.task.goal - c.task.init));
             for (int k = 0; k < 500; ++k) {
                 Eigen::VectorXd q(r.dimension());
                 for (Eigen::Index j = 0; j < q.size(); ++j)

@@ -14,6 +14,7 @@
 
 #include <pcaprm/apps/atomic_file.hpp>
 #include <pcaprm/apps/cli.hpp>
+#include <pcaprm/apps/grasp_cli.hpp>
 #include <pcaprm/apps/robot_planning.hpp>
 #include <pcaprm/apps/scene_file.hpp>
 #include <pcaprm/apps/settings.hpp>
@@ -70,33 +71,30 @@ int main(int argc, char** argv) {
     using namespace pcaprm::apps;
     CLI::App app{"Plan the query of a scene file with a URDF robot (the region PRM with the "
                  "adaptive PCA-based sampling of Rosell et al. 2013, or a baseline)."};
-    std::string scene_path, sampler_name = "pca", regions_name, out_file, viewer_file;
+    std::string scene_path, sampler_name = "pca", out_file, viewer_file;
     std::uint64_t seed = 1;
     std::uint64_t smooth = 0;
     double viewer_step = default_view_step;
-    std::vector<std::string> settings;
-    bool list_settings = false;
+    std::vector<std::string> settings; // --set and the shortcut flags (--regions, ...), in order
     app.add_option("--scene", scene_path, "The scene and query file (docs/scene-format.md)");
     app.add_option("--sampler", sampler_name, "Strategy in the V_S slot")
-        ->check(CLI::IsMember(std::vector<std::string>(std::begin(sampler_kind_names),
-                                                       std::end(sampler_kind_names))))
+        ->check(CLI::IsMember(
+            std::vector<std::string>(std::begin(sampler_kind_names), std::end(sampler_kind_names))))
         ->capture_default_str();
-    app.add_option("--regions", regions_name,
-                   "Where the regions are balls: joint (configurations, rad) or tip (tip "
-                   "positions, m, with the IK lift); default: the scene's, else joint")
-        ->check(CLI::IsMember({"joint", "tip"}));
     app.add_option("--seed", seed, "Seed of the std::mt19937_64 used for every draw")
         ->check(count_in(0))
         ->capture_default_str();
-    app.add_option("--set", settings, "key=value on top of the defaults (--list-settings)");
-    app.add_flag("--list-settings", list_settings, "List the setting keys and exit");
+    add_setting_flags<robot_plan_options>(app, settings);
     app.add_option("--smooth", smooth, "Random shortcutting tries (0: none)")
         ->check(count_in(0, max_smooth_tries))
         ->capture_default_str();
-    app.add_option("--out", out_file, "Write the path (joint values, tip poses) as JSON, if verified");
-    app.add_option("--viewer-out", viewer_file,
-                   "Write the browser viewer's file (viewer/, docs/viewer.md); also when not solved");
-    app.add_option("--viewer-step", viewer_step, "Configuration-space distance between frames [rad]")
+    app.add_option("--out", out_file,
+                   "Write the path (joint values, tip poses) as JSON, if verified");
+    app.add_option(
+        "--viewer-out", viewer_file,
+        "Write the browser viewer's file (viewer/, docs/viewer.md); also when not solved");
+    app.add_option("--viewer-step", viewer_step,
+                   "Configuration-space distance between frames [rad]")
         ->check(positive_number())
         ->capture_default_str();
 
@@ -105,10 +103,6 @@ int main(int argc, char** argv) {
     std::optional<robot_checker> checker;
     try {
         app.parse(argc, argv);
-        if (list_settings) {
-            std::cout << settings_listing<robot_plan_options>();
-            return 0;
-        }
         if (scene_path.empty()) throw CLI::RequiredError("--scene");
         const auto scene = load_scene(scene_path);
         if (!scene.urdf)
@@ -123,11 +117,14 @@ int main(int argc, char** argv) {
                   << task.robot->self_collision_pairs().size() << " self pairs\n";
         if (!task.robot->self_collision_notes().empty())
             std::cout << task.robot->self_collision_notes() << "\n";
-        const auto space_kind =
-            regions_name.empty() ? region_space::joint : *region_space_from_name(regions_name);
-        opt = default_robot_options(space_kind);
+        // The scene's settings, then the command line's; the region space first, since the
+        // defaults depend on it (robot_plan_options::default_prm).
         std::vector<std::string> all = scene.settings;
         all.insert(all.end(), settings.begin(), settings.end());
+        robot_plan_options scratch;
+        for (const auto& s : all)
+            apply_setting(s, scratch);
+        opt = default_robot_options(scratch.region_kind);
         for (const auto& s : all)
             apply_setting(s, opt);
         opt.prm.validate();
@@ -159,6 +156,8 @@ int main(int argc, char** argv) {
         if (!viewer_file.empty()) check_output_file(viewer_file);
     } catch (const CLI::CallForHelp& e) {
         return app.exit(e);
+    } catch (const CLI::Success&) { // --list-settings
+        return 0;
     } catch (const CLI::ParseError& e) {
         (void)app.exit(e);
         return 2;
@@ -178,7 +177,7 @@ int main(int argc, char** argv) {
         return 2;
     }
     std::printf("scene %s, robot %s, sampler %s, regions %s, seed %llu\n", task.name.c_str(),
-                task.robot->name().c_str(), sampler_name.c_str(), to_string(opt.regions),
+                task.robot->name().c_str(), sampler_name.c_str(), to_string(opt.region_kind),
                 static_cast<unsigned long long>(seed));
     std::printf("status: %s%s%s\n", pcaprm::to_string(r.status), r.message.empty() ? "" : ": ",
                 r.message.c_str());
@@ -196,9 +195,10 @@ int main(int argc, char** argv) {
         if (smooth > 0) {
             const std::size_t applied =
                 shortcut_robot_path(task, path, opt.prm.resolution, smooth, rng);
-            std::printf("smoothing: %llu tries, %zu shortcuts, %zu waypoints, length %.4f -> %.4f\n",
-                        static_cast<unsigned long long>(smooth), applied, path.size(), raw_length,
-                        pcaprm::path_length(space, path));
+            std::printf(
+                "smoothing: %llu tries, %zu shortcuts, %zu waypoints, length %.4f -> %.4f\n",
+                static_cast<unsigned long long>(smooth), applied, path.size(), raw_length,
+                pcaprm::path_length(space, path));
         }
         const auto v = verify_robot_path(task, path, strict);
         verified = v.valid;
@@ -216,12 +216,14 @@ int main(int argc, char** argv) {
         }
     }
     if (!viewer_file.empty()) {
-        view_run run{task.name, sampler_name, "robot-defaults", "all pairs",
-                     pcaprm::to_string(r.status), seed, r.solved(), verified};
+        view_run run{
+            task.name, sampler_name, "robot-defaults", "all pairs", pcaprm::to_string(r.status),
+            seed,      r.solved(),   verified};
         try {
             const auto view = robot_view_json(
                 *task.robot, {task.robot->name(), "rad"},
-                pcaprm::collision::checked_scene(*task.robot, pcaprm::tasks::scene_primitives(task.obstacles)),
+                pcaprm::collision::checked_scene(*task.robot,
+                                                 pcaprm::tasks::scene_primitives(task.obstacles)),
                 run, task.init, task.goal, r.solved() ? path : path_type{}, &trace, viewer_step);
             write_file_atomically(viewer_file, view.dump() + "\n");
             std::printf("viewer file written to %s (%zu frames)\n", viewer_file.c_str(),
@@ -235,7 +237,7 @@ int main(int argc, char** argv) {
     j["task"] = task.name;
     j["robot"] = task.robot->name();
     j["sampler"] = sampler_name;
-    j["regions"] = to_string(opt.regions);
+    j["regions"] = to_string(opt.region_kind);
     j["seed"] = seed;
     j["solved"] = r.solved();
     j["verified"] = verified;

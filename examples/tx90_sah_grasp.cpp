@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <random>
@@ -148,6 +149,10 @@ int main(int argc, char** argv) {
         // and the shortcut flags.
         auto scene = scene_path.empty() ? pcaprm::apps::load_task_scene(task_name)
                                         : pcaprm::apps::load_scene(scene_path);
+        if (scene.urdf)
+            throw pcaprm::error(pcaprm::errc::invalid_parameter,
+                                scene.file +
+                                    ": /robot: a URDF robot is planned by pcaprm_plan --scene");
         if (scene.profile && profile_option->count() == 0) profile_name = *scene.profile;
         opt = pcaprm::apps::options_with_settings(*grasp_profile_from_name(profile_name), scene,
                                                   *sampler_kind_from_name(sampler_name), settings);
@@ -165,6 +170,19 @@ int main(int argc, char** argv) {
                     ": in collision: robot shape '" + std::string(c.robot_shape) + "' with " +
                     (c.self ? "robot shape '" : "obstacle '") + std::string(c.other_shape) + "'");
         }
+        // Outputs: not empty, not one file twice, not an input (docs/errors.md, "Output files").
+        std::vector<pcaprm::apps::file_argument> outputs,
+            inputs{{scene_path.empty() ? "--task" : "--scene", scene.file}};
+        if (app.count("--out") > 0) outputs.push_back({"--out", out_file});
+        if (app.count("--viewer-out") > 0) outputs.push_back({"--viewer-out", viewer_file});
+        for (const auto& o : task.obstacles)
+            if (o.mesh) {
+                const std::filesystem::path m(o.mesh->file);
+                inputs.push_back(
+                    {"--scene mesh",
+                     m.is_absolute() ? m : std::filesystem::path(scene.file).parent_path() / m});
+            }
+        pcaprm::apps::check_distinct_outputs(outputs, inputs);
         // A missing or unwritable folder is found now, not after planning.
         if (!out_file.empty()) pcaprm::apps::check_output_file(out_file);
         if (!viewer_file.empty()) pcaprm::apps::check_output_file(viewer_file);
@@ -211,8 +229,8 @@ int main(int argc, char** argv) {
             // Shortcuts are checked in control space, at the planning step or 0.005, the finer.
             const double step =
                 opt.metric == edge_metric::controls ? std::min(opt.prm.resolution, 0.005) : 0.005;
-            const std::size_t applied = pcaprm::apps::shortcut(path, task, opt.level, step,
-                                                               static_cast<std::size_t>(smooth), rng);
+            const std::size_t applied = pcaprm::apps::shortcut(
+                path, task, opt.level, step, static_cast<std::size_t>(smooth), rng);
             std::printf("smoothing: %d tries, %zu shortcuts, %zu waypoints, length %.4f -> %.4f\n",
                         smooth, applied, path.size(), raw, path_length(path));
         }

@@ -130,6 +130,17 @@ if(TARGET pcaprm_urdf)
   set_tests_properties(layering_urdf_needs_no_fcl_or_ompl PROPERTIES PASS_REGULAR_EXPRESSION "layering-ok")
 endif()
 
+# Reading a scene file pulls in no planner, no Boost.Graph and no collision library: the scene and
+# task file readers (apps/scene_file.hpp, apps/task_files.hpp) need nlohmann-json and the core's
+# data types only. nlohmann's header must be among the dependencies, so the check is not vacuous.
+set(_scene_deps_cmd "")
+foreach(h apps/scene_file.hpp apps/task_files.hpp)
+  string(APPEND _scene_deps_cmd "'${CMAKE_CXX_COMPILER}' -std=c++20 -M -I'${PROJECT_SOURCE_DIR}/include' -isystem '${_eigen_inc}' -x c++ '${PROJECT_SOURCE_DIR}/include/pcaprm/${h}' && ")
+endforeach()
+add_test(NAME layering_scene_files_need_no_planner_or_fcl
+         COMMAND sh -c "{ ${_scene_deps_cmd} true; } > scene_deps.txt && grep -q nlohmann/json.hpp scene_deps.txt && if grep -qE '/(fcl|ompl[^/]*)/|boost/graph|planner/region_prm.hpp|roadmap/roadmap.hpp' scene_deps.txt; then grep -oE '[^ ]*(/fcl/|boost/graph|region_prm|roadmap/roadmap.hpp)[^ ]*' scene_deps.txt | head -3; echo layering-broken; else echo layering-ok; fi")
+set_tests_properties(layering_scene_files_need_no_planner_or_fcl PROPERTIES PASS_REGULAR_EXPRESSION "layering-ok")
+
 # No pcaprm namespace hides another: with every pcaprm namespace opened, `ompl::`, urdfdom's
 # `urdf::` and pcaprm's `detail::` still resolve (tests/compile_ok/namespaces.cpp).
 if(TARGET pcaprm::ompl AND TARGET pcaprm::urdf AND PCAPRM_WITH_FCL)

@@ -136,7 +136,7 @@ TEST_CASE("a mesh box collides exactly where the primitive box does (t-object, n
     int collisions = 0, disagreements = 0;
     for (int k = 0; k < 3000; ++k) {
         // Around the goal, where the fingers wrap the T's stem under the bar.
-        apps::configuration c = t.goal;
+        robots::tx90_sah::configuration c = t.goal;
         for (Eigen::Index i = 0; i < c.size(); ++i)
             c(i) = std::clamp(c(i) + 0.03 * n01(rng), 0.0, 1.0);
         const bool a = boxes.is_valid(c), b = mesh.is_valid(c);

@@ -3,6 +3,7 @@
 // format allows (degrees, quaternions, joint angles) mean what they say.
 #include <doctest/doctest.h>
 
+#include <pcaprm/apps/grasp_profiles.hpp>
 #include <pcaprm/apps/scene_file.hpp>
 #include <pcaprm/apps/task_files.hpp>
 #include <pcaprm/apps/tx90_sah_checker.hpp>

@@ -12,7 +12,8 @@ import jsonschema
 schema = json.loads(pathlib.Path(sys.argv[1]).read_text())
 validator = jsonschema.Draft202012Validator(schema)
 data = pathlib.Path(sys.argv[2])
-files = sorted(data.glob("tasks/*.json")) + sorted(data.glob("examples/*.json"))
+files = (sorted(data.glob("tasks/*.json")) + sorted(data.glob("examples/*.json")) +
+         sorted(data.glob("mbm/*/*.json")))
 assert files, "no task files"
 docs = pathlib.Path(sys.argv[3]).read_text()
 example = json.loads(re.search(r"```json\n(.*?)```", docs, re.S).group(1))
@@ -35,6 +36,13 @@ s = copy.deepcopy(example); s["planner"]["settings"]["colour"] = "red"; bad.appe
 s = copy.deepcopy(example); s["planner"]["settings"]["k_vs"] = 1.5; bad.append(("k_vs 1.5", s))
 s = copy.deepcopy(example); s["planner"]["profiles"]["fast"] = {"settings": {"k_vs": 5}}; bad.append(("profile fast", s))
 s = copy.deepcopy(example); s["planner"]["profiles"]["strict"]["gaussian"] = {}; bad.append(("profile rows gaussian", s))
+# A URDF robot's file (the Panda's example): the schema refuses what the reader refuses there too.
+panda = json.loads((data / "examples" / "panda-bookshelf.json").read_text())
+s = copy.deepcopy(panda); del s["robot"]["srdf"]; bad.append(("group without an SRDF", s))
+s = copy.deepcopy(panda); s["robot"]["joints"] = ["panda_joint1"]; bad.append(("group and joints", s))
+s = copy.deepcopy(panda); s["query"]["goal"] = {"pose": [1, 2, 3]}; bad.append(("unknown query form", s))
+s = copy.deepcopy(panda); s["query"]["goal"] = {"tip": {"rotation": {"axis": [0, 0, 1], "angle": 0}}}
+bad.append(("tip without a position", s))
 for name, scene in bad:
     assert list(validator.iter_errors(scene)), f"the schema accepts a scene with a {name}"
 print(f"{len(good)} scene files follow the schema; {len(bad)} bad ones are refused")

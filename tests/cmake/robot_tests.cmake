@@ -63,3 +63,5 @@ foreach(case
 endforeach()
 pcaprm_cli_error(plan_scene_tx90 pcaprm_plan "/robot: the TX90 \\+ SAH \\(model tx90-sah\\) is planned by tx90_sah_grasp"
                  --scene ${_src}/data/tasks/t-object.json)
+pcaprm_cli_error(demo_scene_urdf tx90_sah_grasp "/robot: a URDF robot is planned by pcaprm_plan --scene"
+                 --scene ${_src}/data/examples/panda-bookshelf.json)

@@ -15,7 +15,7 @@ using namespace pcaprm::robots;
 using namespace pcaprm::ompl_bridge;
 
 [[maybe_unused]] static void use() {
-    [[maybe_unused]] ompl::base::StateSpacePtr space; // ::ompl, not a pcaprm namespace
-    detail::require_positive(1.0, "x");               // pcaprm::detail, not a nested one
+    [[maybe_unused]] ompl::base::StateSpacePtr space;     // ::ompl, not a pcaprm namespace
+    detail::require_positive(1.0, "x");                   // pcaprm::detail, not a nested one
     [[maybe_unused]] urdf::ModelInterfaceSharedPtr model; // urdfdom's ::urdf
 }

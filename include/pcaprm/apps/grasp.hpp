@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "pcaprm/apps/plan.hpp"
+#include "pcaprm/apps/tx90_sah_checker.hpp"
 #include "pcaprm/neighbors/nanoflann_index.hpp"
 #include "pcaprm/planner/goal_sampling.hpp"
 #include "pcaprm/planner/parameters.hpp"
@@ -29,9 +30,8 @@
 #include "pcaprm/planner/result.hpp"
 #include "pcaprm/random.hpp"
 #include "pcaprm/region/pca_box.hpp"
-#include "pcaprm/robots/tx90_sah/regions.hpp"
 #include "pcaprm/robots/tx90_sah/model.hpp"
-#include "pcaprm/apps/tx90_sah_checker.hpp"
+#include "pcaprm/robots/tx90_sah/regions.hpp"
 #include "pcaprm/space/box_space.hpp"
 #include "pcaprm/tasks/task.hpp"
 #include "pcaprm/validity/motion_validator.hpp"
@@ -168,7 +168,7 @@ requires state_validity_checker<Checker, configuration>
                                                     grasp_trace* trace = nullptr) {
     const auto space = box_space<dimension>::unit_cube();
     const auto regions = make_grasp_regions(t, o);
-    strategy_options<dimension> s{o.half_width_sigmas, o.min_half_width, o.pca_window, o.baseline,
+    strategy_options<dimension> s{o.half_width_sigmas, o.min_half_width, o.pca_window,   o.baseline,
                                   o.gaussian_sigma,    o.bridge_sigma,   o.bridge_points};
     return plan_query(space, checker, regions, t.init, t.goal, kind, rng, o.prm, s,
                       tx90_sah_edge_metric{o.metric}, trace);

@@ -31,33 +31,11 @@
 #include <vector>
 
 #include "pcaprm/apps/grasp.hpp"
+#include "pcaprm/apps/profile_names.hpp"
+#include "pcaprm/apps/scene_file.hpp"
 #include "pcaprm/apps/settings.hpp"
 
 namespace pcaprm::apps {
-
-enum class grasp_profile { strict, paper, kautham_2013 };
-
-[[nodiscard]] constexpr const char* to_string(grasp_profile p) noexcept {
-    switch (p) {
-    case grasp_profile::strict:
-        return "strict";
-    case grasp_profile::paper:
-        return "paper";
-    case grasp_profile::kautham_2013:
-        return "kautham-2013";
-    }
-    return "unknown";
-}
-
-[[nodiscard]] constexpr std::optional<grasp_profile> grasp_profile_from_name(std::string_view n) {
-    if (n == "strict") return grasp_profile::strict;
-    if (n == "paper") return grasp_profile::paper;
-    if (n == "kautham-2013") return grasp_profile::kautham_2013;
-    return std::nullopt;
-}
-
-inline constexpr std::array<std::string_view, 3> grasp_profile_names{"strict", "paper",
-                                                                     "kautham-2013"};
 
 // Which samplers a row applies to: every one, the PCA family (pca and growth-region: the
 // authors' PCA files), the baselines (gaussian and bridge: their Gaussian files).
@@ -189,18 +167,6 @@ inline const std::vector<profile_row> grasp_profile_table{
      {"count_free_vs=false", "connect_query_sources=1"}},
 };
 
-// What a task file says for one profile (its planner.profiles.<name>): `settings` for every
-// sampler, then `pca` (pca, growth-region) or `baseline` (gaussian, bridge) rows.
-struct profile_tuning {
-    std::vector<std::string> settings, pca, baseline;
-    [[nodiscard]] bool empty() const noexcept {
-        return settings.empty() && pca.empty() && baseline.empty();
-    }
-};
-
-// A task file's tunings, by profile name (strict, paper, kautham-2013).
-using tuned_profiles = std::map<std::string, profile_tuning, std::less<>>;
-
 // The grasp options of a profile for a task and sampler: the task's paper values, then the
 // profile's rows for this sampler, then the task file's rows for this profile and sampler
 // (`tuned`: scene_file::profiles; {} for none). Validated.
@@ -327,6 +293,22 @@ struct common_options {
                list + " |\n";
     }
     return out;
+}
+
+// The options of a scene's task for a profile and sampler: the profile's rows, then the file's
+// rows for that profile (planner.profiles), validated (grasp_profiles.hpp's profile_options).
+[[nodiscard]] inline grasp_options profile_options(grasp_profile p, const scene_file& s,
+                                                   sampler_kind k) {
+    return profile_options(p, s.task, k, s.profiles);
+}
+
+// Same, then the file's planner.settings, then `settings` (the command line's), validated.
+[[nodiscard]] inline grasp_options options_with_settings(grasp_profile p, const scene_file& s,
+                                                         sampler_kind k,
+                                                         const std::vector<std::string>& settings) {
+    std::vector<std::string> all = s.settings;
+    all.insert(all.end(), settings.begin(), settings.end());
+    return options_with_settings(p, s.task, k, s.profiles, all);
 }
 
 } // namespace pcaprm::apps

@@ -52,7 +52,7 @@ struct robot_plan_options {
     int bridge_points = 1;
     double joint_gaussian_sigma = 0.05; // rad, every coordinate
     double joint_bridge_sigma = 0.05;
-    region_space regions = region_space::joint;
+    region_space region_kind = region_space::joint; // setting "regions"
     double lift_perturbation = 0.1; // rad: tip lift's start around the centre configuration
 
     // The defaults of one region space, in one place:
@@ -76,7 +76,7 @@ struct robot_plan_options {
 
 [[nodiscard]] inline robot_plan_options default_robot_options(region_space s) {
     robot_plan_options o;
-    o.regions = s;
+    o.region_kind = s;
     o.prm = robot_plan_options::default_prm(s);
     return o;
 }
@@ -96,9 +96,10 @@ using robot_trace = plan_trace<Eigen::Dynamic>;
 
 template <class Checker, random_engine Rng>
 requires state_validity_checker<Checker, Eigen::VectorXd>
-[[nodiscard]] plan_result<Eigen::VectorXd>
-plan_robot(Checker& checker, const robot_task& t, sampler_kind kind, Rng& rng,
-           const robot_plan_options& o, robot_trace* trace = nullptr) {
+[[nodiscard]] plan_result<Eigen::VectorXd> plan_robot(Checker& checker, const robot_task& t,
+                                                      sampler_kind kind, Rng& rng,
+                                                      const robot_plan_options& o,
+                                                      robot_trace* trace = nullptr) {
     const auto space = robot_space(*t.robot);
     const auto n = static_cast<Eigen::Index>(t.robot->dimension());
     strategy_options<Eigen::Dynamic> s{o.half_width_sigmas,
@@ -108,7 +109,7 @@ plan_robot(Checker& checker, const robot_task& t, sampler_kind kind, Rng& rng,
                                        Eigen::VectorXd::Constant(n, o.joint_gaussian_sigma),
                                        Eigen::VectorXd::Constant(n, o.joint_bridge_sigma),
                                        o.bridge_points};
-    if (o.regions == region_space::tip) {
+    if (o.region_kind == region_space::tip) {
         const auto regions = robots::make_tip_regions(t.robot, o.lift_perturbation);
         return plan_query(space, checker, regions, t.init, t.goal, kind, rng, o.prm, s,
                           space_distance{}, trace);

@@ -69,8 +69,8 @@ inline void check_limits(const reader& r, const robots::urdf_robot& robot, const
 }
 
 [[nodiscard]] inline Eigen::VectorXd query_value(const reader& r, const robots::urdf_robot& robot,
-                                                   const json& v, const std::string& at,
-                                                   const Eigen::VectorXd* init) {
+                                                 const json& v, const std::string& at,
+                                                 const Eigen::VectorXd* init) {
     const auto n = static_cast<Eigen::Index>(robot.dimension());
     const auto& names = robot.coordinate_names();
     if (!v.is_object() || v.size() != 1)
@@ -81,13 +81,12 @@ inline void check_limits(const reader& r, const robots::urdf_robot& robot, const
     if (v.contains("positions")) {
         const json& p = v["positions"];
         if (!p.is_array() || p.size() != static_cast<std::size_t>(n))
-            r.fail(at + "/positions", "expected an array of " + std::to_string(n) +
-                                          " joint values (" + names.front() + " ... " +
-                                          names.back() + ")" +
-                                          (p.is_array() ? ", got " + std::to_string(p.size()) : ""));
+            r.fail(at + "/positions",
+                   "expected an array of " + std::to_string(n) + " joint values (" + names.front() +
+                       " ... " + names.back() + ")" +
+                       (p.is_array() ? ", got " + std::to_string(p.size()) : ""));
         for (Eigen::Index k = 0; k < n; ++k)
-            q[k] = r.number(p[static_cast<std::size_t>(k)],
-                            at + "/positions/" + std::to_string(k));
+            q[k] = r.number(p[static_cast<std::size_t>(k)], at + "/positions/" + std::to_string(k));
         check_limits(r, robot, q, at, false);
         return q;
     }
@@ -131,12 +130,12 @@ inline void check_limits(const reader& r, const robots::urdf_robot& robot, const
         robots::ik_options o;
         const auto sol = robots::solve_tip(robot, p, rot, *init, rng, o);
         if (!sol)
-            r.fail(tat, "no IK solution for the tip '" + robot.tip_name() +
-                            "' within the joint limits (" + std::to_string(o.restarts + 1) +
-                            " attempts, tolerance " + scene_detail::num(o.position_tolerance) +
-                            " m" +
-                            (rot ? ", " + scene_detail::num(o.orientation_tolerance) + " rad" : "") +
-                            ")");
+            r.fail(tat,
+                   "no IK solution for the tip '" + robot.tip_name() +
+                       "' within the joint limits (" + std::to_string(o.restarts + 1) +
+                       " attempts, tolerance " + scene_detail::num(o.position_tolerance) + " m" +
+                       (rot ? ", " + scene_detail::num(o.orientation_tolerance) + " rad" : "") +
+                       ")");
         return *sol;
     }
     r.fail(at + "/" + v.begin().key(), "unknown form '" + v.begin().key() + "'");

@@ -22,11 +22,12 @@
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
-#include "pcaprm/apps/grasp_profiles.hpp"
+#include "pcaprm/apps/profile_names.hpp"
+#include "pcaprm/apps/settings.hpp"
 #include "pcaprm/collision/triangle_mesh.hpp"
 #include "pcaprm/error.hpp"
-#include "pcaprm/robots/tx90_sah/tx90.hpp"
 #include "pcaprm/robots/tx90_sah/model.hpp"
+#include "pcaprm/robots/tx90_sah/tx90.hpp"
 #include "pcaprm/tasks/task.hpp"
 
 namespace pcaprm::apps {
@@ -374,12 +375,16 @@ template <int N>
                                                               const std::string& at) {
     if (!set.is_object()) r.fail(at, "expected an object of key: value");
     std::vector<std::string> out;
-    grasp_options scratch;
     for (const auto& [k, v] : set.items()) {
         const std::string field = at + "/" + k;
-        out.push_back(k + "=" + setting_text(r, v, field));
+        const std::string text = setting_text(r, v, field);
+        out.push_back(k + "=" + text);
+        // The key and its value, by the registry alone: which robot's options the key applies
+        // to is the planner's business (a URDF robot's file has keys the TX90's has not).
+        const setting_info* info = find_setting(k);
+        if (!info) r.fail(field, "unknown setting '" + k + "'");
         try {
-            apply_setting(out.back(), scratch);
+            (void)parse_setting_value(*info, k, text);
         } catch (const error& e) {
             r.fail(field, error_message(e));
         }
@@ -727,22 +732,6 @@ template <int N>
     scene_file s;
     s.task = t;
     return scene_text(s);
-}
-
-// The options of a scene's task for a profile and sampler: the profile's rows, then the file's
-// rows for that profile (planner.profiles), validated (grasp_profiles.hpp's profile_options).
-[[nodiscard]] inline grasp_options profile_options(grasp_profile p, const scene_file& s,
-                                                   sampler_kind k) {
-    return profile_options(p, s.task, k, s.profiles);
-}
-
-// Same, then the file's planner.settings, then `settings` (the command line's), validated.
-[[nodiscard]] inline grasp_options options_with_settings(grasp_profile p, const scene_file& s,
-                                                         sampler_kind k,
-                                                         const std::vector<std::string>& settings) {
-    std::vector<std::string> all = s.settings;
-    all.insert(all.end(), settings.begin(), settings.end());
-    return options_with_settings(p, s.task, k, s.profiles, all);
 }
 
 } // namespace pcaprm::apps

@@ -118,6 +118,7 @@ inline constexpr std::array<std::string_view, 2> budget_names{"checks", "attempt
 inline constexpr std::array<std::string_view, 3> baseline_names{"component_ball", "authors_2013",
                                                                 "fixed_goal_ball"};
 inline constexpr std::array<std::string_view, 2> metric_names{"controls", "joint_radians"};
+inline constexpr std::array<std::string_view, 2> region_space_names{"joint", "tip"};
 
 // The hand-arm configuration: 6 arm controls, then 5 hand controls (robots::tx90_sah's
 // arm_dimension and hand_dimension; apps/grasp_profiles.hpp asserts they agree).
@@ -314,6 +315,30 @@ inline constexpr auto settings_registry = [] {
                  .doc = "edge metric: 11-D controls, or the 23 joints in rad (Kautham's local "
                         "planner)"},
                 PCAPRM_SETTING_MEMBER(metric)},
+        // A URDF robot's planner (apps::robot_plan_options).
+        setting{{.key = "regions",
+                 .type = setting_type::named,
+                 .names = region_space_names,
+                 .doc = "URDF robots: the regions are balls of configurations (joint) or of tip "
+                        "positions lifted by the IK (tip)",
+                 .flag = "--regions"},
+                PCAPRM_SETTING_MEMBER(region_kind)},
+        setting{{.key = "gaussian_sigma",
+                 .range = positive(),
+                 .unit = "rad (m for prismatic joints)",
+                 .doc = "URDF robots: Gaussian sampler's sigma, every joint"},
+                PCAPRM_SETTING_MEMBER(joint_gaussian_sigma)},
+        setting{{.key = "bridge_sigma",
+                 .range = positive(),
+                 .unit = "rad (m for prismatic joints)",
+                 .doc = "URDF robots: bridge test's sigma, every joint"},
+                PCAPRM_SETTING_MEMBER(joint_bridge_sigma)},
+        setting{{.key = "lift_perturbation",
+                 .range = at_least(0.0),
+                 .unit = "rad (m for prismatic joints)",
+                 .doc = "URDF robots, tip regions: the IK lift starts at the ball's centre "
+                        "configuration + U(-x, x) per joint"},
+                PCAPRM_SETTING_MEMBER(lift_perturbation)},
     };
 }();
 

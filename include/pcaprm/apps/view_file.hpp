@@ -22,10 +22,10 @@
 #include <vector>
 
 #include "pcaprm/apps/grasp.hpp"
-#include "pcaprm/apps/tx90_sah_checker.hpp"
 #include "pcaprm/apps/plan.hpp"
-#include "pcaprm/robots/robot.hpp"
+#include "pcaprm/apps/tx90_sah_checker.hpp"
 #include "pcaprm/error.hpp"
+#include "pcaprm/robots/robot.hpp"
 #include "pcaprm/tasks/task.hpp"
 
 namespace pcaprm::apps {
@@ -191,10 +191,9 @@ template <class Vector>
 
 // World poses of every robot shape at c.
 template <robots::robot Robot>
-[[nodiscard]] nlohmann::json robot_poses(const Robot& model,
-                                         const std::vector<collision::link_shape>& shapes,
-                                         typename Robot::frames_type& frames,
-                                         const typename Robot::configuration& c) {
+[[nodiscard]] nlohmann::json
+robot_poses(const Robot& model, const std::vector<collision::link_shape>& shapes,
+            typename Robot::frames_type& frames, const typename Robot::configuration& c) {
     model.link_frames(c, frames);
     nlohmann::json a = nlohmann::json::array();
     for (const auto& s : shapes)
@@ -203,10 +202,9 @@ template <robots::robot Robot>
 }
 
 template <robots::robot Robot>
-[[nodiscard]] nlohmann::json configuration_view(const Robot& model,
-                                                const std::vector<collision::link_shape>& shapes,
-                                                typename Robot::frames_type& frames,
-                                                const typename Robot::configuration& c) {
+[[nodiscard]] nlohmann::json
+configuration_view(const Robot& model, const std::vector<collision::link_shape>& shapes,
+                   typename Robot::frames_type& frames, const typename Robot::configuration& c) {
     return {{"controls", numbers(c)},
             {"poses", robot_poses(model, shapes, frames, c)},
             {"wrist", position(model.tip_position(c))}};
@@ -237,7 +235,8 @@ template <robots::robot Robot, int Dim>
 [[nodiscard]] nlohmann::json
 robot_view_json(const Robot& model, const view_robot_info& info,
                 const std::vector<collision::primitive>& scene_shapes, const view_run& run,
-                const typename Robot::configuration& init, const typename Robot::configuration& goal,
+                const typename Robot::configuration& init,
+                const typename Robot::configuration& goal,
                 const std::vector<typename Robot::configuration>& path,
                 const plan_trace<Dim>* trace, double step = default_view_step) {
     using namespace view_detail;

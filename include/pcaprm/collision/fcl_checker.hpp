@@ -23,8 +23,8 @@
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 
-#include "shapes.hpp"
 #include "../robots/robot.hpp"
+#include "shapes.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -48,8 +48,8 @@
 namespace pcaprm::collision {
 
 // The model concept (robots/robot.hpp): what the checker needs of a robot.
-using robots::link_model;
 using robots::link_count_of;
+using robots::link_model;
 
 namespace fcl_detail {
 
@@ -229,8 +229,7 @@ public:
                 const std::vector<primitive>& scene, const std::vector<link_pair>& self_pairs,
                 const std::vector<obstacle_exclusion>& exclusions = {})
         : model_(std::move(model)), link_count_(link_count_of(model_)) {
-        if constexpr (requires { frames_.resize(link_count_); })
-            frames_.resize(link_count_);
+        if constexpr (requires { frames_.resize(link_count_); }) frames_.resize(link_count_);
         // Robot shapes, most distal link first: the order of the obstacle tests.
         std::vector<link_shape> sorted = robot;
         std::stable_sort(sorted.begin(), sorted.end(),

@@ -6,9 +6,9 @@
 #include <utility>
 #include <vector>
 
+#include "../robots/robot.hpp"
 #include "fcl_checker.hpp"
 #include "shapes.hpp"
-#include "../robots/robot.hpp"
 
 namespace pcaprm::collision {
 

@@ -48,7 +48,8 @@ struct primitive {
     [[nodiscard]] static primitive cylinder(double radius, double length,
                                             const Eigen::Isometry3d& pose,
                                             std::string_view name = {}) {
-        return {shape_kind::cylinder, Eigen::Vector3d(radius, length, 0.0), pose, std::string(name)};
+        return {shape_kind::cylinder, Eigen::Vector3d(radius, length, 0.0), pose,
+                std::string(name)};
     }
     [[nodiscard]] static primitive sphere(double radius, const Eigen::Vector3d& centre,
                                           std::string_view name = {}) {

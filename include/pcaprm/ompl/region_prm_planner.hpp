@@ -216,8 +216,10 @@ private:
             return "0,1";
         case apps::setting_type::named: {
             std::string out;
-            for (const auto n : s.names)
-                out += (out.empty() ? "" : ",") + std::string(n);
+            for (const auto n : s.names) { // appended, not "," + string: GCC 12's -Wrestrict
+                if (!out.empty()) out += ',';  // misfires on operator+(const char*, string&&)
+                out += n;
+            }
             return out;
         }
         case apps::setting_type::integer:

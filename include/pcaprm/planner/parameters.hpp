@@ -10,7 +10,7 @@
 #include <utility>
 
 #include "../error.hpp"
-#include "../roadmap/roadmap.hpp"
+#include "../roadmap/roadmap_parameters.hpp"
 #include "../validity/motion_validator.hpp"
 
 namespace pcaprm {

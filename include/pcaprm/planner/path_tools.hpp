@@ -30,9 +30,9 @@ struct path_verification {
 
 template <configuration_space Space, class Checker>
 requires state_validity_checker<Checker, typename Space::configuration>
-[[nodiscard]] path_verification
-verify_path(const Space& space, Checker& checker,
-            const std::vector<typename Space::configuration>& path, double resolution) {
+[[nodiscard]] path_verification verify_path(const Space& space, Checker& checker,
+                                            const std::vector<typename Space::configuration>& path,
+                                            double resolution) {
     discrete_motion_validator motion(space, checker, resolution);
     path_verification v;
     for (std::size_t i = 0; i < path.size(); ++i) {
@@ -50,10 +50,10 @@ verify_path(const Space& space, Checker& checker,
 // between them by the straight segment if it is collision-free at `resolution`. Returns the
 // number of shortcuts applied. Every draw comes from rng.
 template <configuration_space Space, class Checker, random_engine Rng>
-requires state_validity_checker<Checker, typename Space::configuration>
-std::size_t shortcut_path(const Space& space, Checker& checker,
-                          std::vector<typename Space::configuration>& path, double resolution,
-                          std::size_t tries, Rng& rng) {
+requires state_validity_checker<Checker, typename Space::configuration> std::size_t
+shortcut_path(const Space& space, Checker& checker,
+              std::vector<typename Space::configuration>& path, double resolution,
+              std::size_t tries, Rng& rng) {
     discrete_motion_validator motion(space, checker, resolution);
     std::size_t applied = 0;
     for (std::size_t k = 0; k < tries && path.size() > 2; ++k) {

@@ -20,16 +20,11 @@
 #include <boost/pending/disjoint_sets.hpp>
 
 #include "../neighbors/neighbor_index.hpp"
+#include "roadmap_parameters.hpp"
 #include "../space/configuration_space.hpp"
 #include "../validity/motion_validator.hpp"
 
 namespace pcaprm {
-
-struct roadmap_parameters {
-    std::size_t neighbors = 10;                                       // k of k-nearest
-    double max_edge_length = std::numeric_limits<double>::infinity(); // distance threshold
-    bool connect_same_component = false;
-};
 
 template <class Q>
 struct roadmap_vertex {

@@ -107,7 +107,7 @@ concept has_tip_position = has_configuration_type<R> &&
 };
 
 template <class R>
-concept robot = link_model<R> && has_configuration_bounds<R> && has_collision_bodies<R> &&
-    has_tip_position<R>;
+concept robot =
+    link_model<R> && has_configuration_bounds<R> && has_collision_bodies<R> && has_tip_position<R>;
 
 } // namespace pcaprm::robots

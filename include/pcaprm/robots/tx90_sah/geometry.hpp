@@ -42,7 +42,7 @@ namespace pcaprm::robots {
 // Link indices of tx90_sah::link_frames.
 namespace tx90_sah_links {
 inline constexpr std::size_t shoulder = 0, upper_arm = 1, elbow = 2, forearm = 3, wrist = 4;
-inline constexpr std::size_t palm = 5; // flange frame = palm frame
+inline constexpr std::size_t palm = 5;   // flange frame = palm frame
 inline constexpr std::size_t count = 23; // tx90_sah::link_count
 inline constexpr std::size_t thumb_module = 6;
 // Finger f in 0..3 (thumb, index, mid, ring), phalanx p in 0..3 (base, prox, med, dist).

@@ -44,12 +44,12 @@ inline constexpr double med_lo = -75.0 * deg, med_hi = -4.0 * deg; // Med and Di
 } // namespace sah_detail
 
 inline constexpr std::array<double, joint_count> lower{
-    -90.0 * deg,                                                       // Thumb (palm rotation)
+    -90.0 * deg, // Thumb (palm rotation)
     sah_detail::base_lo, sah_detail::prox_lo, sah_detail::med_lo, sah_detail::med_lo,  // Thumb
     sah_detail::base_lo, sah_detail::prox_lo, sah_detail::med_lo, sah_detail::med_lo,  // Index
     sah_detail::base_lo, sah_detail::prox_lo, sah_detail::med_lo, sah_detail::med_lo,  // Mid
     sah_detail::base_lo, sah_detail::prox_lo, sah_detail::med_lo, sah_detail::med_lo}; // Ring
-inline constexpr std::array<double, joint_count> upper{0.0,            // Thumb (palm rotation)
+inline constexpr std::array<double, joint_count> upper{0.0, // Thumb (palm rotation)
                                                        sah_detail::base_hi,
                                                        sah_detail::prox_hi,
                                                        sah_detail::med_hi,
@@ -167,8 +167,8 @@ using robots::modified_dh; // robots/modified_dh.hpp
 // joint's origin.
 inline void hand_frames(const Eigen::Isometry3d& palm, const joints& q,
                         std::array<Eigen::Isometry3d, joint_count>& frames) noexcept {
-    frames[0] =
-        palm * sah_detail::mount_transform(thumb_module) * sah_detail::modified_dh(0.0, 0.0, q(0), 0.0);
+    frames[0] = palm * sah_detail::mount_transform(thumb_module) *
+                sah_detail::modified_dh(0.0, 0.0, q(0), 0.0);
     for (std::size_t f = 0; f < finger_count; ++f) {
         const std::size_t j = 1 + 4 * f;
         const auto k = static_cast<Eigen::Index>(j);

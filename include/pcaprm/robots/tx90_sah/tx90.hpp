@@ -86,8 +86,8 @@ inline void forward_kinematics(const vector6& q, const Eigen::Isometry3d& base,
     Eigen::Isometry3d t = base;
     for (std::size_t i = 0; i < joint_count; ++i) {
         const dh_row& r = dh[i];
-        t = t * tx90_detail::modified_dh(r.alpha, r.a, r.theta_offset + q(static_cast<Eigen::Index>(i)),
-                                    r.d);
+        t = t * tx90_detail::modified_dh(r.alpha, r.a,
+                                         r.theta_offset + q(static_cast<Eigen::Index>(i)), r.d);
         frames[i] = t;
     }
 }
