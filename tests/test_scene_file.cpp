@@ -257,7 +257,7 @@ TEST_CASE("mesh obstacles: OBJ next to the scene, scaled, written back as given"
     CHECK(o.mesh->upper() == Eigen::Vector3d(0.1, 0.1, 0.1));
     const auto back = apps::to_scene_json(s.task);
     CHECK(back["obstacles"].back()["file"] == "meshes/wedge.obj");
-    CHECK(back["obstacles"].back()["scale"] == nlohmann::json({0.1, 0.1, 0.1}));
+    CHECK(back["obstacles"].back()["scale"] == nlohmann::ordered_json({0.1, 0.1, 0.1}));
     // The checker sees it: a robot far away is free; the scene has one more shape.
     auto checker = apps::make_tx90_sah_checker(s.task);
     CHECK(checker.obstacle_count() == s.task.obstacles.size() + 1);
