@@ -6,8 +6,8 @@
 //
 // Prints a summary, then as the last line one JSON object with the run's numbers. Every returned
 // path gets the strict re-check on a fresh checker (every waypoint, every segment at the planning
-// resolution / 10, every self pair), after shortcutting: "verified" in the JSON line.
-// Exit code: 0 solved and verified, 1 not solved (or not verified), 2 bad arguments or input.
+// resolution / 10, at most 0.001 rad, every self pair), after shortcutting: "verified" in the JSON
+// line. Exit code: 0 solved and verified, 1 not solved (or not verified), 2 bad arguments or input.
 // The TX90 + SAH scenes ("model": "tx90-sah") are planned by tx90_sah_grasp.
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -190,7 +190,12 @@ int main(int argc, char** argv) {
     path_type path = r.path;
     const double raw_length = pcaprm::path_length(space, path);
     bool verified = false;
-    const double strict = opt.prm.resolution / 10.0;
+    // The strict re-check: a tenth of the planning resolution, and never coarser than 0.001 rad
+    // (a tenth of the default 0.01), whatever --set resolution says.
+    const double strict =
+        std::min(opt.prm.resolution,
+                 robot_plan_options::default_prm(region_space::joint).resolution) /
+        10.0;
     if (r.solved()) {
         if (smooth > 0) {
             const std::size_t applied =
