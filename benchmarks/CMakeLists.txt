@@ -3,6 +3,7 @@
 #   bench_fig6    Fig. 6: success over the k_MS x k_VS grid                 CLI11, nlohmann_json
 #   bench_micro   Google Benchmark micro-benchmarks                         benchmark
 #   bench_ompl_peer  OMPL planners on the same tasks (only if OMPL is found)
+#   bench_mbm     MotionBenchMaker problems, pcaprm and OMPL (OMPL + pcaprm::apps)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
@@ -45,8 +46,18 @@ if(ompl_FOUND OR OMPL_FOUND)
     target_link_libraries(bench_ompl_peer PRIVATE pcaprm::pcaprm CLI11::CLI11
                           nlohmann_json::nlohmann_json ${_pcaprm_ompl_library} pcaprm_warnings)
   endif()
+  if(TARGET pcaprm::apps AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mbm.cpp)
+    add_executable(bench_mbm mbm.cpp)
+    target_include_directories(bench_mbm SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+    target_link_libraries(bench_mbm PRIVATE pcaprm::apps ${_pcaprm_ompl_library} Threads::Threads
+                          pcaprm_warnings)
+    # The shipped subset by default; the converter for VAMP's archive and MotionBenchMaker folders.
+    target_compile_definitions(bench_mbm PRIVATE
+      PCAPRM_MBM_DEFAULT_PROBLEMS="${PROJECT_SOURCE_DIR}/data/mbm/panda"
+      PCAPRM_MBM_CONVERTER="${PROJECT_SOURCE_DIR}/data/tools/mbm_to_scene.py")
+  endif()
 else()
-  message(STATUS "pcaprm benchmarks: OMPL not found, bench_ompl_peer skipped")
+  message(STATUS "pcaprm benchmarks: OMPL not found, bench_ompl_peer and bench_mbm skipped")
 endif()
 
 # Smoke runs in CTest (a few seconds): the benchmarks keep compiling *and* running.

@@ -103,23 +103,25 @@ void record_roadmap(const Roadmap& g, Trace& trace) {
 } // namespace plan_detail
 
 // Plans init -> goal with the strategy `kind` in the V_S slot, drawing from rng only. With
-// `trace`, also records the roadmap and V_S.
-template <class Space, class Checker, class Regions, class Metric, random_engine Rng>
+// `trace`, also records the roadmap and V_S; `stop` (a callable () -> bool, e.g. a deadline) is
+// polled before every draw and ends the query with status `stopped`.
+template <class Space, class Checker, class Regions, class Metric, random_engine Rng,
+          class Stop = never_stop>
 requires state_validity_checker<Checker, typename Space::configuration>
 [[nodiscard]] plan_result<typename Space::configuration>
 plan_query(const Space& space, Checker& checker, const Regions& regions,
            const typename Space::configuration& init, const typename Space::configuration& goal,
            sampler_kind kind, Rng& rng, const region_prm_parameters& prm,
            const strategy_options<Space::dimension>& s, const Metric& metric,
-           plan_trace<Space::dimension>* trace = nullptr) {
+           plan_trace<Space::dimension>* trace = nullptr, Stop stop = {}) {
     constexpr int Dim = Space::dimension;
     using configuration = typename Space::configuration;
     const auto run = [&](auto strategy) {
         region_prm<Space, Checker, Regions, decltype(strategy), nanoflann_index<configuration>,
                    Metric>
             planner(space, checker, regions, std::move(strategy), prm, metric);
-        if (!trace) return planner.solve(init, goal, rng);
-        auto r = planner.solve(init, goal, rng, never_stop{},
+        if (!trace) return planner.solve(init, goal, rng, stop);
+        auto r = planner.solve(init, goal, rng, stop,
                                [trace](const auto& g) { plan_detail::record_roadmap(g, *trace); });
         trace->final_pca_box.reset();
         trace->pca_set_size = 0;

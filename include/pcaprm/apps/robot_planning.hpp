@@ -94,12 +94,12 @@ using robot_checker = collision::fcl_checker<robots::urdf_robot>;
 
 using robot_trace = plan_trace<Eigen::Dynamic>;
 
-template <class Checker, random_engine Rng>
+// `stop`: as plan_query's (a callable () -> bool polled before every draw).
+template <class Checker, random_engine Rng, class Stop = never_stop>
 requires state_validity_checker<Checker, Eigen::VectorXd>
-[[nodiscard]] plan_result<Eigen::VectorXd> plan_robot(Checker& checker, const robot_task& t,
-                                                      sampler_kind kind, Rng& rng,
-                                                      const robot_plan_options& o,
-                                                      robot_trace* trace = nullptr) {
+[[nodiscard]] plan_result<Eigen::VectorXd>
+plan_robot(Checker& checker, const robot_task& t, sampler_kind kind, Rng& rng,
+           const robot_plan_options& o, robot_trace* trace = nullptr, Stop stop = {}) {
     const auto space = robot_space(*t.robot);
     const auto n = static_cast<Eigen::Index>(t.robot->dimension());
     strategy_options<Eigen::Dynamic> s{o.half_width_sigmas,
@@ -112,11 +112,11 @@ requires state_validity_checker<Checker, Eigen::VectorXd>
     if (o.region_kind == region_space::tip) {
         const auto regions = robots::make_tip_regions(t.robot, o.lift_perturbation);
         return plan_query(space, checker, regions, t.init, t.goal, kind, rng, o.prm, s,
-                          space_distance{}, trace);
+                          space_distance{}, trace, stop);
     }
     const ball_regions<Eigen::VectorXd> regions;
     return plan_query(space, checker, regions, t.init, t.goal, kind, rng, o.prm, s,
-                      space_distance{}, trace);
+                      space_distance{}, trace, stop);
 }
 
 // The strict re-check on a fresh checker: every waypoint, every segment at `resolution`.

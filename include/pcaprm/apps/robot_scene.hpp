@@ -143,14 +143,12 @@ inline void check_limits(const reader& r, const robots::urdf_robot& robot, const
 
 } // namespace robot_scene_detail
 
-// Loads the robot of a scene file whose robot is a URDF robot and resolves its query.
-[[nodiscard]] inline robot_task load_robot_task(const scene_file& s) {
-    using namespace robot_scene_detail;
+// The robot options of a scene file whose robot is a URDF robot.
+[[nodiscard]] inline robots::urdf_robot_options robot_options(const scene_file& s) {
     if (!s.urdf)
         throw error(errc::invalid_parameter,
                     s.file + ": /robot: not a URDF robot (\"urdf\" missing)");
     const auto& d = *s.urdf;
-    const reader r(s.file);
     robots::urdf_robot_options o;
     o.urdf = d.urdf;
     o.srdf = d.srdf;
@@ -161,12 +159,34 @@ inline void check_limits(const reader& r, const robots::urdf_robot& robot, const
         o.fixed[k] = v;
     o.base = d.base;
     o.package_path = d.package_path;
+    return o;
+}
+
+// Two option sets that load the same robot (the same files, group, joints, tip, fixed values,
+// base and package path): what lets many scenes of one robot share one loaded robot.
+[[nodiscard]] inline bool same_robot(const robots::urdf_robot_options& a,
+                                     const robots::urdf_robot_options& b) {
+    return a.urdf == b.urdf && a.srdf == b.srdf && a.group == b.group && a.joints == b.joints &&
+           a.tip == b.tip && a.fixed == b.fixed && a.base.matrix() == b.base.matrix() &&
+           a.package_path == b.package_path;
+}
+
+// Loads the robot of a scene file whose robot is a URDF robot and resolves its query. `robot`:
+// the robot already loaded from robot_options(s) (checked with same_robot by the caller, e.g.
+// bench_mbm's 700 scenes of one Panda), or null to load it here.
+[[nodiscard]] inline robot_task
+load_robot_task(const scene_file& s, std::shared_ptr<const robots::urdf_robot> robot = nullptr) {
+    using namespace robot_scene_detail;
+    const auto o = robot_options(s);
+    const auto& d = *s.urdf;
+    const reader r(s.file);
     robot_task t;
     t.name = s.task.name;
     t.file = s.file;
     t.obstacles = s.task.obstacles;
     try {
-        t.robot = std::make_shared<const robots::urdf_robot>(robots::load_urdf_robot(o));
+        t.robot = robot ? std::move(robot)
+                        : std::make_shared<const robots::urdf_robot>(robots::load_urdf_robot(o));
     } catch (const error& e) {
         throw error(e.code(), s.file + ": /robot: " + bare(e));
     }
