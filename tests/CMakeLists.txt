@@ -1,9 +1,12 @@
 find_package(doctest 2.4.9 REQUIRED)
 
 # A few test executables (not one per file): template-heavy code compiles slowly on 2 cores.
+# doctest's main is compiled once and linked into each of them.
+add_library(pcaprm_test_main OBJECT test_main.cpp)
+target_link_libraries(pcaprm_test_main PRIVATE doctest::doctest pcaprm_warnings)
 function(pcaprm_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
-  add_executable(${name} test_main.cpp ${T_SOURCES})
+  add_executable(${name} $<TARGET_OBJECTS:pcaprm_test_main> ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} doctest::doctest pcaprm_warnings)
   add_test(NAME ${name} COMMAND ${name})
 endfunction()

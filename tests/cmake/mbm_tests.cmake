@@ -134,3 +134,44 @@ if(TARGET pcaprm_plan)
       TIMEOUT 120)
   endforeach()
 endif()
+
+# (d) bench_mbm (benchmarks/mbm.cpp, docs/mbm.md): the 21 shipped problems with pcaprm (every path
+# re-checked) and OMPL's RRTConnect on the same checker; shards merge to the unsharded records;
+# bad arguments are one line and exit code 2; refused problems are records with their reason.
+if(TARGET bench_mbm)
+  add_test(NAME bench_mbm_shipped
+           COMMAND bench_mbm --planners pca-joint,ompl-rrtconnect --time 5 --threads 2 --quiet
+                   --json ${CMAKE_BINARY_DIR}/mbm/bench_shipped.json)
+  set_tests_properties(bench_mbm_shipped PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION
+    "21 problems.*\nall\n.*\npca-joint +21/21.*pcaprm's best configuration per class: 21 of 21 solved and verified")
+  add_test(NAME bench_mbm_shards_merge
+           COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:bench_mbm>
+                   -DWORK=${CMAKE_BINARY_DIR}/mbm/shards -P ${_src}/tests/cmake/mbm_bench_shards.cmake)
+  set_tests_properties(bench_mbm_shards_merge PROPERTIES TIMEOUT 300)
+  # Every file of a folder of bad scenes is refused with its reason, counted, and named.
+  add_test(NAME bench_mbm_refused_problems_are_counted
+           COMMAND bench_mbm --problems ${_src}/tests/data/bad_scenes --planners pca-joint --quiet)
+  set_tests_properties(bench_mbm_refused_problems_are_counted PROPERTIES PASS_REGULAR_EXPRESSION
+    "pca-joint +0/[1-9][0-9]* .*[1-9][0-9]* runs refused.*urdf_start_in_collision: [^\n]*urdf_start_in_collision.json: /query/init: in collision: robot body '[^']+' with obstacle '[^']+'")
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/mbm/empty)
+  foreach(case
+      "empty_folder|--problems^${CMAKE_BINARY_DIR}/mbm/empty|error: --problems [^\n]*/mbm/empty: no problems \\(no scene files"
+      "missing_folder|--problems^${CMAKE_BINARY_DIR}/mbm/no-such|error: --problems [^\n]*no-such: no such file or folder"
+      "unknown_class|--classes^kitchen|error: --classes: no problems of class 'kitchen' in [^\n]* \\(its classes: bookshelf_small, "
+      "unknown_planner|--planners^pca-joint,rrt|error: --planners: unknown planner 'rrt' \\(known: pca-joint, "
+      "bad_setting|--set^k_vs=-1|error: [^\n]*k_vs"
+      "verify_coarser|--verify-resolution^0.1|error: --verify-resolution must not be coarser than --resolution"
+      "bad_time|--time^0|--time: '0' must be > 0\nRun with --help for more information."
+      "bad_shard|--shard^2/2|error: --shard i/N needs 0 <= i < N")
+    string(REPLACE "|" ";" parts "${case}")
+    list(GET parts 0 name)
+    list(GET parts 1 args)
+    list(GET parts 2 regex)
+    string(REPLACE "^" ";" args "${args}")
+    add_test(NAME bench_mbm_bad_${name}
+             COMMAND sh -c "\"$0\" --json ${CMAKE_BINARY_DIR}/mbm/bad_${name}.json \"$@\" 2>&1; echo \"exit=$?\"; test -e ${CMAKE_BINARY_DIR}/mbm/bad_${name}.json && echo written"
+                     $<TARGET_FILE:bench_mbm> ${args})
+    set_tests_properties(bench_mbm_bad_${name} PROPERTIES
+      PASS_REGULAR_EXPRESSION "${regex}[^\n]*\nexit=2\n$" FAIL_REGULAR_EXPRESSION "written")
+  endforeach()
+endif()
