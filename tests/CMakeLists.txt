@@ -13,7 +13,8 @@ endfunction()
 
 find_package(CLI11 REQUIRED)
 pcaprm_add_test(test_core SOURCES test_concepts.cpp test_pca.cpp test_regions.cpp test_neighbors.cpp
-                test_apps.cpp test_output_files.cpp LIBS pcaprm::core CLI11::CLI11)
+                test_apps.cpp test_output_files.cpp test_input_files.cpp LIBS pcaprm::core
+                CLI11::CLI11)
 pcaprm_add_test(test_planner SOURCES test_prm.cpp test_errors.cpp test_baselines.cpp test_composition.cpp
                 LIBS pcaprm::core)
 # The statistical narrow-passage tests (tens of seconds): not part of the sanitizer run.
@@ -28,6 +29,11 @@ if(PCAPRM_WITH_FCL)
   pcaprm_add_test(test_profiles SOURCES test_profiles.cpp test_scene_file.cpp test_view_file.cpp
                   LIBS pcaprm::pcaprm nlohmann_json::nlohmann_json CLI11::CLI11)
   target_compile_definitions(test_profiles PRIVATE PCAPRM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # Peak memory of reading a scene file or a mesh, as a multiple of its size (issue 19; the
+  # CTests input_memory_* in tests/cmake/reliability_tests.cmake, docs/benchmarks.md).
+  add_executable(input_memory tools/input_memory.cpp)
+  target_link_libraries(input_memory PRIVATE pcaprm::pcaprm nlohmann_json::nlohmann_json
+                                             pcaprm_warnings)
 endif()
 
 # Robots from URDF + SRDF (the planar arm of tests/data/urdf, the shipped Panda), checked with FCL.

@@ -4,14 +4,16 @@
 #include <doctest/doctest.h>
 
 #include "pcaprm/apps/task_files.hpp"
-#include "pcaprm/collision/triangle_mesh.hpp"
 #include "pcaprm/apps/tx90_sah_checker.hpp"
+#include "pcaprm/collision/triangle_mesh.hpp"
 
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <random>
 #include <sstream>
+
+#include <sys/stat.h>
 
 using namespace pcaprm;
 
@@ -148,4 +150,97 @@ TEST_CASE("a mesh box collides exactly where the primitive box does (t-object, n
     CHECK(disagreements == 0);
     // The named obstacle in a contact report.
     CHECK(mesh.is_valid(t.goal));
+}
+
+// Issue 19, items 2 and 4: a mesh file is a regular file of at most 256 MB; its vertices, scaled,
+// are within 1e6 m; the FCL checker refuses a shape beyond the same bound (docs/errors.md).
+TEST_CASE("mesh files: vertices above 1e6 m after scaling are refused with the line") {
+    const auto obj = [](const char* text, const Eigen::Vector3d& scale) {
+        return error_of([&] {
+            std::istringstream in(text);
+            (void)collision::read_obj(in, "m.obj", scale);
+        });
+    };
+    const std::string bound = " is above 1e6 in absolute value (the bound of lengths [m] and "
+                              "scales)";
+    CHECK(obj("v 0 0 0\nv 2e6 0 0\nv 0 1 0\nf 1 2 3\n", Eigen::Vector3d::Ones()) ==
+          "pcaprm: invalid parameter: m.obj:2: a vertex coordinate: 2e+06" + bound);
+    CHECK(obj("v 0 0 0\nv 1 0 0\nv 0 1e300 0\nf 1 2 3\n", Eigen::Vector3d::Ones()) ==
+          "pcaprm: invalid parameter: m.obj:3: a vertex coordinate: 1e+300" + bound);
+    CHECK(obj("v 0 0 0\nv 1 0 0\nv 0 2000 0\nf 1 2 3\n", Eigen::Vector3d(1, 1000, 1)) ==
+          "pcaprm: invalid parameter: m.obj:3: a vertex coordinate (2000 times the scale 1000): "
+          "2e+06" +
+              bound);
+    CHECK(obj("v 0 0 0\nv 1 0 0\nv 0 1e6 0\nf 1 2 3\n", Eigen::Vector3d::Ones()) == "no error");
+    // Binary STL: named by facet (floats up to 3.4e38 fit).
+    const std::vector<std::array<float, 9>> tris{{0, 0, 0, 1, 0, 0, 0, 1, 0},
+                                                 {0, 0, 0, 0, 1, 0, 0, 0, 3e7f}};
+    CHECK(error_of([&] { (void)collision::read_stl(binary_stl(tris), "b.stl"); }) ==
+          "pcaprm: invalid parameter: b.stl: facet 2: a vertex coordinate: 3e+07" + bound);
+    // load_mesh scales while reading, so the message has the line.
+    const auto dir = std::filesystem::temp_directory_path() / "pcaprm_test_mesh_bounds";
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / "far.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    CHECK(error_of([&] {
+              (void)collision::load_mesh(dir / "far.obj", Eigen::Vector3d(1, 2e6, 1));
+          }).ends_with("far.obj:3: a vertex coordinate (1 times the scale 2e+06): 2e+06" + bound));
+    std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("mesh files: a FIFO or a device is refused by name, unopened") {
+    const auto dir = std::filesystem::temp_directory_path() / "pcaprm_test_mesh_fifo";
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    const auto fifo = dir / "bowl.stl";
+    REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+    CHECK(error_of([&] { (void)collision::load_mesh(fifo); }) ==
+          "pcaprm: i/o error: " + fifo.string() +
+              ": not a regular file (a FIFO): refusing to read the mesh file");
+    std::filesystem::create_symlink("/dev/zero", dir / "zero.obj");
+    CHECK(error_of([&] { (void)collision::load_mesh(dir / "zero.obj"); })
+              .ends_with("zero.obj: not a regular file (a character device): refusing to read "
+                         "the mesh file"));
+    { std::ofstream(dir / "big.stl").flush(); } // sparse: no disk, refused before reading
+    std::filesystem::resize_file(dir / "big.stl", io::mesh_input.max_bytes + 1);
+    CHECK(error_of([&] { (void)collision::load_mesh(dir / "big.stl"); })
+              .ends_with("big.stl: 268435457 bytes, above the 268435456 byte limit for mesh "
+                         "files"));
+    std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("the FCL checker refuses a shape beyond the geometry bound (the readers' rule)") {
+    auto t = apps::load_task("t-object");
+    // A box of 1e300 around the robot: the bounding-capsule filter's squares overflowed to NaN
+    // and the box was never tested (a path was "verified" through it).
+    tasks::obstacle huge = t.obstacles.front();
+    huge.name = "huge-block";
+    huge.kind = tasks::obstacle_kind::box;
+    huge.mesh.reset();
+    huge.dims = Eigen::Vector3d::Constant(1e300);
+    huge.centre = t.base.position;
+    t.obstacles.push_back(huge);
+    CHECK(error_of([&] { (void)apps::make_tx90_sah_checker(t); }) ==
+          "pcaprm: out of bounds: collision shape 'huge-block' has a size or position above 1e6 m");
+    // 1e5 m, within the bound: seen, the start collides with it.
+    t.obstacles.back().dims = Eigen::Vector3d::Constant(1e5);
+    auto checker = apps::make_tx90_sah_checker(t);
+    CHECK_FALSE(checker.is_valid(t.init));
+    CHECK(checker.closest(t.init).other_shape == "huge-block");
+    t.obstacles.back().dims = Eigen::Vector3d::Constant(0.1);
+    t.obstacles.back().centre = Eigen::Vector3d(2e6, 0, 0);
+    CHECK(error_of([&] {
+              (void)apps::make_tx90_sah_checker(t);
+          }).find("'huge-block' has a size or position above 1e6 m") != std::string::npos);
+    // A mesh: its vertices are bounded, as the readers bound them (its size may be 2e6).
+    auto wide = std::make_shared<collision::triangle_mesh>();
+    wide->vertices = {{-1e6, 0, -50}, {1e6, 0, -50}, {0, 1e6, -50}};
+    wide->triangles = {{0, 1, 2}};
+    t.obstacles.back().kind = tasks::obstacle_kind::mesh;
+    t.obstacles.back().centre = Eigen::Vector3d::Zero();
+    t.obstacles.back().mesh = wide;
+    CHECK(error_of([&] { (void)apps::make_tx90_sah_checker(t); }) == "no error");
+    wide->vertices[2].y() = 1.5e6;
+    CHECK(error_of([&] {
+              (void)apps::make_tx90_sah_checker(t);
+          }).find("'huge-block' has a size or position above 1e6 m") != std::string::npos);
 }

@@ -15,6 +15,8 @@
 #include <numbers>
 #include <string>
 
+#include <sys/stat.h>
+
 using namespace pcaprm;
 
 namespace {
@@ -271,4 +273,153 @@ TEST_CASE("mesh obstacles: OBJ next to the scene, scaled, written back as given"
     }
     CHECK(message == "pcaprm: invalid parameter: " + file + ": /obstacles/3/file: " +
                          (dir / "meshes/none.obj").string() + ": mesh file missing or not a file");
+}
+
+// Issue 19, items 2-4: scene files are regular files of at most 64 MB, strict JSON with no key
+// twice in an object, and geometry within 1e6 m (docs/errors.md, rows i1-i5, g1-g3).
+namespace {
+std::string load_error(const std::string& file) {
+    try {
+        (void)apps::load_scene(file);
+    } catch (const error& e) {
+        return e.what();
+    }
+    return "no error";
+}
+std::string parse_error(const nlohmann::json& j) {
+    try {
+        (void)apps::parse_scene(j, "x.json");
+    } catch (const error& e) {
+        return e.what();
+    }
+    return "no error";
+}
+} // namespace
+
+TEST_CASE("scene file: a key twice in one object is refused by its JSON pointer") {
+    const auto dir = std::filesystem::temp_directory_path() / "pcaprm_test_scene_duplicates";
+    std::filesystem::create_directories(dir);
+    const auto file = (dir / "dup.json").string();
+    // "obstacles" twice, the second []: the parser kept the last one, a scene without obstacles.
+    std::string text = minimal_scene().dump();
+    text.insert(text.size() - 1, ", \"obstacles\": []");
+    std::ofstream(file) << text;
+    CHECK(load_error(file) == "pcaprm: invalid parameter: " + file +
+                                  ": /obstacles: duplicate key 'obstacles' (a JSON object has "
+                                  "each key once)");
+    // Deeper: the pointer names the array index and the object; '/' and '~' are escaped.
+    std::ofstream(file) << R"({"format": "pcaprm-scene/1", "obstacles": [{"name": "a"},
+        {"name": "b", "pose": {"position": [0, 0, 0], "position": [1, 1, 1]}}]})";
+    CHECK(load_error(file) == "pcaprm: invalid parameter: " + file +
+                                  ": /obstacles/1/pose/position: duplicate key 'position' (a "
+                                  "JSON object has each key once)");
+    std::ofstream(file) << R"({"a": [[], [1, {"x/y~": 1, "x/y~": 2}]]})";
+    CHECK(load_error(file) == "pcaprm: invalid parameter: " + file +
+                                  ": /a/1/1/x~1y~0: duplicate key 'x/y~' (a JSON object has "
+                                  "each key once)");
+    // The same key in two objects is fine; a file without duplicates reads as before.
+    std::ofstream(file) << minimal_scene().dump();
+    const auto s = apps::load_scene(file);
+    CHECK(s.task.obstacles.size() == 3);
+    check_same_task(s.task, apps::parse_scene(minimal_scene(), file).task);
+}
+
+TEST_CASE("scene file: a FIFO, a device or a directory is refused by name, unopened") {
+    const auto dir = std::filesystem::temp_directory_path() / "pcaprm_test_scene_fifo";
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir / "meshes");
+    const auto fifo = dir / "scene.json";
+    REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0); // no writer: opening it would block for ever
+    CHECK(load_error(fifo.string()) ==
+          "pcaprm: i/o error: " + fifo.string() +
+              ": not a regular file (a FIFO): refusing to read the scene file");
+    CHECK(load_error("/dev/zero") == "pcaprm: i/o error: /dev/zero: not a regular file (a "
+                                     "character device): refusing to read the scene file");
+    CHECK(load_error(dir.string()) ==
+          "pcaprm: i/o error: " + dir.string() +
+              ": not a regular file (a directory): refusing to read the scene file");
+    // A mesh file that is a FIFO: named with the obstacle's pointer.
+    const auto mesh_fifo = dir / "meshes" / "bowl.obj";
+    REQUIRE(::mkfifo(mesh_fifo.c_str(), 0600) == 0);
+    auto j = minimal_scene();
+    j["obstacles"].push_back({{"name", "bowl"},
+                              {"shape", "mesh"},
+                              {"file", "meshes/bowl.obj"},
+                              {"pose", {{"position", {0.5, 0.5, 0.0}}}}});
+    try {
+        (void)apps::parse_scene(j, (dir / "s.json").string());
+        FAIL("a FIFO mesh was read");
+    } catch (const error& e) {
+        CHECK(std::string(e.what()) == "pcaprm: invalid parameter: " + (dir / "s.json").string() +
+                                           ": /obstacles/3/file: " + mesh_fifo.string() +
+                                           ": not a regular file (a FIFO): refusing to read the "
+                                           "mesh file");
+    }
+    std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("scene file: sizes, radii, positions and scales above 1e6 m are refused by pointer") {
+    const std::string bound = " is above 1e6 in absolute value (the bound of lengths [m] and "
+                              "scales)";
+    auto j = minimal_scene();
+    // A box of 1e300 around the robot: the checker's filter overflowed and never tested it.
+    j["obstacles"][1]["size"] = {1e300, 1e300, 1e300};
+    CHECK(parse_error(j) ==
+          "pcaprm: invalid parameter: x.json: /obstacles/1/size/0: 1e+300" + bound);
+    j = minimal_scene();
+    j["obstacles"][0]["radius"] = 2e6;
+    CHECK(parse_error(j) ==
+          "pcaprm: invalid parameter: x.json: /obstacles/0/radius: 2e+06" + bound);
+    j = minimal_scene();
+    j["obstacles"][2]["height"] = 1e7;
+    CHECK(parse_error(j) ==
+          "pcaprm: invalid parameter: x.json: /obstacles/2/height: 1e+07" + bound);
+    j = minimal_scene();
+    j["obstacles"][2]["pose"]["position"][1] = -3e6;
+    CHECK(parse_error(j) ==
+          "pcaprm: invalid parameter: x.json: /obstacles/2/pose/position/1: -3e+06" + bound);
+    j = minimal_scene();
+    j["robot"]["base"]["position"][2] = 1e9;
+    CHECK(parse_error(j) ==
+          "pcaprm: invalid parameter: x.json: /robot/base/position/2: 1e+09" + bound);
+    j = minimal_scene();
+    j["obstacles"].push_back({{"name", "bowl"},
+                              {"shape", "mesh"},
+                              {"file", "meshes/bowl.obj"},
+                              {"scale", {1, 1e7, 1}},
+                              {"pose", {{"position", {0.5, 0.5, 0.0}}}}});
+    CHECK(parse_error(j) ==
+          "pcaprm: invalid parameter: x.json: /obstacles/3/scale/1: 1e+07" + bound);
+    // At the bound: read.
+    j = minimal_scene();
+    j["obstacles"][1]["size"] = {1e6, 1e6, 1e6};
+    j["obstacles"][1]["pose"]["position"] = {-1e6, 0, 1e6};
+    const auto s = apps::parse_scene(j, "x.json");
+    CHECK(s.task.obstacles[1].dims == Eigen::Vector3d::Constant(1e6));
+}
+
+TEST_CASE("scene file: a quaternion or an axis scaled by 1e200 is the same rotation") {
+    // Their plain norm overflows to inf: the quaternion became zero ("no rotation") and the axis
+    // a zero vector.
+    const auto rotation_of = [](const nlohmann::json& rotation) {
+        auto j = minimal_scene();
+        j["obstacles"][1]["pose"]["rotation"] = rotation;
+        return apps::parse_scene(j, "x.json").task.obstacles[1].rotation();
+    };
+    const double h = 0.7071067811865476;
+    const Eigen::Matrix3d r = rotation_of({{"quaternion_xyzw", {0, 0, h, h}}});
+    for (const double k : {1e200, 1e-200}) {
+        CAPTURE(k);
+        CHECK((rotation_of({{"quaternion_xyzw", {0, 0, k * h, k * h}}}) - r).norm() < 1e-12);
+        CHECK((rotation_of({{"axis", {0, 0, k}}, {"angle_deg", 90}}) - r).norm() < 1e-12);
+    }
+    CHECK((r * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm() < 1e-12);
+    auto j = minimal_scene();
+    j["obstacles"][1]["pose"]["rotation"] = {{"quaternion_xyzw", {0, 0, 0, 0}}};
+    CHECK(parse_error(j) ==
+          "pcaprm: invalid parameter: x.json: /obstacles/1/pose/rotation/quaternion_xyzw: must "
+          "not be zero");
+    j["obstacles"][1]["pose"]["rotation"] = {{"axis", {0, 0, 0}}, {"angle", 1}};
+    CHECK(parse_error(j) ==
+          "pcaprm: invalid parameter: x.json: /obstacles/1/pose/rotation/axis: must not be zero");
 }

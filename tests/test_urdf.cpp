@@ -13,10 +13,14 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <random>
 #include <set>
 #include <string>
+
+#include <sys/stat.h>
+#include <unistd.h>
 
 using namespace pcaprm;
 using robots::load_urdf_robot;
@@ -804,4 +808,67 @@ TEST_CASE("urdf error u22: a target out of reach is no error: nullopt") {
     CHECK_FALSE(robots::solve_tip(p, Eigen::Vector3d(5, 0, 0), std::nullopt, ready, rng));
     const robots::tip_position_lift lift{std::make_shared<const urdf_robot>(p)};
     CHECK_FALSE(lift(Eigen::Vector3d(5, 0, 0), ready, rng));
+}
+
+TEST_CASE("urdf error u23: a URDF, SRDF or mesh that is a FIFO, a device, a folder or too large") {
+    namespace fs = std::filesystem;
+    const auto dir =
+        fs::temp_directory_path() / ("pcaprm_test_urdf_inputs_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const auto error_for = [](const fs::path& urdf, std::optional<fs::path> srdf = {}) {
+        urdf_robot_options o;
+        o.urdf = urdf;
+        o.srdf = std::move(srdf);
+        return error_of([&] { (void)load_urdf_robot(o); });
+    };
+    // Refused by name from stat(2), never opened: a FIFO without a writer would block for ever.
+    const auto fifo = dir / "robot.urdf";
+    REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+    CHECK(has(error_for(fifo), "pcaprm: i/o error: " + fifo.string() +
+                                   ": not a regular file (a FIFO): refusing to read the URDF "
+                                   "file"));
+    CHECK(has(error_for(data_dir / "planar_arm.urdf", "/dev/zero"),
+              "/dev/zero: not a regular file (a character device): refusing to read the SRDF "
+              "file"));
+    CHECK(has(error_for(dir), dir.string() + ": not a regular file (a directory): refusing to "
+                                             "read the URDF file"));
+    // Above 16 MB: refused before reading (a sparse file).
+    const auto big = dir / "big.srdf";
+    { std::ofstream(big).flush(); }
+    fs::resize_file(big, (16u << 20) + 1);
+    CHECK(has(error_for(data_dir / "planar_arm.urdf", big),
+              big.string() + ": 16777217 bytes, above the 16777216 byte limit for SRDF files"));
+    // A collision mesh that is a FIFO: named as such (it used to be "not found").
+    fs::create_directories(dir / "meshes");
+    REQUIRE(::mkfifo((dir / "meshes" / "wedge.obj").c_str(), 0600) == 0);
+    std::ofstream(dir / "arm.urdf")
+        << "<?xml version=\"1.0\"?>\n<robot name=\"r\">\n  <link name=\"a\"><collision><geometry>"
+           "<mesh filename=\"meshes/wedge.obj\"/></geometry></collision></link>\n  <link "
+           "name=\"b\"/>\n  <joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child "
+           "link=\"b\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>\n"
+           "</robot>\n";
+    CHECK(has(error_for(dir / "arm.urdf"),
+              "arm.urdf:3: <link name=\"a\"> <collision>: mesh 'meshes/wedge.obj': " +
+                  (dir / "meshes" / "wedge.obj").string() +
+                  ": not a regular file (a FIFO): refusing to read the mesh file"));
+    fs::remove_all(dir);
+}
+
+TEST_CASE("urdf error u24: sizes, origins, scales and prismatic limits above 1e6 m") {
+    const std::string bound = " is above 1e6 in absolute value (the bound of lengths [m] and "
+                              "scales)";
+    CHECK(has(load_error("bad/huge_box.urdf"),
+              "huge_box.urdf:3: <link name=\"a\"> <collision>: <box size>: 1e+07" + bound));
+    CHECK(has(load_error("bad/huge_origin.urdf"),
+              "huge_origin.urdf:4: <link name=\"a\"> <collision>: <origin xyz>: 2e+06" + bound));
+    CHECK(has(load_error("bad/huge_scale.urdf"),
+              "huge_scale.urdf:4: <link name=\"a\"> <collision>: <mesh scale>: 1e+07" + bound));
+    CHECK(has(load_error("bad/huge_joint_origin.urdf"),
+              "huge_joint_origin.urdf:5: <joint name=\"j\">: the joint <origin xyz>: 1e+300" +
+                  bound));
+    CHECK(has(load_error("bad/huge_prismatic.urdf"),
+              "huge_prismatic.urdf:5: <joint name=\"slide\">: <limit lower=\"0\" "
+              "upper=\"5e6\">: 5e+06" +
+                  bound));
 }

@@ -113,7 +113,15 @@ foreach(case
     "unknown_profile_rows|unknown_profile_rows.json: /planner/profiles/fast: unknown profile 'fast' .strict, paper, kautham-2013."
     "unknown_profile|unknown_profile.json: /planner/profile: unknown profile 'fastest'"
     "two_goal_forms|two_goal_forms.json: /query/goal: give either controls or arm_deg with hand"
-    "missing_file|no_such_scene.json: cannot read the file")
+    "missing_file|no_such_scene.json: scene file missing or not a file"
+    # Issue 19: a key twice in one object (the parser kept the last: no obstacles), geometry
+    # above 1e6 m (a box of 1e300 around the robot was never tested), a box of 1e5 m around the
+    # robot (within the bound: a colliding start, named).
+    "duplicate_key|duplicate_key.json: /obstacles: duplicate key 'obstacles' .a JSON object has each key once."
+    "duplicate_key_nested|duplicate_key_nested.json: /obstacles/0/pose/position: duplicate key 'position'"
+    "huge_box|huge_box.json: /obstacles/1/size/0: 1e.300 is above 1e6 in absolute value .the bound of lengths .m. and scales."
+    "huge_position|huge_position.json: /obstacles/1/pose/position/0: 2e.06 is above 1e6 in absolute value"
+    "enclosing_box|enclosing_box.json: /query/init: in collision: robot shape '[^']+' with obstacle 'huge-block'")
   string(REPLACE "|" ";" _c "${case}")
   list(GET _c 0 _name)
   list(GET _c 1 _regex)

@@ -104,6 +104,43 @@ pcaprm_rel(bench_csv_empty_name bench_table1
   "--csv: the output file name is empty\n(.*\n)?exit=2")
 
 # ---------------------------------------------------------------------------------------------
+# Input files (include/pcaprm/io/input_file.hpp; docs/errors.md, "Input files"): a scene, mesh,
+# URDF or SRDF file that is a FIFO (used to hang for ever), a device, a folder, or above its size
+# limit is refused by name before it is opened or read, exit 2, nothing written; the FIFO stays.
+set(_in_none "; echo \"exit=$?\"; test -e out.json || echo nothing-written")
+set(_tx "timeout 60 $P --out out.json")
+pcaprm_rel(in_scene_fifo tx90_sah_grasp
+  "mkfifo s.json && ${_tx} --scene s.json 2>&1${_in_none}; test -p s.json && echo still-a-fifo"
+  "error: pcaprm: i/o error: s.json: not a regular file \\(a FIFO\\): refusing to read the scene file\nexit=2\nnothing-written\nstill-a-fifo")
+pcaprm_rel(in_scene_dev_zero tx90_sah_grasp
+  "${_tx} --scene /dev/zero 2>&1${_in_none}"
+  "error: pcaprm: i/o error: /dev/zero: not a regular file \\(a character device\\): refusing to read the scene file\nexit=2\nnothing-written")
+pcaprm_rel(in_scene_directory tx90_sah_grasp
+  "mkdir d && ${_tx} --scene d 2>&1${_in_none}"
+  "error: pcaprm: i/o error: d: not a regular file \\(a directory\\): refusing to read the scene file\nexit=2\nnothing-written")
+# Above 64 MB: refused before reading (a sparse file: no disk, no memory).
+pcaprm_rel(in_scene_too_large tx90_sah_grasp
+  "truncate -s 65M big.json && ${_tx} --scene big.json 2>&1${_in_none}"
+  "error: pcaprm: i/o error: big.json: 68157440 bytes, above the 67108864 byte limit for scene files\nexit=2\nnothing-written")
+# A mesh obstacle's file: named with the obstacle's JSON pointer.
+set(_mesh_scene "cp ${_src}/tests/data/bad_scenes/mesh_missing.json . && mkdir meshes")
+pcaprm_rel(in_mesh_fifo tx90_sah_grasp
+  "${_mesh_scene} && mkfifo meshes/no_such_bowl.obj && ${_tx} --scene mesh_missing.json 2>&1${_in_none}; test -p meshes/no_such_bowl.obj && echo still-a-fifo"
+  "mesh_missing.json: /obstacles/1/file: meshes/no_such_bowl.obj: not a regular file \\(a FIFO\\): refusing to read the mesh file\nexit=2\nnothing-written\nstill-a-fifo")
+pcaprm_rel(in_mesh_too_large tx90_sah_grasp
+  "${_mesh_scene} && truncate -s 257M meshes/no_such_bowl.obj && ${_tx} --scene mesh_missing.json 2>&1${_in_none}"
+  "mesh_missing.json: /obstacles/1/file: meshes/no_such_bowl.obj: 269484032 bytes, above the 268435456 byte limit for mesh files\nexit=2\nnothing-written")
+# The URDF and SRDF of a scene (pcaprm_plan): on copies of the Panda's scene, naming files in $D.
+set(_robot_scene "sed -e 's|\\.\\./robots/panda/panda.urdf|'\"$D\"'/panda.urdf|' -e 's|\\.\\./robots/panda/panda.srdf|'\"$D\"'/panda.srdf|' -e 's|\\.\\./robots|${_src}/data/robots|' ${_scene} > scene.json && cp ${_src}/data/robots/panda/panda.urdf ${_src}/data/robots/panda/panda.srdf .")
+set(_plan "timeout 60 $P --scene scene.json --out out.json")
+pcaprm_rel(in_urdf_fifo pcaprm_plan
+  "${_robot_scene} && rm panda.urdf && mkfifo panda.urdf && ${_plan} 2>&1${_in_none}; test -p panda.urdf && echo still-a-fifo"
+  "scene.json: /robot: [^ ]*/panda.urdf: not a regular file \\(a FIFO\\): refusing to read the URDF file\nexit=2\nnothing-written\nstill-a-fifo")
+pcaprm_rel(in_srdf_too_large pcaprm_plan
+  "${_robot_scene} && truncate -s 17M panda.srdf && ${_plan} 2>&1${_in_none}"
+  "scene.json: /robot: [^ ]*/panda.srdf: 17825792 bytes, above the 16777216 byte limit for SRDF files\nexit=2\nnothing-written")
+
+# ---------------------------------------------------------------------------------------------
 # The Kautham converter (data/tools/kautham_to_scene.py): every bad input gets one line
 # "error: kautham_to_scene: FILE: ELEMENT: problem", exit code 2, no traceback, nothing written
 # (--out out.json is not created). The bad files are tests/data/kautham_bad/ (each good.xml with
@@ -209,3 +246,20 @@ pcaprm_rel(kautham_out_empty_name "${_conv}"
 pcaprm_rel(kautham_stdout_full "${_conv}"
   "${_k} ${_kb}/good.xml 2>&1 >/dev/full; echo \"exit=$?\""
   "${_e}stdout: cannot write the scene: No space left on device\nexit=2")
+
+# ---------------------------------------------------------------------------------------------
+# Peak memory of reading an input (issue 19, item 2): tests/tools/input_memory reads a generated
+# 8 MB scene file (box obstacles), binary STL and OBJ and fails if the peak RSS rises by more than
+# the given multiple of the file (measured: 9.7, 2.7 and 2.0 near the size limits;
+# docs/benchmarks.md, "Reading inputs").
+set(_gen "python3 ${_src}/tests/tools/make_big_input.py")
+foreach(case "scene|scene|big.json|14" "stl|mesh|big.stl|3.5" "obj|mesh|big.obj|3")
+  string(REPLACE "|" ";" _c "${case}")
+  list(GET _c 0 _fmt)
+  list(GET _c 1 _kind)
+  list(GET _c 2 _file)
+  list(GET _c 3 _ratio)
+  pcaprm_rel(input_memory_${_fmt} input_memory
+    "${_gen} ${_fmt} 8e6 ${_file} && timeout 60 $P ${_kind} ${_file} ${_ratio}; echo \"exit=$?\""
+    "${_file}: [0-9]+ bytes, [0-9]+ [a-z]+, peak RSS \\+[0-9]+ bytes over the start: [0-9.]+ x the file\nexit=0")
+endforeach()

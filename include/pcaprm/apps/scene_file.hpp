@@ -9,7 +9,6 @@
 #include <cmath>
 #include <cstddef>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <numbers>
 #include <optional>
@@ -24,8 +23,10 @@
 
 #include "pcaprm/apps/profile_names.hpp"
 #include "pcaprm/apps/settings.hpp"
+#include "pcaprm/collision/geometry_bounds.hpp"
 #include "pcaprm/collision/triangle_mesh.hpp"
 #include "pcaprm/error.hpp"
+#include "pcaprm/io/input_file.hpp"
 #include "pcaprm/robots/tx90_sah/model.hpp"
 #include "pcaprm/robots/tx90_sah/tx90.hpp"
 #include "pcaprm/tasks/task.hpp"
@@ -112,6 +113,26 @@ public:
         if (!(x > 0.0)) fail(at, "must be a finite number > 0, got " + v.dump());
         return x;
     }
+    // A length [m], a position's coordinate or a scale: finite and within the geometry bound
+    // (collision::max_geometry_value, 1e6).
+    [[nodiscard]] double bounded(const json& v, const std::string& at) const {
+        const double x = number(v, at);
+        if (!collision::within_geometry_bounds(x)) fail(at, collision::geometry_bound_problem(x));
+        return x;
+    }
+    // A size, radius, height or scale: > 0 and within the bound.
+    [[nodiscard]] double positive_bounded(const json& v, const std::string& at) const {
+        (void)positive(v, at);
+        return bounded(v, at);
+    }
+    // A position: N coordinates within the bound.
+    template <int N>
+    [[nodiscard]] Eigen::Matrix<double, N, 1> position(const json& v, const std::string& at) const {
+        const Eigen::Matrix<double, N, 1> p = vector<N>(v, at);
+        for (int i = 0; i < N; ++i)
+            (void)bounded(v[static_cast<std::size_t>(i)], at + "/" + std::to_string(i));
+        return p;
+    }
     [[nodiscard]] std::string text(const json& v, const std::string& at) const {
         if (!v.is_string()) fail(at, "expected a string, got " + type_name(v));
         return v.get<std::string>();
@@ -131,19 +152,23 @@ public:
         only(v, at, {"axis", "angle", "angle_deg", "quaternion_xyzw"});
         if (v.contains("quaternion_xyzw")) {
             if (v.size() != 1) fail(at, "give either quaternion_xyzw or axis with angle");
-            const Eigen::Vector4d q = vector<4>(v["quaternion_xyzw"], at + "/quaternion_xyzw");
-            if (!(q.norm() > 1e-9)) fail(at + "/quaternion_xyzw", "must not be zero");
-            return Eigen::AngleAxisd(Eigen::Quaterniond(q(3), q(0), q(1), q(2)).normalized());
+            // Scaled by the largest component before the norm: 1e200 * q is q, not inf then
+            // "no rotation" (collision/geometry_bounds.hpp).
+            const auto q = collision::normalized_direction<4>(
+                vector<4>(v["quaternion_xyzw"], at + "/quaternion_xyzw"));
+            if (!q) fail(at + "/quaternion_xyzw", "must not be zero");
+            return Eigen::AngleAxisd(Eigen::Quaterniond((*q)(3), (*q)(0), (*q)(1), (*q)(2)));
         }
-        const Eigen::Vector3d axis = vector<3>(field(v, at, "axis"), at + "/axis");
-        if (!(axis.norm() > 1e-9)) fail(at + "/axis", "must not be zero");
+        const auto axis =
+            collision::normalized_direction<3>(vector<3>(field(v, at, "axis"), at + "/axis"));
+        if (!axis) fail(at + "/axis", "must not be zero");
         if (v.contains("angle") == v.contains("angle_deg"))
             fail(at, "give exactly one of angle [rad] and angle_deg");
         // Degrees convert as the built-in tables do (deg * (pi / 180)).
         const double angle = v.contains("angle") ? number(v["angle"], at + "/angle")
                                                  : number(v["angle_deg"], at + "/angle_deg") *
                                                        (std::numbers::pi / 180.0);
-        return Eigen::AngleAxisd(angle, axis.normalized());
+        return Eigen::AngleAxisd(angle, *axis);
     }
     [[nodiscard]] const std::string& file() const noexcept { return file_; }
     // The folder a scene's relative paths (mesh files) start from.
@@ -217,7 +242,7 @@ template <int N>
     const std::string wat = at + "/wrist";
     r.only(w, wat, {"position", "rotation", "branch"});
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-    pose.translation() = r.vector<3>(r.field(w, wat, "position"), wat + "/position");
+    pose.translation() = r.position<3>(r.field(w, wat, "position"), wat + "/position");
     if (w.contains("rotation"))
         pose.linear() = r.rotation(w["rotation"], wat + "/rotation").matrix();
     std::optional<robots::tx90::branch> branch;
@@ -298,7 +323,7 @@ template <int N>
     const std::string shape = r.text(r.field(v, at, "shape"), at + "/shape");
     const json& pose = r.field(v, at, "pose");
     r.only(pose, at + "/pose", {"position", "rotation"});
-    o.centre = r.vector<3>(r.field(pose, at + "/pose", "position"), at + "/pose/position");
+    o.centre = r.position<3>(r.field(pose, at + "/pose", "position"), at + "/pose/position");
     if (pose.contains("rotation")) {
         const Eigen::AngleAxisd aa = r.rotation(pose["rotation"], at + "/pose/rotation");
         o.axis = aa.axis();
@@ -310,18 +335,18 @@ template <int N>
         const json& size = r.field(v, at, "size");
         (void)r.vector<3>(size, at + "/size");
         for (int i = 0; i < 3; ++i)
-            o.dims(i) =
-                r.positive(size[static_cast<std::size_t>(i)], at + "/size/" + std::to_string(i));
+            o.dims(i) = r.positive_bounded(size[static_cast<std::size_t>(i)],
+                                           at + "/size/" + std::to_string(i));
     } else if (shape == "cylinder") {
         r.only(v, at, {"name", "shape", "radius", "height", "pose"});
         o.kind = tasks::obstacle_kind::cylinder;
-        const double radius = r.positive(r.field(v, at, "radius"), at + "/radius");
-        o.dims =
-            Eigen::Vector3d(radius, radius, r.positive(r.field(v, at, "height"), at + "/height"));
+        const double radius = r.positive_bounded(r.field(v, at, "radius"), at + "/radius");
+        o.dims = Eigen::Vector3d(radius, radius,
+                                 r.positive_bounded(r.field(v, at, "height"), at + "/height"));
     } else if (shape == "sphere") {
         r.only(v, at, {"name", "shape", "radius", "pose"});
         o.kind = tasks::obstacle_kind::sphere;
-        const double radius = r.positive(r.field(v, at, "radius"), at + "/radius");
+        const double radius = r.positive_bounded(r.field(v, at, "radius"), at + "/radius");
         o.dims = Eigen::Vector3d(radius, radius, radius);
     } else if (shape == "mesh") {
         r.only(v, at, {"name", "shape", "file", "scale", "pose"});
@@ -333,10 +358,10 @@ template <int N>
             if (v["scale"].is_array()) {
                 scale = r.vector<3>(v["scale"], at + "/scale");
                 for (int i = 0; i < 3; ++i)
-                    (void)r.positive(v["scale"][static_cast<std::size_t>(i)],
-                                     at + "/scale/" + std::to_string(i));
+                    (void)r.positive_bounded(v["scale"][static_cast<std::size_t>(i)],
+                                             at + "/scale/" + std::to_string(i));
             } else {
-                scale.setConstant(r.positive(v["scale"], at + "/scale"));
+                scale.setConstant(r.positive_bounded(v["scale"], at + "/scale"));
             }
         }
         const std::filesystem::path path = std::filesystem::path(file).is_absolute()
@@ -418,7 +443,7 @@ template <int N>
 [[nodiscard]] inline Eigen::Isometry3d pose(const reader& r, const json& v, const std::string& at) {
     r.only(v, at, {"position", "rotation"});
     Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-    t.translation() = r.vector<3>(r.field(v, at, "position"), at + "/position");
+    t.translation() = r.position<3>(r.field(v, at, "position"), at + "/position");
     if (v.contains("rotation")) t.linear() = r.rotation(v["rotation"], at + "/rotation").matrix();
     return t;
 }
@@ -490,7 +515,7 @@ template <int N>
         const json& base = r.field(robot, "/robot", "base");
         r.only(base, "/robot/base", {"position", "yaw", "yaw_deg"});
         s.task.base.position =
-            r.vector<3>(r.field(base, "/robot/base", "position"), "/robot/base/position");
+            r.position<3>(r.field(base, "/robot/base", "position"), "/robot/base/position");
         if (base.contains("yaw") == base.contains("yaw_deg"))
             r.fail("/robot/base", "give exactly one of yaw [rad] and yaw_deg");
         s.task.base.yaw = base.contains("yaw") ? r.number(base["yaw"], "/robot/base/yaw")
@@ -542,26 +567,115 @@ template <int N>
     return s;
 }
 
-// Reads a scene file from disk.
-[[nodiscard]] inline scene_file load_scene(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw error(errc::io_error, path + ": cannot read the file");
-    nlohmann::json j;
+namespace scene_detail {
+
+// A JSON pointer token: '~' as "~0", '/' as "~1" (RFC 6901).
+[[nodiscard]] inline std::string pointer_token(const std::string& key) {
+    std::string t;
+    for (const char c : key)
+        t += c == '~' ? std::string("~0") : c == '/' ? std::string("~1") : std::string(1, c);
+    return t;
+}
+
+// A SAX pass that refuses a key twice in one object (nlohmann's DOM parser keeps the last one
+// silently: "obstacles" twice, the second [], planned a scene without obstacles), naming the
+// duplicate's JSON pointer. It keeps the keys of the open objects only, and builds nothing.
+// (Not nlohmann's parser callback: its DOM builder searches the parent array for discarded
+// values after every object, quadratic in an array of obstacles.) A syntax error ends the pass:
+// the DOM parse that follows reports it.
+class duplicate_key_check final : public nlohmann::json_sax<nlohmann::json> {
+public:
+    explicit duplicate_key_check(std::string file) : file_(std::move(file)) {}
+
+    bool null() override { return value(); }
+    bool boolean(bool) override { return value(); }
+    bool number_integer(number_integer_t) override { return value(); }
+    bool number_unsigned(number_unsigned_t) override { return value(); }
+    bool number_float(number_float_t, const string_t&) override { return value(); }
+    bool string(string_t&) override { return value(); }
+    bool binary(binary_t&) override { return value(); }
+    bool start_object(std::size_t) override { return open(true); }
+    bool start_array(std::size_t) override { return open(false); }
+    bool end_object() override { return close(); }
+    bool end_array() override { return close(); }
+    bool key(string_t& key) override {
+        if (!open_.back().keys.insert(key).second) {
+            std::string at;
+            for (const auto& t : path_)
+                at += "/" + t;
+            throw error(errc::invalid_parameter, file_ + ": " + at + "/" + pointer_token(key) +
+                                                     ": duplicate key '" + key +
+                                                     "' (a JSON object has each key once)");
+        }
+        path_.push_back(pointer_token(key));
+        return true;
+    }
+    bool parse_error(std::size_t, const std::string&, const nlohmann::json::exception&) override {
+        return false;
+    }
+
+private:
+    struct container {
+        bool object;
+        std::size_t index;
+        std::set<std::string> keys;
+    };
+    // A value ends: in an object, its key's token goes; in an array, the index moves on.
+    bool value() {
+        if (open_.empty()) return true;
+        if (open_.back().object)
+            path_.pop_back();
+        else
+            ++open_.back().index;
+        return true;
+    }
+    // A container starts: in an array, its index is its token (in an object, its key is).
+    bool open(bool object) {
+        if (!open_.empty() && !open_.back().object)
+            path_.push_back(std::to_string(open_.back().index++));
+        open_.push_back({object, 0, {}});
+        return true;
+    }
+    bool close() {
+        open_.pop_back();
+        if (!open_.empty()) path_.pop_back();
+        return true;
+    }
+    std::string file_;
+    std::vector<container> open_;
+    std::vector<std::string> path_;
+};
+
+// The JSON of a scene file's text: strict JSON, no key twice in an object; `file` names it.
+[[nodiscard]] inline nlohmann::json parse_scene_text(const std::string& text,
+                                                     const std::string& file) {
     try {
-        j = nlohmann::json::parse(in);
+        duplicate_key_check check(file);
+        (void)nlohmann::json::sax_parse(text, &check);
+        return nlohmann::json::parse(text);
     } catch (const nlohmann::json::parse_error& e) {
         std::string why = e.what(); // "[json.exception.parse_error.101] parse error at line ..."
         if (const auto end = why.find("] "); end != std::string::npos) why = why.substr(end + 2);
         throw error(errc::invalid_parameter,
-                    path + ": not valid JSON: " + why + " (NaN and Inf are not JSON numbers)");
+                    file + ": not valid JSON: " + why + " (NaN and Inf are not JSON numbers)");
     } catch (const nlohmann::json::out_of_range& e) { // 1e999: no double holds it
         const std::string what = e.what();
         const auto number = what.find("number overflow");
         throw error(errc::invalid_parameter,
-                    path + ": not valid JSON: " +
+                    file + ": not valid JSON: " +
                         (number == std::string::npos ? what : what.substr(number)) +
                         " (not a finite double)");
     }
+}
+
+} // namespace scene_detail
+
+// Reads a scene file from disk: a regular file of at most io::scene_input.max_bytes (64 MB;
+// a FIFO, a device or a directory is refused by name without being opened: io/input_file.hpp),
+// strict JSON with no key twice in an object.
+[[nodiscard]] inline scene_file load_scene(const std::string& path) {
+    const nlohmann::json j =
+        scene_detail::parse_scene_text(io::read_input_file(path, io::scene_input), path);
     auto s = parse_scene(j, path);
     s.file = path;
     return s;

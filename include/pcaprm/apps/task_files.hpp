@@ -51,8 +51,10 @@ namespace pcaprm::apps {
     });
     const auto folder = data_directory() / "tasks";
     const auto file = folder / (std::string(name) + ".json");
+    // Anything of that name: load_scene refuses a FIFO, a device or a directory by name
+    // (io/input_file.hpp), without opening it.
     std::error_code ec;
-    if (plain && std::filesystem::is_regular_file(file, ec)) return file;
+    if (plain && std::filesystem::exists(file, ec)) return file;
     std::string known;
     for (const auto& n : shipped_task_names())
         known += (known.empty() ? "" : ", ") + n;

@@ -24,6 +24,7 @@
 #include <fcl/narrowphase/distance.h>
 
 #include "../robots/robot.hpp"
+#include "geometry_bounds.hpp"
 #include "shapes.hpp"
 
 #include <Eigen/Core>
@@ -61,6 +62,15 @@ namespace fcl_detail {
     if (s.minCoeff() < 0.0)
         throw error(errc::non_positive_radius,
                     "collision shape '" + std::string(p.name) + "' has a negative size");
+    // The readers' bound (geometry_bounds.hpp): beyond it the filters' squares lose meaning. A
+    // mesh: its vertices, as the mesh readers check them.
+    const bool sized = p.kind == shape_kind::mesh
+                           ? !p.mesh || (within_geometry_bounds(p.mesh->lower()) &&
+                                         within_geometry_bounds(p.mesh->upper()))
+                           : within_geometry_bounds(s);
+    if (!sized || !within_geometry_bounds(p.pose.translation()))
+        throw error(errc::out_of_bounds, "collision shape '" + std::string(p.name) +
+                                             "' has a size or position above 1e6 m");
     switch (p.kind) {
     case shape_kind::box:
         return std::make_shared<fcl::Boxd>(s.x(), s.y(), s.z());

@@ -20,6 +20,8 @@
 #include <vector>
 
 #include "../error.hpp"
+#include "../io/input_file.hpp"
+#include "geometry_bounds.hpp"
 
 namespace pcaprm::collision {
 
@@ -45,12 +47,30 @@ struct triangle_mesh {
 };
 
 // Far above any obstacle a grasp scene needs; a guard against reading a wrong file for minutes.
+// A mesh file is at most io::mesh_input.max_bytes (256 MB), checked before reading.
 inline constexpr std::size_t max_mesh_triangles = 5'000'000;
+inline constexpr std::size_t max_mesh_vertices = 3 * max_mesh_triangles;
 
 namespace mesh_detail {
 
 [[noreturn]] inline void fail(const std::string& where, const std::string& what) {
     throw error(errc::invalid_parameter, where + ": " + what);
+}
+
+// A vertex of the file times the scale, within the geometry bound (collision/geometry_bounds.hpp).
+[[nodiscard]] inline Eigen::Vector3d
+scaled_vertex(const Eigen::Vector3d& v, const Eigen::Vector3d& scale, const std::string& where) {
+    if (!v.allFinite()) fail(where, "a vertex is not finite");
+    const Eigen::Vector3d p = v.cwiseProduct(scale);
+    for (int a = 0; a < 3; ++a)
+        if (!within_geometry_bounds(p(a))) {
+            std::ostringstream s;
+            s << "a vertex coordinate";
+            if (scale != Eigen::Vector3d::Ones())
+                s << " (" << v(a) << " times the scale " << scale(a) << ")";
+            fail(where, s.str() + ": " + geometry_bound_problem(p(a)));
+        }
+    return p;
 }
 
 inline void check_mesh(triangle_mesh& m, const std::string& name) {
@@ -88,10 +108,14 @@ inline void check_mesh(triangle_mesh& m, const std::string& name) {
 } // namespace mesh_detail
 
 // Wavefront OBJ: "v x y z [w]" and "f a b c ..." lines; everything else (vt, vn, g, o, usemtl,
-// s, comments) is ignored. `name` is used in messages.
-[[nodiscard]] inline triangle_mesh read_obj(std::istream& in, const std::string& name) {
+// s, comments) is ignored. `name` is used in messages. Vertices are multiplied by `scale` and
+// must then be within the geometry bound (1e6 m).
+[[nodiscard]] inline triangle_mesh
+read_obj(std::istream& in, const std::string& name,
+         const Eigen::Vector3d& scale = Eigen::Vector3d::Ones()) {
     using mesh_detail::fail;
     triangle_mesh m;
+    m.scale = scale;
     std::string line;
     for (std::size_t number = 1; std::getline(in, line); ++number) {
         const std::string where = name + ":" + std::to_string(number);
@@ -101,8 +125,9 @@ inline void check_mesh(triangle_mesh& m, const std::string& name) {
         if (tag == "v") {
             Eigen::Vector3d v;
             if (!(s >> v.x() >> v.y() >> v.z())) fail(where, "a vertex needs 3 numbers");
-            if (!v.allFinite()) fail(where, "a vertex is not finite");
-            m.vertices.push_back(v);
+            if (m.vertices.size() == max_mesh_vertices)
+                fail(where, "more than " + std::to_string(max_mesh_vertices) + " vertices");
+            m.vertices.push_back(mesh_detail::scaled_vertex(v, scale, where));
         } else if (tag == "f") {
             std::vector<std::uint32_t> face;
             for (std::string token; s >> token;)
@@ -121,14 +146,16 @@ inline void check_mesh(triangle_mesh& m, const std::string& name) {
 }
 
 // STL, binary or ASCII (told apart by the binary header's triangle count matching the size).
-[[nodiscard]] inline triangle_mesh read_stl(const std::string& bytes, const std::string& name) {
+// Vertices are multiplied by `scale` and must then be within the geometry bound (1e6 m).
+[[nodiscard]] inline triangle_mesh
+read_stl(const std::string& bytes, const std::string& name,
+         const Eigen::Vector3d& scale = Eigen::Vector3d::Ones()) {
     using mesh_detail::fail;
     triangle_mesh m;
-    const auto add = [&](const std::array<Eigen::Vector3d, 3>& corner) {
-        for (const auto& p : corner) {
-            if (!p.allFinite()) fail(name, "a vertex is not finite");
-            m.vertices.push_back(p);
-        }
+    m.scale = scale;
+    const auto add = [&](const std::array<Eigen::Vector3d, 3>& corner, const std::string& where) {
+        for (const auto& p : corner)
+            m.vertices.push_back(mesh_detail::scaled_vertex(p, scale, where));
         const auto k = static_cast<std::uint32_t>(m.vertices.size());
         m.triangles.push_back({k - 3, k - 2, k - 1});
     };
@@ -138,6 +165,8 @@ inline void check_mesh(triangle_mesh& m, const std::string& name) {
         if (bytes.size() == 84 + 50 * static_cast<std::uint64_t>(count)) {
             if (count > max_mesh_triangles)
                 fail(name, "more than " + std::to_string(max_mesh_triangles) + " triangles");
+            m.vertices.reserve(3 * std::size_t{count});
+            m.triangles.reserve(count);
             for (std::uint32_t t = 0; t < count; ++t) {
                 std::array<Eigen::Vector3d, 3> corner;
                 for (int c = 0; c < 3; ++c)
@@ -147,7 +176,7 @@ inline void check_mesh(triangle_mesh& m, const std::string& name) {
                             &x, bytes.data() + 84 + 50 * std::size_t{t} + 12 * (c + 1) + 4 * a, 4);
                         corner[static_cast<std::size_t>(c)](a) = x;
                     }
-                add(corner);
+                add(corner, name + ": facet " + std::to_string(t + 1));
             }
             mesh_detail::check_mesh(m, name);
             return m;
@@ -172,7 +201,7 @@ inline void check_mesh(triangle_mesh& m, const std::string& name) {
             corner[have++] = v;
         } else if (tag == "endloop") {
             if (have != 3) fail(where, "a facet needs 3 vertices, got " + std::to_string(have));
-            add(corner);
+            add(corner, where);
             have = 0;
             if (m.triangles.size() > max_mesh_triangles)
                 fail(where, "more than " + std::to_string(max_mesh_triangles) + " triangles");
@@ -182,7 +211,9 @@ inline void check_mesh(triangle_mesh& m, const std::string& name) {
     return m;
 }
 
-// Reads an .obj or .stl file (by its extension, any case) and scales it.
+// Reads an .obj or .stl file (by its extension, any case) and scales it. The file must be a
+// regular file of at most io::mesh_input.max_bytes (256 MB): a FIFO, a device or a directory is
+// refused by name, unopened (io/input_file.hpp).
 [[nodiscard]] inline triangle_mesh
 load_mesh(const std::filesystem::path& path,
           const Eigen::Vector3d& scale = Eigen::Vector3d::Ones()) {
@@ -191,23 +222,10 @@ load_mesh(const std::filesystem::path& path,
         c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     if (ext != ".obj" && ext != ".stl")
         mesh_detail::fail(path.string(), "unknown mesh format '" + ext + "' (.obj or .stl)");
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec))
-        throw error(errc::io_error, path.string() + ": mesh file missing or not a file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw error(errc::io_error, path.string() + ": cannot read the mesh file");
-    triangle_mesh m;
-    if (ext == ".obj") {
-        m = read_obj(in, path.string());
-    } else {
-        const std::string bytes((std::istreambuf_iterator<char>(in)), {});
-        if (in.bad()) throw error(errc::io_error, path.string() + ": cannot read the mesh file");
-        m = read_stl(bytes, path.string());
-    }
-    for (auto& v : m.vertices)
-        v = v.cwiseProduct(scale);
-    m.scale = scale;
-    return m;
+    std::string bytes = io::read_input_file(path, io::mesh_input);
+    if (ext == ".stl") return read_stl(bytes, path.string(), scale);
+    std::istringstream in(std::move(bytes)); // C++20: the stream takes the string, no copy
+    return read_obj(in, path.string(), scale);
 }
 
 } // namespace pcaprm::collision

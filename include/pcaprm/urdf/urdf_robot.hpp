@@ -63,6 +63,7 @@
 #include <utility>
 #include <vector>
 
+#include "../collision/geometry_bounds.hpp"
 #include "../collision/shapes.hpp"
 #include "../collision/triangle_mesh.hpp"
 #include "../error.hpp"
@@ -453,6 +454,11 @@ inline void check_link_geometry(const std::string& file, tinyxml2::XMLElement* l
                     fail(where(F, e) + ": <limit lower=\"" + attribute(lim, "lower") +
                          "\" upper=\"" + attribute(lim, "upper") +
                          "\">: the limits must be finite numbers, lower <= upper");
+                if (j.type == "prismatic" && !(collision::within_geometry_bounds(lo) &&
+                                               collision::within_geometry_bounds(hi)))
+                    fail(where(F, e) + ": <limit lower=\"" + attribute(lim, "lower") +
+                         "\" upper=\"" + attribute(lim, "upper") + "\">: " +
+                         collision::geometry_bound_problem(std::max(std::abs(lo), std::abs(hi))));
             }
             if (const auto* m = e->FirstChildElement("mimic"))
                 j.mimic = required_attribute(F, m, "joint");
@@ -570,6 +576,10 @@ inline void check_link_geometry(const std::string& file, tinyxml2::XMLElement* l
         r.origin_[i] = to_eigen(j->parent_to_joint_origin_transform);
         if (!r.origin_[i].matrix().allFinite())
             fail(where(F, xj.e) + ": the joint <origin> is not finite");
+        if (!collision::within_geometry_bounds(r.origin_[i].translation()))
+            fail(where(F, xj.e) + ": the joint <origin xyz>: " +
+                 collision::geometry_bound_problem(
+                     r.origin_[i].translation().cwiseAbs().maxCoeff()));
         if (j->type == urdf::Joint::FIXED) continue;
         movable[i] = true;
         mimic[i] = j->mimic != nullptr;
@@ -775,10 +785,17 @@ inline void check_link_geometry(const std::string& file, tinyxml2::XMLElement* l
             if (!pose.matrix().allFinite()) fail(w + ": the <origin> is not finite");
             const urdf::Geometry* g = col.geometry.get();
             if (!g) fail(w + ": no <geometry>");
+            if (!collision::within_geometry_bounds(pose.translation()))
+                fail(w + ": <origin xyz>: " +
+                     collision::geometry_bound_problem(pose.translation().cwiseAbs().maxCoeff()));
+            // Sizes and scales: > 0 and within the geometry bound (collision/geometry_bounds.hpp).
             const auto positive = [&](std::initializer_list<double> v, const char* what) {
-                for (const double x : v)
+                for (const double x : v) {
                     if (!(std::isfinite(x) && x > 0.0))
                         fail(w + ": " + what + " must be finite and > 0, got " + number(x));
+                    if (!collision::within_geometry_bounds(x))
+                        fail(w + ": " + what + ": " + collision::geometry_bound_problem(x));
+                }
             };
             collision::primitive p;
             switch (g->type) {
@@ -809,7 +826,9 @@ inline void check_link_geometry(const std::string& file, tinyxml2::XMLElement* l
                 std::optional<fs::path> found;
                 for (const auto& c : tried) {
                     std::error_code ec;
-                    if (fs::is_regular_file(c, ec)) {
+                    // The first name that exists: load_mesh refuses a FIFO, a device or a
+                    // directory by name (io/input_file.hpp) instead of "not found".
+                    if (fs::exists(c, ec)) {
                         found = c;
                         break;
                     }

@@ -12,9 +12,11 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "../error.hpp"
+#include "../io/input_file.hpp"
 
 namespace pcaprm::robots::urdf_detail {
 
@@ -66,17 +68,16 @@ required_attribute(const std::string& file, const tinyxml2::XMLElement* e, const
     return true;
 }
 
-// The file as a tinyxml2 document: missing file (errc::io_error), malformed XML with its line.
+// The file as a tinyxml2 document: a missing, non-regular or too large file (errc::io_error),
+// malformed XML with its line.
 // `kind` is "URDF" or "SRDF".
 [[nodiscard]] inline std::unique_ptr<tinyxml2::XMLDocument>
 load_xml(const std::filesystem::path& path, const char* kind) {
     const std::string file = path.string();
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec))
-        throw error(errc::io_error, file + ": " + kind + " file missing or not a file");
-    std::ifstream in(path, std::ios::binary);
-    const std::string text((std::istreambuf_iterator<char>(in)), {});
-    if (in.bad()) throw error(errc::io_error, file + ": cannot read the " + kind + " file");
+    // A regular file of at most 16 MB; a FIFO, a device or a directory is refused by name,
+    // unopened (io/input_file.hpp).
+    const std::string text = io::read_input_file(
+        path, std::string_view(kind) == "SRDF" ? io::srdf_input : io::urdf_input);
     auto doc = std::make_unique<tinyxml2::XMLDocument>();
     if (doc->Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS)
         fail(where(file, doc->ErrorLineNum()) + ": malformed XML (" + doc->ErrorName() + ")");

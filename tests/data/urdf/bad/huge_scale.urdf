@@ -1,0 +1,14 @@
+<?xml version="1.0"?>
+<robot name="bad">
+  <link name="a">
+    <collision>
+      <geometry><mesh filename="../meshes/wedge.obj" scale="1e7"/></geometry>
+    </collision>
+  </link>
+  <link name="b"><collision><geometry><box size="0.1 0.1 0.1"/></geometry></collision></link>
+  <joint name="j" type="revolute">
+    <parent link="a"/>
+    <child link="b"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/>
+  </joint>
+</robot>
