@@ -138,6 +138,11 @@ int main(int argc, char** argv) {
                                     (c.self ? "robot body '" : "obstacle '") +
                                     std::string(c.other_shape) + "'");
         }
+        // The viewer file's frames are bounded (max_view_frames): any path is at least as long
+        // as the straight line, so a step that is too small for it is refused now.
+        if (!viewer_file.empty())
+            check_view_frames(std::vector{task.init, task.goal}, viewer_step, "--viewer-step",
+                              "even the straight line from init to goal");
         // Outputs: not empty, not one file twice, not an input (docs/errors.md, "Output files").
         std::vector<file_argument> outputs,
             inputs{{"--scene", scene_path}, {"--scene /robot/urdf", scene.urdf->urdf}};
@@ -209,6 +214,15 @@ int main(int argc, char** argv) {
         verified = v.valid;
         std::printf("strict verification at %.6g rad, every self pair: %s (%zu checks)\n", strict,
                     v.valid ? "collision-free" : "FAILED", v.checks);
+        // The viewer file's frames for this path, before any file is written (exit 2: nothing).
+        if (!viewer_file.empty()) {
+            try {
+                check_view_frames(path, viewer_step, "--viewer-step");
+            } catch (const std::exception& e) {
+                std::cerr << "error: " << e.what() << "\n";
+                return 2;
+            }
+        }
         if (v.valid && !out_file.empty()) {
             try {
                 write_file_atomically(out_file,

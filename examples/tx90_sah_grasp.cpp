@@ -170,6 +170,12 @@ int main(int argc, char** argv) {
                     ": in collision: robot shape '" + std::string(c.robot_shape) + "' with " +
                     (c.self ? "robot shape '" : "obstacle '") + std::string(c.other_shape) + "'");
         }
+        // The viewer file's frames are bounded (max_view_frames): any path is at least as long
+        // as the straight line, so a step that is too small for it is refused now.
+        if (!viewer_file.empty())
+            pcaprm::apps::check_view_frames(std::vector{task.init, task.goal}, viewer_step,
+                                            "--viewer-step",
+                                            "even the straight line from init to goal");
         // Outputs: not empty, not one file twice, not an input (docs/errors.md, "Output files").
         std::vector<pcaprm::apps::file_argument> outputs,
             inputs{{scene_path.empty() ? "--task" : "--scene", scene.file}};
@@ -248,6 +254,15 @@ int main(int argc, char** argv) {
                         "FAILED at %s %zu (solved, not verified; no --out file written)\n",
                         strict_verification_resolution, v.invalid_waypoint ? "waypoint" : "segment",
                         v.first_invalid);
+        // The viewer file's frames for this path, before any file is written (exit 2: nothing).
+        if (!viewer_file.empty()) {
+            try {
+                pcaprm::apps::check_view_frames(path, viewer_step, "--viewer-step");
+            } catch (const std::exception& e) {
+                std::cerr << "error: " << e.what() << "\n";
+                return 2;
+            }
+        }
         if (v.valid && !out_file.empty()) {
             try {
                 pcaprm::apps::write_file_atomically(

@@ -205,3 +205,34 @@ TEST_CASE("project_on_wrist: the box bounds the image of V_S, tight at the suppo
         CHECK(reach == doctest::Approx(w.half_widths(a)).epsilon(0.01));
     }
 }
+
+// Issue 19, item 5: a viewer step that would need more than max_view_frames frames is refused
+// before a frame is made (1e-9 used to allocate until std::bad_alloc), with the number it needs.
+TEST_CASE("interpolate: at most max_view_frames frames, refused with the number needed") {
+    CHECK(apps::max_view_frames == 100'000);
+    const std::vector<configuration> path{configuration::Constant(0.2),
+                                          configuration::Constant(0.5)};
+    const double length = (path[1] - path[0]).norm(); // 0.3 sqrt(11) = 0.995
+    // One frame under the cap, the cap, one frame over it.
+    const double at_cap = length / 99'998.5; // 99,999 parts and the end
+    CHECK(apps::view_frame_count(path, at_cap) == 100'000);
+    CHECK(apps::interpolate(path, at_cap).frames.size() == 100'000);
+    const double over = length / 99'999.5;
+    CHECK(apps::view_frame_count(path, over) == 100'001);
+    CHECK_THROWS_WITH_AS(apps::interpolate(path, over),
+                         doctest::Contains("viewer step 9.9"
+                                           "4992e-06: the path would need 100001 frames, at most "
+                                           "100000 (give a larger step)"),
+                         error);
+    // The programs' check before planning (the straight line from init to goal) and after.
+    CHECK_THROWS_WITH_AS(
+        apps::check_view_frames(path, 1e-10, "--viewer-step",
+                                "even the straight line from init to goal"),
+        "pcaprm: invalid parameter: --viewer-step 1e-10: even the straight line from init to "
+        "goal would need 9.95e+09 frames, at most 100000 (give a larger step)",
+        error);
+    CHECK_THROWS_WITH_AS(apps::check_view_frames(path, 1e-300, "--viewer-step"),
+                         doctest::Contains("would need 9.95e+299 frames, at most 100000"), error);
+    CHECK_NOTHROW(apps::check_view_frames(path, 0.01, "--viewer-step"));
+    CHECK(apps::view_frame_count(std::vector<configuration>{}, 1e-300) == 0);
+}

@@ -140,6 +140,17 @@ pcaprm_rel(in_srdf_too_large pcaprm_plan
   "${_robot_scene} && truncate -s 17M panda.srdf && ${_plan} 2>&1${_in_none}"
   "scene.json: /robot: [^ ]*/panda.srdf: 17825792 bytes, above the 16777216 byte limit for SRDF files\nexit=2\nnothing-written")
 
+# --viewer-step (issue 19, item 5): at most apps::max_view_frames = 100,000 frames. A step the
+# straight line from init to goal already needs more for is refused before planning (1e-9 used
+# to allocate until std::bad_alloc: 1.7 GB after 10 s), naming the number. ulimit: a regression
+# must fail, not eat the machine.
+pcaprm_rel(viewer_step_tiny tx90_sah_grasp
+  "ulimit -v 4000000; timeout 60 $P --task t-object --viewer-out v.json --viewer-step 1e-9 2>&1; echo \"exit=$?\"; test -e v.json || echo nothing-written"
+  "error: pcaprm: invalid parameter: --viewer-step 1e-09: even the straight line from init to goal would need [0-9.e+]+ frames, at most 100000 \\(give a larger step\\)\nexit=2\nnothing-written")
+pcaprm_rel(viewer_step_tiny_plan pcaprm_plan
+  "ulimit -v 4000000; timeout 60 $P --scene ${_scene} --viewer-out v.json --viewer-step 1e-12 2>&1; echo \"exit=$?\"; test -e v.json || echo nothing-written"
+  "error: pcaprm: invalid parameter: --viewer-step 1e-12: even the straight line from init to goal would need [0-9.]+e\\+[0-9]+ frames, at most 100000 \\(give a larger step\\)\nexit=2\nnothing-written")
+
 # ---------------------------------------------------------------------------------------------
 # The Kautham converter (data/tools/kautham_to_scene.py): every bad input gets one line
 # "error: kautham_to_scene: FILE: ELEMENT: problem", exit code 2, no traceback, nothing written

@@ -15,9 +15,11 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -50,11 +52,55 @@ struct interpolated_path {
     std::vector<std::size_t> segment;
 };
 
+// At most this many frames in a view file (--viewer-step): 1,000 times the frames of a
+// shipped task's smoothed path at the default step; each frame holds the pose of every robot
+// shape, so the file stays below about 1 GB of JSON.
+inline constexpr std::size_t max_view_frames = 100'000;
+
+// The number of frames interpolate(path, step) makes, computed without making them (a double:
+// a tiny step can need more than any std::size_t).
+template <class Q>
+[[nodiscard]] double view_frame_count(const std::vector<Q>& path, double step) {
+    double n = path.empty() ? 0.0 : 1.0;
+    for (std::size_t i = 0; i + 1 < path.size(); ++i)
+        n += std::max(1.0, std::ceil((path[i + 1] - path[i]).norm() / step));
+    return n;
+}
+
+namespace view_detail {
+[[nodiscard]] inline std::string count_text(double n) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, n < 1e9 ? "%.0f" : "%.3g", n);
+    return buf;
+}
+} // namespace view_detail
+
+// Throws if a path needs more than max_view_frames frames at `step`, with the number it would
+// need: "--viewer-step 1e-09: the path would need 4.2e+09 frames, at most 100000". `what` names
+// the path ("the path", "the straight line from init to goal" for the check before planning:
+// any path is at least as long).
+template <class Q>
+void check_view_frames(const std::vector<Q>& path, double step, const std::string& flag,
+                       const std::string& what = "the path") {
+    if (!(step > 0.0) || !std::isfinite(step))
+        throw error(errc::invalid_parameter,
+                    flag + ": must be a finite number > 0, got " + std::to_string(step));
+    const double n = view_frame_count(path, step);
+    if (n <= static_cast<double>(max_view_frames)) return;
+    char step_text[32];
+    std::snprintf(step_text, sizeof step_text, "%g", step);
+    throw error(errc::invalid_parameter, flag + " " + step_text + ": " + what + " would need " +
+                                             view_detail::count_text(n) + " frames, at most " +
+                                             std::to_string(max_view_frames) +
+                                             " (give a larger step)");
+}
+
 template <class Q>
 [[nodiscard]] interpolated_path<Q> interpolate(const std::vector<Q>& path, double step) {
     if (!(step > 0.0) || !std::isfinite(step))
         throw error(errc::invalid_parameter,
                     "viewer step must be a finite number > 0, got " + std::to_string(step));
+    check_view_frames(path, step, "viewer step");
     interpolated_path<Q> out;
     double s = 0.0;
     for (std::size_t i = 0; i < path.size(); ++i) {
