@@ -52,9 +52,9 @@ struct interpolated_path {
     std::vector<std::size_t> segment;
 };
 
-// At most this many frames in a view file (--viewer-step): 1,000 times the frames of a
-// shipped task's smoothed path at the default step; each frame holds the pose of every robot
-// shape, so the file stays below about 1 GB of JSON.
+// At most this many frames in a view file (--viewer-step); each frame holds the pose of every
+// robot shape: t-object's path (seed 1) has 227 frames at the default step, a 0.5 MB file, so
+// 100,000 frames are about 200 MB.
 inline constexpr std::size_t max_view_frames = 100'000;
 
 // The number of frames interpolate(path, step) makes, computed without making them (a double:
