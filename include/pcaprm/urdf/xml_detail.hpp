@@ -31,9 +31,16 @@ namespace pcaprm::robots::urdf_detail {
 
 // <tag name="value"> (or <tag> when it has no name attribute).
 [[nodiscard]] inline std::string element_name(const tinyxml2::XMLElement* e) {
-    std::string s = "<" + std::string(e->Name());
-    if (const char* n = e->Attribute("name")) s += " name=\"" + std::string(n) + "\"";
-    return s + ">";
+    // Appended piece by piece: GCC 12 reports a -Wrestrict false positive for "<" + std::string.
+    std::string s = "<";
+    s += e->Name();
+    if (const char* n = e->Attribute("name")) {
+        s += " name=\"";
+        s += n;
+        s += '"';
+    }
+    s += '>';
+    return s;
 }
 
 [[nodiscard]] inline std::string where(const std::string& file, const tinyxml2::XMLElement* e) {
