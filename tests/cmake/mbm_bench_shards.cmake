@@ -4,7 +4,7 @@
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 set(common --first 1 --classes table_pick,bookshelf_thin,box --planners pca-joint,gaussian-tip-lean
-           --time 10 --quiet)
+           --set max_samples=20000 --time 300 --quiet)
 foreach(run "whole|0/1" "a|0/2" "b|1/2")
   string(REPLACE "|" ";" parts "${run}")
   list(GET parts 0 name)

@@ -139,11 +139,18 @@ endif()
 # re-checked) and OMPL's RRTConnect on the same checker; shards merge to the unsharded records;
 # bad arguments are one line and exit code 2; refused problems are records with their reason.
 if(TARGET bench_mbm)
+  # pcaprm's runs are deterministic under a sample budget (the time budget is only a guard here:
+  # a loaded CI machine must not change the outcome); OMPL's RRTConnect runs on two problems.
   add_test(NAME bench_mbm_shipped
-           COMMAND bench_mbm --planners pca-joint,ompl-rrtconnect --time 5 --threads 2 --quiet
-                   --json ${CMAKE_BINARY_DIR}/mbm/bench_shipped.json)
-  set_tests_properties(bench_mbm_shipped PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION
+           COMMAND bench_mbm --planners pca-joint --set max_samples=40000 --time 300 --threads 2
+                   --quiet --json ${CMAKE_BINARY_DIR}/mbm/bench_shipped.json)
+  set_tests_properties(bench_mbm_shipped PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION
     "21 problems.*\nall\n.*\npca-joint +21/21.*pcaprm's best configuration per class: 21 of 21 solved and verified")
+  add_test(NAME bench_mbm_ompl_side_by_side
+           COMMAND bench_mbm --planners pca-joint,ompl-rrtconnect --classes table_pick,bookshelf_thin
+                   --first 1 --set max_samples=40000 --time 30 --quiet)
+  set_tests_properties(bench_mbm_ompl_side_by_side PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION
+    "\nall\n[^\n]*\npca-joint +2/2 [^\n]*\nompl-rrtconnect +[0-9]/2 .*\ntable_pick +pca-joint +1/1 [^\n]* ompl-rrtconnect +[01]/1 ")
   add_test(NAME bench_mbm_shards_merge
            COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:bench_mbm>
                    -DWORK=${CMAKE_BINARY_DIR}/mbm/shards -P ${_src}/tests/cmake/mbm_bench_shards.cmake)
