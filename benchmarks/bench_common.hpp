@@ -22,24 +22,6 @@ namespace bench {
 using pcaprm::robots::tx90_sah;
 using configuration = tx90_sah::configuration;
 
-// ---------------------------------------------------------------------------------------------
-// A checker that times every check (steady_clock, two reads per check, ~40 ns against several
-// microseconds per FCL check).
-
-template <class Checker>
-struct timed_checker {
-    Checker* inner = nullptr;
-    double seconds = 0.0;
-    std::size_t calls = 0;
-    [[nodiscard]] bool is_valid(const configuration& q) {
-        const auto t0 = clock_type::now();
-        const bool ok = inner->is_valid(q);
-        seconds += std::chrono::duration<double>(clock_type::now() - t0).count();
-        ++calls;
-        return ok;
-    }
-};
-
 // pcaprm::apps::plan_grasp with the checker wrapped in timed_checker: the same space, regions,
 // strategies and draws (so the same result for the same rng), plus the time spent in is_valid.
 template <class Rng>

@@ -101,6 +101,23 @@ template <class T>
 
 // The options of a job: its profile for its task and sampler, the task file's rows for that
 // profile (planner.profiles) and settings, then its --set overrides.
+// A checker that times every check (steady_clock, two reads per check, ~40 ns against several
+// microseconds per FCL check), for any checker and configuration type.
+template <class Checker>
+struct timed_checker {
+    Checker* inner = nullptr;
+    double seconds = 0.0;
+    std::size_t calls = 0;
+    template <class Configuration>
+    [[nodiscard]] bool is_valid(const Configuration& q) {
+        const auto t0 = clock_type::now();
+        const bool ok = inner->is_valid(q);
+        seconds += std::chrono::duration<double>(clock_type::now() - t0).count();
+        ++calls;
+        return ok;
+    }
+};
+
 // A record as JSON and back, field by field (for_each_field).
 template <class Record>
 [[nodiscard]] nlohmann::json to_json(const Record& r) {

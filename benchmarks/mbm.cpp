@@ -145,20 +145,8 @@ using pcaprm::apps::robot_task;
 using vector = Eigen::VectorXd;
 using path_type = std::vector<vector>;
 
-// The robot checker with a call counter and the time spent in it (steady_clock, ~40 ns per call
-// against microseconds per check).
-struct timed_robot_checker {
-    robot_checker* inner = nullptr;
-    double seconds = 0.0;
-    std::size_t calls = 0;
-    [[nodiscard]] bool is_valid(const vector& q) {
-        const auto t0 = clock_type::now();
-        const bool ok = inner->is_valid(q);
-        seconds += std::chrono::duration<double>(clock_type::now() - t0).count();
-        ++calls;
-        return ok;
-    }
-};
+// The robot checker with a call counter and the time spent in it (bench_runner.hpp).
+using timed_robot_checker = timed_checker<robot_checker>;
 
 // ---------------------------------------------------------------------------------------------
 // Problems: loaded once per thread (the robot once per process), start and goal checked.
