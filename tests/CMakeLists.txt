@@ -23,7 +23,8 @@ if(PCAPRM_WITH_FCL)
   foreach(t robot hand_arm)
     pcaprm_add_test(test_${t} SOURCES test_${t}.cpp LIBS pcaprm::pcaprm)
   endforeach()
-  pcaprm_add_test(test_collision SOURCES test_collision.cpp test_meshes.cpp LIBS pcaprm::pcaprm)
+  pcaprm_add_test(test_collision SOURCES test_collision.cpp test_meshes.cpp test_broad_phase.cpp
+                  LIBS pcaprm::pcaprm)
   # The application layer: profiles, settings, scene files (reads data/tasks of the source tree).
   find_package(nlohmann_json 3 REQUIRED)
   pcaprm_add_test(test_profiles SOURCES test_profiles.cpp test_scene_file.cpp test_view_file.cpp

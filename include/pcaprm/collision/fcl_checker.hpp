@@ -4,13 +4,20 @@
 // primitive obstacles, and self-collision a list of link pairs. is_valid(c) is the hot path:
 //
 //   1. model.link_frames(c, frames); world pose and world AABB of every robot shape;
-//   2. robot shapes vs obstacles, most distal link first (hands and tools hit things first), then
-//      the self pairs; the pair that collided last time is tried before everything else;
+//   2. broad phase: each robot shape's AABB, most distal link first (hands and tools hit things
+//      first), queries a static AABB tree over the obstacles' world AABBs (built once, with the
+//      checker; fcl_detail::static_aabb_tree), which yields only the obstacles whose AABBs
+//      overlap it; then the self pairs; the pair that collided last time is tried first;
 //   3. a pair reaches fcl::collide only if its AABBs overlap and its bounding capsules (exact for
 //      capsules, containing for boxes and cylinders) intersect; first collision returns false.
 //
+// The broad phase only skips pairs whose AABBs do not overlap, which step 3 would refuse anyway,
+// so the verdict is the one of testing every pair (is_valid_brute_force, kept for tests and
+// benchmarks): far obstacles cost a few node tests, not a pair test each.
+//
 // Geometry (std::shared_ptr<fcl::CollisionGeometryd>) is built once and shared by copies, so a
-// copy per thread is cheap; a copy owns its frames, counters and last-hit memo. The check itself
+// copy per thread is cheap; so is the broad phase's tree (immutable). A copy owns its frames,
+// counters and last-hit memo. The check itself
 // does not allocate, except inside FCL: its generic GJK path (pairs other than box-box and
 // sphere-*) news two small support objects per call, and a colliding box-box pair fills a contact
 // vector; the filters keep those calls to the few pairs that are really close.
@@ -221,6 +228,137 @@ struct placed {
     return segment_distance2(a.p0, a.p1, b.p0, b.p1) <= rr * rr;
 }
 
+// A static bounding volume hierarchy over a fixed list of AABBs (the obstacles' world boxes), in
+// one flat array: built once by median split along the longest axis of the boxes' centres, leaves
+// of at most leaf_size boxes, each node stored before its subtrees (the left child next to it).
+// Node bounds are the exact min / max of their boxes' bounds, so a box that overlaps a query box
+// (the comparisons of aabb_overlap) lies in nodes that overlap it too: a query yields every such
+// box. A box with a NaN bound overlaps nothing (every comparison with NaN is false) and is left
+// out. Queries do not allocate; the tree is immutable once built (copies can share it).
+class static_aabb_tree {
+public:
+    static constexpr std::size_t leaf_size = 4;
+    static constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+
+    static_aabb_tree() = default;
+
+    // Box k is [lo(k), hi(k)] of boxes[k] (any type with .lo and .hi Eigen::Vector3d).
+    template <class Boxes>
+    explicit static_aabb_tree(const Boxes& boxes) {
+        if (boxes.size() >= none)
+            throw error(errc::invalid_parameter, "more than 2^32 - 2 obstacles");
+        std::vector<entry> es;
+        es.reserve(boxes.size());
+        for (std::size_t k = 0; k < boxes.size(); ++k) {
+            const auto& b = boxes[k];
+            if (b.lo.array().isNaN().any() || b.hi.array().isNaN().any()) continue;
+            es.push_back({b.lo, b.hi, 0.5 * (b.lo + b.hi), static_cast<std::uint32_t>(k)});
+        }
+        if (es.empty()) return;
+        nodes_.reserve(2 * (es.size() / leaf_size + 1));
+        build(es, 0, es.size(), 0);
+        items_.reserve(es.size());
+        for (const auto& e : es)
+            items_.push_back(
+                {{e.lo.x(), e.lo.y(), e.lo.z()}, {e.hi.x(), e.hi.y(), e.hi.z()}, e.index});
+    }
+
+    [[nodiscard]] bool empty() const noexcept { return nodes_.empty(); }
+    [[nodiscard]] std::size_t node_count() const noexcept { return nodes_.size(); }
+    [[nodiscard]] std::size_t size() const noexcept { return items_.size(); }
+
+    // Calls f(k) for the boxes k that overlap [lo, hi] (aabb_overlap's comparisons), in tree
+    // order, until f returns true; returns that k, or `none`.
+    template <class F>
+    [[nodiscard]] std::uint32_t find(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                                     F&& f) const {
+        if (nodes_.empty()) return none;
+        std::array<std::uint32_t, max_depth> stack{};
+        std::size_t top = 0;
+        std::uint32_t n = 0;
+        for (;;) {
+            const node& nd = nodes_[n];
+            if (overlaps(nd, lo, hi)) {
+                if (nd.count > 0) {
+                    for (std::uint32_t k = nd.start; k < nd.start + nd.count; ++k)
+                        if (overlaps(items_[k], lo, hi) && f(items_[k].index))
+                            return items_[k].index;
+                } else {
+                    stack[top++] = nd.start; // right child; the left one is next in the array
+                    n = n + 1;
+                    continue;
+                }
+            }
+            if (top == 0) return none;
+            n = stack[--top];
+        }
+    }
+
+private:
+    // Depth of a median-split tree of at most 2^32 boxes is at most 33; one stack slot per level.
+    static constexpr std::size_t max_depth = 64;
+
+    struct node {
+        double lo[3], hi[3];
+        std::uint32_t start; // leaf: first item; inner node: the right child
+        std::uint32_t count; // leaf: number of items (> 0); inner node: 0
+    };
+    struct item { // a box, in leaf order
+        double lo[3], hi[3];
+        std::uint32_t index;
+    };
+    struct entry {
+        Eigen::Vector3d lo, hi, centre;
+        std::uint32_t index;
+    };
+
+    template <class Box>
+    [[nodiscard]] static bool overlaps(const Box& nd, const Eigen::Vector3d& lo,
+                                       const Eigen::Vector3d& hi) noexcept {
+        return lo.x() <= nd.hi[0] && lo.y() <= nd.hi[1] && lo.z() <= nd.hi[2] &&
+               nd.lo[0] <= hi.x() && nd.lo[1] <= hi.y() && nd.lo[2] <= hi.z();
+    }
+
+    void build(std::vector<entry>& es, std::size_t begin, std::size_t end, std::size_t depth) {
+        const std::size_t me = nodes_.size();
+        nodes_.push_back({});
+        Eigen::Vector3d lo = es[begin].lo, hi = es[begin].hi;
+        Eigen::Vector3d clo = es[begin].centre, chi = es[begin].centre;
+        for (std::size_t k = begin + 1; k < end; ++k) {
+            lo = lo.cwiseMin(es[k].lo);
+            hi = hi.cwiseMax(es[k].hi);
+            clo = clo.cwiseMin(es[k].centre);
+            chi = chi.cwiseMax(es[k].centre);
+        }
+        for (int a = 0; a < 3; ++a) {
+            nodes_[me].lo[a] = lo(a);
+            nodes_[me].hi[a] = hi(a);
+        }
+        if (end - begin <= leaf_size || depth + 1 >= max_depth) {
+            nodes_[me].start = static_cast<std::uint32_t>(begin);
+            nodes_[me].count = static_cast<std::uint32_t>(end - begin);
+            return;
+        }
+        Eigen::Index axis = 0;
+        (chi - clo).maxCoeff(&axis);
+        const std::size_t mid = begin + (end - begin) / 2;
+        std::nth_element(es.begin() + static_cast<std::ptrdiff_t>(begin),
+                         es.begin() + static_cast<std::ptrdiff_t>(mid),
+                         es.begin() + static_cast<std::ptrdiff_t>(end),
+                         [axis](const entry& x, const entry& y) {
+                             return x.centre(axis) < y.centre(axis) ||
+                                    (x.centre(axis) == y.centre(axis) && x.index < y.index);
+                         });
+        build(es, begin, mid, depth + 1);
+        nodes_[me].start = static_cast<std::uint32_t>(nodes_.size());
+        nodes_[me].count = 0;
+        build(es, mid, end, depth + 1);
+    }
+
+    std::vector<node> nodes_;
+    std::vector<item> items_;
+};
+
 } // namespace fcl_detail
 
 // ---------------------------------------------------------------------------------------------
@@ -260,20 +398,25 @@ public:
             scene_.back().update_bounds();
             scene_name_.emplace_back(p.name);
         }
-        // Shape-level pairs: robot x scene first (hand first), then self pairs in the given order.
+        // Robot x scene: every pair but the excluded ones, robot shape by robot shape (hand
+        // first), the obstacles through the broad phase; then the self pairs in the given order.
         for (const auto& ex : exclusions)
             if (ex.link >= link_count_ || ex.obstacle >= scene_.size())
                 throw error(errc::invalid_parameter, "obstacle exclusion out of range");
-        const auto excluded = [&](std::size_t link, std::size_t obstacle) {
-            return std::any_of(exclusions.begin(), exclusions.end(), [&](const auto& ex) {
-                return ex.link == link && ex.obstacle == obstacle;
-            });
-        };
-        for (std::size_t i = 0; i < robot_.size(); ++i)
-            for (std::size_t j = 0; j < scene_.size(); ++j)
-                if (!excluded(robot_link_[i], j))
-                    pairs_.push_back(
-                        {static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), true});
+        excluded_begin_.assign(robot_.size() + 1, 0);
+        for (std::size_t i = 0; i < robot_.size(); ++i) {
+            const std::size_t first = excluded_.size();
+            for (const auto& ex : exclusions)
+                if (ex.link == robot_link_[i])
+                    excluded_.push_back(static_cast<std::uint32_t>(ex.obstacle));
+            std::sort(excluded_.begin() + static_cast<std::ptrdiff_t>(first), excluded_.end());
+            excluded_.erase(std::unique(excluded_.begin() + static_cast<std::ptrdiff_t>(first),
+                                        excluded_.end()),
+                            excluded_.end());
+            excluded_begin_[i + 1] = static_cast<std::uint32_t>(excluded_.size());
+        }
+        scene_pair_count_ = robot_.size() * scene_.size() - excluded_.size();
+        tree_ = std::make_shared<const fcl_detail::static_aabb_tree>(scene_);
         for (const auto& lp : self_pairs) {
             if (lp.a >= link_count_ || lp.b >= link_count_ || lp.a == lp.b)
                 throw error(errc::invalid_parameter, "bad self-collision link pair (" +
@@ -282,8 +425,8 @@ public:
             for (std::size_t i = 0; i < robot_.size(); ++i)
                 for (std::size_t j = 0; j < robot_.size(); ++j)
                     if (robot_link_[i] == lp.a && robot_link_[j] == lp.b)
-                        pairs_.push_back(
-                            {static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), false});
+                        self_.push_back(
+                            {static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)});
         }
         request_.num_max_contacts = 1;
         request_.enable_contact = false;
@@ -293,15 +436,37 @@ public:
     [[nodiscard]] bool is_valid(const configuration& c) {
         ++checks_;
         place(c);
-        if (last_hit_ < pairs_.size() && collides(pairs_[last_hit_])) return false;
-        for (std::size_t k = 0; k < pairs_.size(); ++k) {
-            if (k == last_hit_) continue;
-            if (collides(pairs_[k])) {
-                last_hit_ = k;
+        if (memo_hit()) return false;
+        const fcl_detail::static_aabb_tree& tree = *tree_;
+        for (std::uint32_t i = 0; i < robot_.size(); ++i) {
+            const auto& a = robot_[i];
+            const std::uint32_t j = tree.find(a.lo, a.hi, [&](std::uint32_t k) {
+                return !(last_.scene && last_.i == i && last_.j == k) && !excluded(i, k) &&
+                       collides_scene(i, k);
+            });
+            if (j != fcl_detail::static_aabb_tree::none) {
+                last_ = {i, j, true, true};
                 return false;
             }
         }
-        return true;
+        return self_free();
+    }
+
+    // The same verdict as is_valid, every robot-obstacle pair tested without the broad phase (as
+    // before it existed): the reference of the tests and the "before" of bench_micro. Counts one
+    // check and shares the last-hit memo with is_valid.
+    [[nodiscard]] bool is_valid_brute_force(const configuration& c) {
+        ++checks_;
+        place(c);
+        if (memo_hit()) return false;
+        for (std::uint32_t i = 0; i < robot_.size(); ++i)
+            for (std::uint32_t k = 0; k < scene_.size(); ++k)
+                if (!(last_.scene && last_.i == i && last_.j == k) && !excluded(i, k) &&
+                    collides_scene(i, k)) {
+                    last_ = {i, k, true, true};
+                    return false;
+                }
+        return self_free();
     }
 
     // Number of is_valid calls so far (clearance does not count).
@@ -325,10 +490,12 @@ public:
         closest_pair best;
         fcl::DistanceRequestd dreq;
         fcl::CollisionRequestd creq(1, true);
-        for (const auto& pr : pairs_) {
-            const auto& a = robot_[pr.i];
-            const auto& b = pr.scene ? scene_[pr.j] : robot_[pr.j];
-            if (fcl_detail::aabb_gap(a, b) >= best.distance) continue;
+        // Every pair in the order of the pair list (robot shape by robot shape, obstacles in
+        // scene order, then the self pairs): ties go to the first, as they always did.
+        const auto visit = [&](std::size_t i, const fcl_detail::placed& b, bool self,
+                               std::string_view other) {
+            const auto& a = robot_[i];
+            if (fcl_detail::aabb_gap(a, b) >= best.distance) return;
             double d = 0.0;
             fcl::CollisionResultd cres;
             if (fcl::collide(a.geometry.get(), a.tf, b.geometry.get(), b.tf, creq, cres) > 0) {
@@ -343,11 +510,16 @@ public:
             }
             if (d < best.distance) {
                 best.distance = d;
-                best.robot_shape = robot_name_[pr.i];
-                best.other_shape = pr.scene ? scene_name_[pr.j] : robot_name_[pr.j];
-                best.self = !pr.scene;
+                best.robot_shape = robot_name_[i];
+                best.other_shape = other;
+                best.self = self;
             }
-        }
+        };
+        for (std::uint32_t i = 0; i < robot_.size(); ++i)
+            for (std::uint32_t k = 0; k < scene_.size(); ++k)
+                if (!excluded(i, k)) visit(i, scene_[k], false, scene_name_[k]);
+        for (const auto& pr : self_)
+            visit(pr.i, robot_[pr.j], true, robot_name_[pr.j]);
         return best;
     }
 
@@ -355,12 +527,19 @@ public:
     [[nodiscard]] std::size_t link_count() const noexcept { return link_count_; }
     [[nodiscard]] std::size_t robot_shape_count() const noexcept { return robot_.size(); }
     [[nodiscard]] std::size_t obstacle_count() const noexcept { return scene_.size(); }
-    [[nodiscard]] std::size_t pair_count() const noexcept { return pairs_.size(); }
+    // Robot-obstacle pairs (all but the excluded ones) and self pairs, at shape level.
+    [[nodiscard]] std::size_t pair_count() const noexcept {
+        return scene_pair_count_ + self_.size();
+    }
 
 private:
-    struct shape_pair {
-        std::uint32_t i, j; // robot shape, and obstacle (scene) or robot shape (self)
-        bool scene;
+    struct self_pair {
+        std::uint32_t i, j; // robot shapes
+    };
+    struct hit {
+        std::uint32_t i = 0, j = 0; // robot shape, and obstacle (scene) or self pair index
+        bool scene = false;
+        bool any = false;
     };
 
     [[nodiscard]] static fcl_detail::placed make_placed(const primitive& p) {
@@ -381,12 +560,40 @@ private:
         }
     }
 
-    [[nodiscard]] bool collides(const shape_pair& pr) {
-        const auto& a = robot_[pr.i];
-        const auto& b = pr.scene ? scene_[pr.j] : robot_[pr.j];
+    [[nodiscard]] bool excluded(std::uint32_t i, std::uint32_t k) const noexcept {
+        const auto b = excluded_.begin() + excluded_begin_[i];
+        const auto e = excluded_.begin() + excluded_begin_[i + 1];
+        return b != e && std::binary_search(b, e, k);
+    }
+
+    [[nodiscard]] bool collides(const fcl_detail::placed& a, const fcl_detail::placed& b) {
         if (!fcl_detail::may_touch(a, b)) return false;
         result_.clear();
         return fcl::collide(a.geometry.get(), a.tf, b.geometry.get(), b.tf, request_, result_) > 0;
+    }
+    [[nodiscard]] bool collides_scene(std::uint32_t i, std::uint32_t k) {
+        return collides(robot_[i], scene_[k]);
+    }
+
+    // The pair that collided last time (placed already).
+    [[nodiscard]] bool memo_hit() {
+        if (!last_.any) return false;
+        if (last_.scene) return collides_scene(last_.i, last_.j);
+        const auto& pr = self_[last_.j];
+        return collides(robot_[pr.i], robot_[pr.j]);
+    }
+
+    // The self pairs, after the scene: true if none collides.
+    [[nodiscard]] bool self_free() {
+        for (std::uint32_t k = 0; k < self_.size(); ++k) {
+            if (last_.any && !last_.scene && last_.j == k) continue;
+            const auto& pr = self_[k];
+            if (collides(robot_[pr.i], robot_[pr.j])) {
+                last_ = {0, k, false, true};
+                return false;
+            }
+        }
+        return true;
     }
 
     Model model_;
@@ -398,11 +605,18 @@ private:
     std::vector<std::string> robot_name_;
     std::vector<fcl_detail::placed> scene_;
     std::vector<std::string> scene_name_; // owned: scene names may come from a file
-    std::vector<shape_pair> pairs_;
+    // Obstacles not tested against robot shape i: excluded_[excluded_begin_[i] ..
+    // excluded_begin_[i + 1]), sorted.
+    std::vector<std::uint32_t> excluded_;
+    std::vector<std::uint32_t> excluded_begin_;
+    std::size_t scene_pair_count_ = 0;
+    // The broad phase over scene_'s world AABBs: immutable, shared by copies.
+    std::shared_ptr<const fcl_detail::static_aabb_tree> tree_;
+    std::vector<self_pair> self_;
     fcl::CollisionRequestd request_;
     fcl::CollisionResultd result_;
     std::size_t checks_ = 0;
-    std::size_t last_hit_ = std::numeric_limits<std::size_t>::max();
+    hit last_; // the pair that collided last time
 };
 
 } // namespace pcaprm::collision
