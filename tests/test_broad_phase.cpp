@@ -160,6 +160,13 @@ TEST_CASE("static_aabb_tree: a query yields exactly the boxes a linear scan find
             boxes[1] = boxes[0];
             boxes[2] = boxes[0];
         }
+        // Centres at 2^-k: a middle split peels off one box per level, down to max_depth.
+        if (n == 1000)
+            for (std::size_t k = 0; k < 200; ++k) {
+                const Eigen::Vector3d c(std::ldexp(1.0, -static_cast<int>(k)), 0.0, 0.0);
+                boxes[k] = {c - Eigen::Vector3d::Constant(1e-3),
+                            c + Eigen::Vector3d::Constant(1e-3)};
+            }
         const tree t(boxes);
         CHECK(t.size() == n);
         CHECK(t.empty() == (n == 0));

@@ -229,8 +229,9 @@ struct placed {
 }
 
 // A static bounding volume hierarchy over a fixed list of AABBs (the obstacles' world boxes), in
-// one flat array: built once by median split along the longest axis of the boxes' centres, leaves
-// of at most leaf_size boxes, each node stored before its subtrees (the left child next to it).
+// one flat array: built once by splitting at the middle of the boxes' centres along their longest
+// axis (at the median when that leaves one side empty), leaves of at most leaf_size boxes (more
+// only below max_depth), each node stored before its subtrees (the left child next to it).
 // Node bounds are the exact min / max of their boxes' bounds, so a box that overlaps a query box
 // (the comparisons of aabb_overlap) lies in nodes that overlap it too: a query yields every such
 // box. A box with a NaN bound overlaps nothing (every comparison with NaN is false) and is left
@@ -295,7 +296,8 @@ public:
     }
 
 private:
-    // Depth of a median-split tree of at most 2^32 boxes is at most 33; one stack slot per level.
+    // Deeper nodes are leaves, whatever their size (centres spaced 2^-k apart would otherwise
+    // peel off one box per level); one stack slot per level.
     static constexpr std::size_t max_depth = 64;
 
     struct node {
@@ -339,16 +341,25 @@ private:
             nodes_[me].count = static_cast<std::uint32_t>(end - begin);
             return;
         }
+        // Split at the middle of the centres' extent along its longest axis: a cluster far from
+        // the others (obstacles 50 m away) gets its own subtree at once. If all centres fall on
+        // one side, split at the median instead.
         Eigen::Index axis = 0;
         (chi - clo).maxCoeff(&axis);
-        const std::size_t mid = begin + (end - begin) / 2;
-        std::nth_element(es.begin() + static_cast<std::ptrdiff_t>(begin),
-                         es.begin() + static_cast<std::ptrdiff_t>(mid),
-                         es.begin() + static_cast<std::ptrdiff_t>(end),
-                         [axis](const entry& x, const entry& y) {
-                             return x.centre(axis) < y.centre(axis) ||
-                                    (x.centre(axis) == y.centre(axis) && x.index < y.index);
-                         });
+        const double cut = 0.5 * (clo(axis) + chi(axis));
+        const auto first = es.begin() + static_cast<std::ptrdiff_t>(begin);
+        const auto last = es.begin() + static_cast<std::ptrdiff_t>(end);
+        std::size_t mid = static_cast<std::size_t>(
+            std::partition(first, last, [&](const entry& e) { return e.centre(axis) < cut; }) -
+            es.begin());
+        if (mid == begin || mid == end) {
+            mid = begin + (end - begin) / 2;
+            std::nth_element(first, es.begin() + static_cast<std::ptrdiff_t>(mid), last,
+                             [axis](const entry& x, const entry& y) {
+                                 return x.centre(axis) < y.centre(axis) ||
+                                        (x.centre(axis) == y.centre(axis) && x.index < y.index);
+                             });
+        }
         build(es, begin, mid, depth + 1);
         nodes_[me].start = static_cast<std::uint32_t>(nodes_.size());
         nodes_[me].count = 0;
