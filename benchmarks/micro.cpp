@@ -8,16 +8,17 @@
 
 #include <pcaprm/apps/grasp.hpp>
 #include <pcaprm/apps/task_files.hpp>
+#include <pcaprm/apps/tx90_sah_checker.hpp>
+#include <pcaprm/collision/robot_checker.hpp>
 #include <pcaprm/neighbors/brute_force_index.hpp>
 #include <pcaprm/neighbors/nanoflann_index.hpp>
 #include <pcaprm/pca/incremental_covariance.hpp>
 #include <pcaprm/pca/principal_components.hpp>
 #include <pcaprm/region/pca_box.hpp>
+#include <pcaprm/robots/tx90_sah/model.hpp>
 #include <pcaprm/robots/tx90_sah/regions.hpp>
 #include <pcaprm/robots/tx90_sah/sah.hpp>
 #include <pcaprm/robots/tx90_sah/tx90.hpp>
-#include <pcaprm/robots/tx90_sah/model.hpp>
-#include <pcaprm/apps/tx90_sah_checker.hpp>
 #include <pcaprm/sampling/adaptive_pca_sampler.hpp>
 #include <pcaprm/tasks/task.hpp>
 #include <pcaprm/validity/motion_validator.hpp>
@@ -267,6 +268,58 @@ void BM_CollisionCheck(benchmark::State& state) {
     state.SetLabel(std::string(t.name) + " " + where[state.range(1)]);
 }
 BENCHMARK(BM_CollisionCheck)->ArgsProduct({{0, 1, 2}, {0, 1, 2}});
+
+// Obstacle count (issue 19, item 6): t-object plus n (0: none) small boxes (half-sides 0.5-2 cm,
+// random orientation, fixed seed), near (around the robot's workspace: centre (-0.4, 0.8, 0.8),
+// +-1.25 m in x and y, +-0.5 m in z) or far (50 m away: centre (50, 0, 0), +-5 m). Configurations
+// as the planner checks them: alternately near the goal (+-0.02 per control) and near the start
+// (+-0.1). range(0): n; range(1): 0 near, 1 far; range(2): 0 is_valid (the broad phase), 1
+// is_valid_brute_force (every robot-obstacle pair, as before the broad phase). Counter free: the
+// share of free configurations (the same for both paths).
+void BM_ObstacleCount(benchmark::State& state) {
+    const auto t = task_of(0);
+    const auto n = static_cast<std::size_t>(state.range(0));
+    const bool far = state.range(1) == 1, brute = state.range(2) == 1;
+    auto scene = pcaprm::tasks::scene_primitives(t.obstacles);
+    std::mt19937_64 rng(19);
+    std::uniform_real_distribution<double> u(-1.0, 1.0), side(0.01, 0.04);
+    const Eigen::Vector3d centre =
+        far ? Eigen::Vector3d(50.0, 0.0, 0.0) : Eigen::Vector3d(-0.4, 0.8, 0.8);
+    const Eigen::Vector3d spread =
+        far ? Eigen::Vector3d(5.0, 5.0, 5.0) : Eigen::Vector3d(1.25, 1.25, 0.5);
+    for (std::size_t k = 0; k < n; ++k) {
+        Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+        pose.linear() = Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized().matrix();
+        pose.translation() = centre + spread.cwiseProduct(Eigen::Vector3d(u(rng), u(rng), u(rng)));
+        scene.push_back(pcaprm::collision::primitive::box(
+            Eigen::Vector3d(side(rng), side(rng), side(rng)), pose));
+    }
+    auto checker = pcaprm::collision::make_robot_checker(pcaprm::apps::make_tx90_sah(t), scene,
+                                                         pcaprm::robots::tx90_sah_self_pairs());
+    const auto at_goal = near_goal(t, 0.02, 512, 5);
+    std::vector<vec> cs;
+    std::mt19937_64 crng(23);
+    std::uniform_real_distribution<double> du(-0.1, 0.1);
+    for (std::size_t k = 0; k < 512; ++k) {
+        cs.push_back(at_goal[k]);
+        vec c;
+        for (int i = 0; i < D; ++i)
+            c(i) = std::clamp(t.init(i) + du(crng), 0.0, 1.0);
+        cs.push_back(c);
+    }
+    std::size_t i = 0, free = 0;
+    for (auto _ : state) {
+        const auto& c = cs[i++ & 1023];
+        const bool ok = brute ? checker.is_valid_brute_force(c) : checker.is_valid(c);
+        free += ok ? 1 : 0;
+        benchmark::DoNotOptimize(ok);
+    }
+    state.counters["free"] =
+        benchmark::Counter(static_cast<double>(free), benchmark::Counter::kAvgIterations);
+    state.SetLabel(std::to_string(n) + (far ? " far" : " near") +
+                   (brute ? " brute force" : " broad phase"));
+}
+BENCHMARK(BM_ObstacleCount)->ArgsProduct({{0, 10, 100, 1000, 10000}, {0, 1}, {0, 1}});
 
 // Edges of a solved plan (pca sampler, first of seeds 1..50 that solves): real, valid roadmap
 // edges of the final path.
