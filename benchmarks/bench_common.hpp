@@ -11,6 +11,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <initializer_list>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -184,6 +185,32 @@ inline void add_experiment_options(CLI::App& app, experiment_options& o, const c
     app.add_option("--seed", o.seed, "Base seed; run i uses bench::run_seed(seed, i)")
         ->check(pcaprm::apps::count_in(0))
         ->capture_default_str();
+}
+
+// The sample-budget flags that are not registry shortcuts (bench_fig6's per-task budgets,
+// bench_ompl_peer's --max-samples) take the registry's rule for max_samples: an integer in
+// [1, 10^9], worded as the setting (`--max-samples-t-object: setting max_samples: '0' is not an
+// integer in [1, 1000000000]`).
+[[nodiscard]] inline CLI::Validator max_samples_check() {
+    return pcaprm::apps::setting_check(*pcaprm::apps::find_setting("max_samples"));
+}
+
+// At most this many runs per experiment (runs x tasks x samplers x profiles or grid cells): the
+// job list and the records are held in memory before any run starts. Repeated list entries
+// (--tasks t-object,t-object,..., --grid 1,1,1,...) count as often as they are given.
+inline constexpr std::size_t max_total_runs = 10'000'000;
+
+// Throws, before any job is made, if `factors` multiply to more than max_total_runs; `what`
+// names them ("--runs 1000000 x 2 tasks x 3 samplers").
+inline void check_total_runs(std::initializer_list<std::size_t> factors, const std::string& what) {
+    long double total = 1.0L;
+    for (const auto f : factors)
+        total *= static_cast<long double>(f);
+    if (total <= static_cast<long double>(max_total_runs)) return;
+    const std::string n = total < 1e18L ? std::to_string(static_cast<std::uint64_t>(total))
+                                        : std::string("more than 10^18");
+    throw std::invalid_argument(what + " = " + n + " runs, at most " +
+                                std::to_string(max_total_runs) + " (bench::max_total_runs)");
 }
 
 // How the runs are executed and where the results go.

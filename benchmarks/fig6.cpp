@@ -105,11 +105,13 @@ int main(int argc, char** argv) {
     pcaprm::apps::add_setting_flags(app, settings, {}); // --set only: the grid sets k_VS, k_MS
     app.add_option("--grid", grid_arg, "k values for both axes: list and ranges, e.g. 1,5,10-12")
         ->capture_default_str();
-    app.add_option("--max-samples-t-object", max_t, "Budget for t-object tasks")
-        ->check(pcaprm::apps::count_in(1, pcaprm::apps::max_of<std::size_t>()))
+    app.add_option("--max-samples-t-object", max_t,
+                   "Budget for t-object tasks (as --set max_samples: 1 to 10^9)")
+        ->check(bench::max_samples_check())
         ->capture_default_str();
-    app.add_option("--max-samples-yellow-can", max_can, "Budget for yellow-can")
-        ->check(pcaprm::apps::count_in(1, pcaprm::apps::max_of<std::size_t>()))
+    app.add_option("--max-samples-yellow-can", max_can,
+                   "Budget for yellow-can (as --set max_samples: 1 to 10^9)")
+        ->check(bench::max_samples_check())
         ->capture_default_str();
     bench::add_run_options(
         app, ro, "OMPL benchmark log (one planner per grid cell; FILE.<task>.log if several)");
@@ -120,6 +122,10 @@ int main(int argc, char** argv) {
     e.make_jobs = [&](nlohmann::json& config) {
         const auto tasks = bench::task_list(ex.tasks);
         const auto grid = parse_grid(grid_arg);
+        bench::check_total_runs({ex.runs, tasks.size(), grid.size(), grid.size()},
+                                "--runs " + std::to_string(ex.runs) + " x " +
+                                    std::to_string(tasks.size()) + " tasks x " +
+                                    std::to_string(grid.size()) + "^2 grid cells");
         std::vector<bench::job> all;
         for (std::size_t r = 0; r < ex.runs; ++r)
             for (const auto& t : tasks)

@@ -145,8 +145,8 @@ std::vector<ompl_planner> ompl_planners(const ompl_tuning& tu) {
              // The task's file: the profile's rows, then the file's for it (planner.profiles).
              const auto o =
                  profile_options(grasp_profile::strict, load_task_scene(t.name), sampler_kind::pca);
-             using planner =
-                 pcaprm::ompl_bridge::region_prm_planner<grasp_regions, pcaprm::pca_sampling<11>, 11>;
+             using planner = pcaprm::ompl_bridge::region_prm_planner<grasp_regions,
+                                                                     pcaprm::pca_sampling<11>, 11>;
              return std::make_shared<planner>(
                  si, make_grasp_regions(t, o),
                  pcaprm::pca_sampling<11>(
@@ -311,11 +311,13 @@ int main(int argc, char** argv) {
     app.add_option("--ours", ours_arg, "Our samplers (pcaprm region PRM)")->capture_default_str();
     app.add_option("--ompl", omplp_arg, "OMPL planners (names without ompl_, or all)")
         ->capture_default_str();
-    app.add_option("--time", time_budget, "Time budget per run [s]")
+    app.add_option("--time", time_budget, "Time budget per run [s] (at most 86400, as bench_mbm)")
         ->check(pcaprm::apps::positive_number())
+        ->check(CLI::Range(0.0, 86400.0))
         ->capture_default_str();
-    app.add_option("--max-samples", max_samples, "Our sample budget")
-        ->check(pcaprm::apps::count_in(1, pcaprm::apps::max_of<std::size_t>()))
+    app.add_option("--max-samples", max_samples,
+                   "Our sample budget (as --set max_samples: 1 to 10^9)")
+        ->check(bench::max_samples_check())
         ->capture_default_str();
     app.add_option("--resolution", resolution, "Motion resolution [control units]")
         ->check(pcaprm::apps::positive_number())
@@ -379,6 +381,10 @@ int main(int argc, char** argv) {
         }
         for (const auto& p : theirs)
             names.push_back(p.name);
+        bench::check_total_runs({ex.runs, tasks.size(), names.size()},
+                                "--runs " + std::to_string(ex.runs) + " x " +
+                                    std::to_string(tasks.size()) + " tasks x " +
+                                    std::to_string(names.size()) + " planners");
         // Run-major: every planner does run i before any does run i + 1 (machine drift).
         std::vector<bench::job> all;
         for (std::size_t r = 0; r < ex.runs; ++r)

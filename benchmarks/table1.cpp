@@ -179,6 +179,11 @@ int main(int argc, char** argv) {
             if (!pcaprm::apps::grasp_profile_from_name(p))
                 throw std::invalid_argument("unknown profile " + p +
                                             " (strict, paper, kautham-2013)");
+        bench::check_total_runs({ex.runs, profiles.size(), tasks.size(), samplers.size()},
+                                "--runs " + std::to_string(ex.runs) + " x " +
+                                    std::to_string(profiles.size()) + " profiles x " +
+                                    std::to_string(tasks.size()) + " tasks x " +
+                                    std::to_string(samplers.size()) + " samplers");
         // Job order: run-major, so every sampler progresses alike (machine drift, sharding).
         std::vector<bench::job> all;
         for (std::size_t r = 0; r < ex.runs; ++r)

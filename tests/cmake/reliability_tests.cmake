@@ -151,6 +151,34 @@ pcaprm_rel(viewer_step_tiny_plan pcaprm_plan
   "ulimit -v 4000000; timeout 60 $P --scene ${_scene} --viewer-out v.json --viewer-step 1e-12 2>&1; echo \"exit=$?\"; test -e v.json || echo nothing-written"
   "error: pcaprm: invalid parameter: --viewer-step 1e-12: even the straight line from init to goal would need [0-9.]+e\\+[0-9]+ frames, at most 100000 \\(give a larger step\\)\nexit=2\nnothing-written")
 
+# Caps on the benchmarks' count flags (issue 19, item 5; docs/errors.md rows 67h-67l): the
+# sample budgets take the registry's max_samples range [1, 10^9], bench_ompl_peer --time is at
+# most 86400 s (as bench_mbm's), and the runs an experiment would make (runs x tasks x samplers
+# x profiles, grid cells or planners) at most bench::max_total_runs = 10^7. Refused before any
+# run (no progress line: the runs' count line "N runs in" never appears), exit 2, no --json.
+set(_nojson "; echo \"exit=$?\"; test -e r.json || echo nothing-written")
+set(_refused_cap "\n(.*\n)?exit=2\nnothing-written")
+foreach(flag t-object yellow-can)
+  pcaprm_rel(bench_fig6_max_samples_${flag}_cap bench_fig6
+    "timeout 60 $P --json r.json --quiet --max-samples-${flag} 1000000001 2>&1${_nojson}"
+    "--max-samples-${flag}: setting max_samples: '1000000001' is not an integer in \\[1, 1000000000\\][^\n]*${_refused_cap}")
+endforeach()
+pcaprm_rel(bench_fig6_runs_times_grid_cap bench_fig6
+  "timeout 60 $P --json r.json --quiet --runs 1000000 --grid 1-20 2>&1${_nojson}"
+  "error: --runs 1000000 x 2 tasks x 20\\^2 grid cells = 800000000 runs, at most 10000000 \\(bench::max_total_runs\\)${_refused_cap}")
+pcaprm_rel(bench_table1_runs_product_cap bench_table1
+  "timeout 60 $P --json r.json --quiet --runs 1000000 --profiles strict,paper --tasks t-object,yellow-can --samplers pca,gaussian,bridge,growth-region 2>&1${_nojson}"
+  "error: --runs 1000000 x 2 profiles x 2 tasks x 4 samplers = 16000000 runs, at most 10000000 \\(bench::max_total_runs\\)${_refused_cap}")
+pcaprm_rel(bench_ompl_peer_max_samples_cap bench_ompl_peer
+  "timeout 60 $P --json r.json --quiet --max-samples 1000000001 2>&1${_nojson}"
+  "--max-samples: setting max_samples: '1000000001' is not an integer in \\[1, 1000000000\\][^\n]*${_refused_cap}")
+pcaprm_rel(bench_ompl_peer_time_cap bench_ompl_peer
+  "timeout 60 $P --json r.json --quiet --time 86401 2>&1${_nojson}"
+  "--time: Value 86401 not in range 0.000000 to 86400.000000${_refused_cap}")
+pcaprm_rel(bench_ompl_peer_runs_product_cap bench_ompl_peer
+  "timeout 60 $P --json r.json --quiet --runs 1000000 --ours pca,gaussian,bridge,growth-region --ompl rrtconnect,lazyprm 2>&1${_nojson}"
+  "error: --runs 1000000 x 2 tasks x 6 planners = 12000000 runs, at most 10000000 \\(bench::max_total_runs\\)${_refused_cap}")
+
 # ---------------------------------------------------------------------------------------------
 # The Kautham converter (data/tools/kautham_to_scene.py): every bad input gets one line
 # "error: kautham_to_scene: FILE: ELEMENT: problem", exit code 2, no traceback, nothing written
