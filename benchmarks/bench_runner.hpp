@@ -15,6 +15,7 @@
 
 #include <pcaprm/apps/atomic_file.hpp>
 #include <pcaprm/apps/cli.hpp>
+#include <pcaprm/validity/timed_checker.hpp>
 
 #include <algorithm>
 #include <atomic>
@@ -99,24 +100,8 @@ template <class T>
         return "INTEGER";
 }
 
-// The options of a job: its profile for its task and sampler, the task file's rows for that
-// profile (planner.profiles) and settings, then its --set overrides.
-// A checker that times every check (steady_clock, two reads per check, ~40 ns against several
-// microseconds per FCL check), for any checker and configuration type.
-template <class Checker>
-struct timed_checker {
-    Checker* inner = nullptr;
-    double seconds = 0.0;
-    std::size_t calls = 0;
-    template <class Configuration>
-    [[nodiscard]] bool is_valid(const Configuration& q) {
-        const auto t0 = clock_type::now();
-        const bool ok = inner->is_valid(q);
-        seconds += std::chrono::duration<double>(clock_type::now() - t0).count();
-        ++calls;
-        return ok;
-    }
-};
+// The timed checker of the library (validity/timed_checker.hpp).
+using pcaprm::timed_checker;
 
 // A record as JSON and back, field by field (for_each_field).
 template <class Record>

@@ -374,10 +374,8 @@ void run_pcaprm(const planner_spec& p, const loaded_problem& lp, const bench_set
     robot_checker checker = *lp.checker;
     timed_robot_checker timed{&checker};
     std::mt19937_64 rng(r.j.seed);
-    const auto deadline = clock_type::now() + std::chrono::duration_cast<clock_type::duration>(
-                                                  std::chrono::duration<double>(b.time_budget));
     const auto res = pcaprm::apps::plan_robot(timed, *lp.task, p.kind, rng, o, nullptr,
-                                              [deadline] { return clock_type::now() >= deadline; });
+                                              pcaprm::deadline_stop::after(b.time_budget));
     r.status = pcaprm::to_string(res.status);
     r.samples = res.samples;
     r.nodes = res.nodes;

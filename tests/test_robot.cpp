@@ -1,8 +1,8 @@
 // Kinematics of the TX90 + SAH hand-arm system: forward kinematics against independently derived
 // cross-check values, closed-form IK round trips on every branch, and the hand control mapping.
+#include "pcaprm/robots/tx90_sah/model.hpp"
 #include "pcaprm/robots/tx90_sah/sah.hpp"
 #include "pcaprm/robots/tx90_sah/tx90.hpp"
-#include "pcaprm/robots/tx90_sah/model.hpp"
 
 #include <doctest/doctest.h>
 
@@ -359,4 +359,40 @@ TEST_CASE("TX90+SAH arm control mapping round trip") {
     CHECK(tx90_sah::arm_joints(c)(4) == tx90::upper[4]);
     c(2) = 1.5; // out of [0, 1]: clamped
     CHECK(tx90_sah::arm_joints(c)(2) == tx90::upper[2]);
+}
+
+TEST_CASE("z_to: the rotation of Eigen's FromTwoVectors bit for bit, and a half turn for -z") {
+    namespace g = pcaprm::robots::geometry_detail;
+    const auto same_as_eigen = [](const Eigen::Vector3d& d) {
+        const Eigen::Matrix3d e =
+            Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), d).toRotationMatrix();
+        return (g::z_to(d).array() == e.array()).all();
+    };
+    int shapes = 0;
+    const auto check_shape = [&](const g::shape_mm& s) {
+        if (s.k == g::kind::box) return;
+        ++shapes;
+        const Eigen::Vector3d d(s.b[0] - s.a[0], s.b[1] - s.a[1], s.b[2] - s.a[2]);
+        CHECK(same_as_eigen(d));
+    };
+    for (const auto& s : g::body_shapes)
+        check_shape(s);
+    check_shape(g::ring_base);
+    for (std::size_t f = 0; f < 4; ++f)
+        for (const auto& s : g::phalanges(f))
+            check_shape(s);
+    CHECK(shapes >= 10); // the capsules and cylinders of the arm and the hand
+    std::mt19937_64 rng(7);
+    std::normal_distribution<double> n;
+    int differing = 0;
+    for (int i = 0; i < 20000; ++i) {
+        const Eigen::Vector3d d(n(rng), n(rng), n(rng));
+        if (!same_as_eigen(d)) ++differing;
+        CHECK((g::z_to(d) * Eigen::Vector3d::UnitZ() - d.normalized()).norm() < 1e-12);
+    }
+    CHECK(differing == 0);
+    const Eigen::Matrix3d flip = g::z_to(Eigen::Vector3d(0.0, 0.0, -2.0));
+    CHECK((flip * Eigen::Vector3d::UnitZ() - Eigen::Vector3d(0.0, 0.0, -1.0)).norm() < 1e-15);
+    CHECK((flip * flip.transpose() - Eigen::Matrix3d::Identity()).norm() < 1e-15);
+    CHECK(flip.determinant() == doctest::Approx(1.0));
 }

@@ -217,3 +217,11 @@ std::size_t shortcut(std::vector<configuration>& path, const tasks::task& t, sel
 }
 
 } // namespace pcaprm::apps
+
+// With PCAPRM_SEPARATE_COMPILATION, the planner instances of the project's programs are
+// compiled once elsewhere (apps/impl/instances.hpp).
+#ifdef PCAPRM_SEPARATE_COMPILATION
+#include "pcaprm/apps/impl/instances.hpp"
+#include "pcaprm/validity/timed_checker.hpp"
+PCAPRM_GRASP_PROGRAM_INSTANCES(extern template)
+#endif

@@ -102,9 +102,50 @@ void record_roadmap(const Roadmap& g, Trace& trace) {
 }
 } // namespace plan_detail
 
+namespace plan_detail {
+// One query with one strategy in the V_S slot: what plan_query runs for each sampler_kind. A
+// class with its function defined out of line, so that one explicit instantiation declaration
+// (`extern template struct strategy_run<...>;`) keeps a translation unit from instantiating the
+// planner: apps/impl/instances.hpp lists the programs' instances, compiled once (CMake option
+// PCAPRM_SEPARATE_COMPILATION).
+template <class Space, class Checker, class Regions, class Strategy, class Metric, class Rng,
+          class Stop>
+struct strategy_run {
+    using configuration = typename Space::configuration;
+    [[nodiscard]] static plan_result<configuration>
+    run(const Space& space, Checker& checker, const Regions& regions, const configuration& init,
+        const configuration& goal, Strategy strategy, Rng& rng, const region_prm_parameters& prm,
+        const Metric& metric, plan_trace<Space::dimension>* trace, Stop stop);
+};
+
+template <class Space, class Checker, class Regions, class Strategy, class Metric, class Rng,
+          class Stop>
+plan_result<typename Space::configuration>
+strategy_run<Space, Checker, Regions, Strategy, Metric, Rng, Stop>::run(
+    const Space& space, Checker& checker, const Regions& regions, const configuration& init,
+    const configuration& goal, Strategy strategy, Rng& rng, const region_prm_parameters& prm,
+    const Metric& metric, plan_trace<Space::dimension>* trace, Stop stop) {
+    region_prm<Space, Checker, Regions, Strategy, nanoflann_index<configuration>, Metric> planner(
+        space, checker, regions, std::move(strategy), prm, metric);
+    if (!trace) return planner.solve(init, goal, rng, stop);
+    auto r =
+        planner.solve(init, goal, rng, stop, [trace](const auto& g) { record_roadmap(g, *trace); });
+    trace->final_pca_box.reset();
+    trace->pca_set_size = 0;
+    if constexpr (requires { planner.strategy().sampler(); }) {
+        trace->pca_set_size = planner.strategy().set_size();
+        if (trace->pca_set_size > 0 && planner.strategy().sampler().ready()) {
+            auto sampler = planner.strategy().sampler(); // box() recomputes lazily: a copy
+            trace->final_pca_box = sampler.box();
+        }
+    }
+    return r;
+}
+} // namespace plan_detail
+
 // Plans init -> goal with the strategy `kind` in the V_S slot, drawing from rng only. With
-// `trace`, also records the roadmap and V_S; `stop` (a callable () -> bool, e.g. a deadline) is
-// polled before every draw and ends the query with status `stopped`.
+// `trace`, also records the roadmap and V_S; `stop` (a callable () -> bool, e.g. a deadline, see
+// deadline_stop) is polled before every draw and ends the query with status `stopped`.
 template <class Space, class Checker, class Regions, class Metric, random_engine Rng,
           class Stop = never_stop>
 requires state_validity_checker<Checker, typename Space::configuration>
@@ -115,24 +156,11 @@ plan_query(const Space& space, Checker& checker, const Regions& regions,
            const strategy_options<Space::dimension>& s, const Metric& metric,
            plan_trace<Space::dimension>* trace = nullptr, Stop stop = {}) {
     constexpr int Dim = Space::dimension;
-    using configuration = typename Space::configuration;
     const auto run = [&](auto strategy) {
-        region_prm<Space, Checker, Regions, decltype(strategy), nanoflann_index<configuration>,
-                   Metric>
-            planner(space, checker, regions, std::move(strategy), prm, metric);
-        if (!trace) return planner.solve(init, goal, rng, stop);
-        auto r = planner.solve(init, goal, rng, stop,
-                               [trace](const auto& g) { plan_detail::record_roadmap(g, *trace); });
-        trace->final_pca_box.reset();
-        trace->pca_set_size = 0;
-        if constexpr (requires { planner.strategy().sampler(); }) {
-            trace->pca_set_size = planner.strategy().set_size();
-            if (trace->pca_set_size > 0 && planner.strategy().sampler().ready()) {
-                auto sampler = planner.strategy().sampler(); // box() recomputes lazily: a copy
-                trace->final_pca_box = sampler.box();
-            }
-        }
-        return r;
+        return plan_detail::strategy_run<Space, Checker, Regions, decltype(strategy), Metric, Rng,
+                                         Stop>::run(space, checker, regions, init, goal,
+                                                    std::move(strategy), rng, prm, metric, trace,
+                                                    stop);
     };
     switch (kind) {
     case sampler_kind::gaussian:

@@ -135,3 +135,11 @@ std::size_t shortcut_robot_path(const robot_task& t, std::vector<Eigen::VectorXd
 }
 
 } // namespace pcaprm::apps
+
+// With PCAPRM_SEPARATE_COMPILATION, the planner instances of the project's programs are
+// compiled once elsewhere (apps/impl/instances.hpp).
+#ifdef PCAPRM_SEPARATE_COMPILATION
+#include "pcaprm/apps/impl/instances.hpp"
+#include "pcaprm/validity/timed_checker.hpp"
+PCAPRM_ROBOT_PROGRAM_INSTANCES(extern template)
+#endif

@@ -40,6 +40,21 @@ struct never_stop {
     [[nodiscard]] constexpr bool operator()() const noexcept { return false; }
 };
 
+// A wall-clock budget: stops the query once steady_clock reaches `deadline` (one clock read per
+// draw). Default-constructed it never stops.
+struct deadline_stop {
+    std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+    [[nodiscard]] static deadline_stop after(double seconds) {
+        if (!(seconds < 1e9)) return {}; // ~30 years (and NaN): never; no duration overflow
+        return {std::chrono::steady_clock::now() +
+                std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                    std::chrono::duration<double>(seconds))};
+    }
+    [[nodiscard]] bool operator()() const noexcept {
+        return std::chrono::steady_clock::now() >= deadline;
+    }
+};
+
 // The default roadmap visitor of a query: nothing.
 struct ignore_roadmap {
     template <class Roadmap>

@@ -32,6 +32,7 @@
 #include <Eigen/Geometry>
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <string_view>
 #include <utility>
@@ -144,6 +145,22 @@ inline constexpr std::array<std::array<std::string_view, 3>, 4> phalanx_names{{
     }};
 }
 
+// The rotation taking +z to the direction of d (d != 0), by the arithmetic of Eigen's
+// Quaternion::FromTwoVectors (the same bits) without its SVD branch, which costs every unit that
+// includes this header seconds of compile time: d opposite to +z is a half turn about x.
+[[nodiscard]] inline Eigen::Matrix3d z_to(const Eigen::Vector3d& d) {
+    const Eigen::Vector3d v0 = Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d v1 = d.normalized();
+    const double c = v1.dot(v0);
+    if (c < -1.0 + Eigen::NumTraits<double>::dummy_precision())
+        return Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();
+    const double s = std::sqrt((1.0 + c) * 2.0);
+    Eigen::Quaterniond q;
+    q.vec() = v0.cross(v1) * (1.0 / s);
+    q.w() = s * 0.5;
+    return q.toRotationMatrix();
+}
+
 [[nodiscard]] inline collision::link_shape to_link_shape(const shape_mm& s) {
     constexpr double mm = 1e-3;
     const Eigen::Vector3d a(s.a[0] * mm, s.a[1] * mm, s.a[2] * mm);
@@ -155,8 +172,7 @@ inline constexpr std::array<std::array<std::string_view, 3>, 4> phalanx_names{{
     }
     const Eigen::Vector3d d = b - a;
     pose.translation() = 0.5 * (a + b);
-    pose.linear() =
-        Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), d).toRotationMatrix();
+    pose.linear() = z_to(d);
     if (s.k == kind::cylinder)
         return {s.link, collision::primitive::cylinder(s.r * mm, d.norm(), pose, s.name)};
     return {s.link, collision::primitive::capsule(s.r * mm, d.norm(), pose, s.name)};
