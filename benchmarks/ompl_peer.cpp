@@ -325,11 +325,11 @@ int main(int argc, char** argv) {
     ompl_tuning tuning;
     app.add_option("--range", tuning.range,
                    "OMPL range of LazyPRM, RRTConnect, BiTRRT, KPIECE1 [control units]; 0: OMPL's")
-        ->check(CLI::NonNegativeNumber)
+        ->check(pcaprm::apps::non_negative_number())
         ->capture_default_str();
     app.add_option("--stddev", tuning.stddev,
                    "Std dev of OMPL's Gaussian / bridge samplers [control units]; 0: OMPL's")
-        ->check(CLI::NonNegativeNumber)
+        ->check(pcaprm::apps::non_negative_number())
         ->capture_default_str();
     std::size_t probe_directions = 0;
     app.add_option("--probe", probe_directions,

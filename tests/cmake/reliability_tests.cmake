@@ -175,6 +175,11 @@ pcaprm_rel(bench_ompl_peer_max_samples_cap bench_ompl_peer
 pcaprm_rel(bench_ompl_peer_time_cap bench_ompl_peer
   "timeout 60 $P --json r.json --quiet --time 86401 2>&1${_nojson}"
   "--time: Value 86401 not in range 0.000000 to 86400.000000${_refused_cap}")
+foreach(flag range stddev) # 0 means OMPL's default; inf used to pass CLI::NonNegativeNumber
+  pcaprm_rel(bench_ompl_peer_${flag}_inf bench_ompl_peer
+    "timeout 60 $P --json r.json --quiet --${flag} inf 2>&1${_nojson}"
+    "--${flag}: 'inf' is not a finite number${_refused_cap}")
+endforeach()
 pcaprm_rel(bench_ompl_peer_runs_product_cap bench_ompl_peer
   "timeout 60 $P --json r.json --quiet --runs 1000000 --ours pca,gaussian,bridge,growth-region --ompl rrtconnect,lazyprm 2>&1${_nojson}"
   "error: --runs 1000000 x 2 tasks x 6 planners = 12000000 runs, at most 10000000 \\(bench::max_total_runs\\)${_refused_cap}")

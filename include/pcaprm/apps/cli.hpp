@@ -54,6 +54,28 @@ count_in(std::uint64_t lo, std::uint64_t hi = std::numeric_limits<std::uint64_t>
     return {};
 }
 
+// Parses a finite real number >= 0 (no trailing text); returns an error message, or "" if valid.
+[[nodiscard]] inline std::string check_non_negative_number(const std::string& s) {
+    std::size_t used = 0;
+    double x = 0.0;
+    try {
+        x = std::stod(s, &used);
+    } catch (const std::exception&) {
+        return "'" + s + "' is not a number";
+    }
+    if (used != s.size()) return "'" + s + "' is not a number";
+    if (!std::isfinite(x)) return "'" + s + "' is not a finite number";
+    if (!(x >= 0.0)) return "'" + s + "' must be >= 0";
+    return {};
+}
+
+// A CLI11 validator for a value where 0 means a default: finite and >= 0
+// (CLI::NonNegativeNumber lets "inf" through).
+[[nodiscard]] inline CLI::Validator non_negative_number() {
+    return CLI::Validator([](std::string& s) { return check_non_negative_number(s); },
+                          "finite REAL >= 0");
+}
+
 // A CLI11 validator for a radius, resolution or factor: finite and > 0 (CLI::PositiveNumber
 // lets "inf" through).
 [[nodiscard]] inline CLI::Validator positive_number() {
