@@ -39,10 +39,10 @@ count_in(std::uint64_t lo, std::uint64_t hi = std::numeric_limits<std::uint64_t>
                           "INT in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
 }
 
-// Parses a finite real number > 0 (no trailing text); returns an error message, or "" if valid.
-[[nodiscard]] inline std::string check_positive_number(const std::string& s) {
+namespace cli_detail {
+// Parses a finite real number (no trailing text) into x; returns an error message, or "".
+[[nodiscard]] inline std::string parse_finite(const std::string& s, double& x) {
     std::size_t used = 0;
-    double x = 0.0;
     try {
         x = std::stod(s, &used);
     } catch (const std::exception&) {
@@ -50,21 +50,29 @@ count_in(std::uint64_t lo, std::uint64_t hi = std::numeric_limits<std::uint64_t>
     }
     if (used != s.size()) return "'" + s + "' is not a number";
     if (!std::isfinite(x)) return "'" + s + "' is not a finite number";
+    return {};
+}
+} // namespace cli_detail
+
+// Parses a finite real number > 0 (no trailing text); returns an error message, or "" if valid.
+[[nodiscard]] inline std::string check_positive_number(const std::string& s) {
+    double x = 0.0;
+    if (auto e = cli_detail::parse_finite(s, x); !e.empty()) return e;
     if (!(x > 0.0)) return "'" + s + "' must be > 0";
     return {};
 }
 
+// A CLI11 validator for a radius, resolution or factor: finite and > 0 (CLI::PositiveNumber
+// lets "inf" through).
+[[nodiscard]] inline CLI::Validator positive_number() {
+    return CLI::Validator([](std::string& s) { return check_positive_number(s); },
+                          "finite REAL > 0");
+}
+
 // Parses a finite real number >= 0 (no trailing text); returns an error message, or "" if valid.
 [[nodiscard]] inline std::string check_non_negative_number(const std::string& s) {
-    std::size_t used = 0;
     double x = 0.0;
-    try {
-        x = std::stod(s, &used);
-    } catch (const std::exception&) {
-        return "'" + s + "' is not a number";
-    }
-    if (used != s.size()) return "'" + s + "' is not a number";
-    if (!std::isfinite(x)) return "'" + s + "' is not a finite number";
+    if (auto e = cli_detail::parse_finite(s, x); !e.empty()) return e;
     if (!(x >= 0.0)) return "'" + s + "' must be >= 0";
     return {};
 }
@@ -74,13 +82,6 @@ count_in(std::uint64_t lo, std::uint64_t hi = std::numeric_limits<std::uint64_t>
 [[nodiscard]] inline CLI::Validator non_negative_number() {
     return CLI::Validator([](std::string& s) { return check_non_negative_number(s); },
                           "finite REAL >= 0");
-}
-
-// A CLI11 validator for a radius, resolution or factor: finite and > 0 (CLI::PositiveNumber
-// lets "inf" through).
-[[nodiscard]] inline CLI::Validator positive_number() {
-    return CLI::Validator([](std::string& s) { return check_positive_number(s); },
-                          "finite REAL > 0");
 }
 
 // The largest value of T a count option may take (so the conversion cannot wrap).
