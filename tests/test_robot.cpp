@@ -388,7 +388,9 @@ TEST_CASE("z_to: the rotation of Eigen's FromTwoVectors bit for bit, and a half 
     for (int i = 0; i < 20000; ++i) {
         const Eigen::Vector3d d(n(rng), n(rng), n(rng));
         if (!same_as_eigen(d)) ++differing;
-        CHECK((g::z_to(d) * Eigen::Vector3d::UnitZ() - d.normalized()).norm() < 1e-12);
+        // Near -z the quaternion's w = sqrt(2(1 + c)) / 2 is small and the error grows like
+        // eps / w (Eigen's alike): 2.1e-12 seen under clang -O1 with ASan.
+        CHECK((g::z_to(d) * Eigen::Vector3d::UnitZ() - d.normalized()).norm() < 1e-9);
     }
     CHECK(differing == 0);
     const Eigen::Matrix3d flip = g::z_to(Eigen::Vector3d(0.0, 0.0, -2.0));
