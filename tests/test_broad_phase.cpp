@@ -2,6 +2,8 @@
 // yields exactly the boxes a linear scan finds, and is_valid (through the tree) gives the verdict
 // of is_valid_brute_force (every robot-obstacle pair) on scenes of 0 to 1,000 obstacles, near
 // and far, touching, containing the robot, with exclusions; far obstacles change nothing.
+#include "checker_threads.hpp"
+
 #include <doctest/doctest.h>
 
 #include "pcaprm/apps/task_files.hpp"
@@ -401,17 +403,7 @@ TEST_CASE("broad phase: 5,000 far obstacles change no verdict and no closest pai
         expected[k] = plain.is_valid(cs[k]);
         colliding += !expected[k];
     }
-    std::array<std::vector<char>, 2> got{std::vector<char>(cs.size()),
-                                         std::vector<char>(cs.size())};
-    std::vector<std::thread> threads;
-    for (std::size_t w = 0; w < 2; ++w)
-        threads.emplace_back([&, w] {
-            auto mine = prototype;
-            for (std::size_t k = 0; k < cs.size(); ++k)
-                got[w][k] = mine.is_valid(cs[k]);
-        });
-    for (auto& th : threads)
-        th.join();
+    const auto got = pcaprm_test::verdicts_on_two_threads(prototype, cs);
     CHECK(got[0] == expected);
     CHECK(got[1] == expected);
     CHECK(colliding > 2000);

@@ -1,10 +1,12 @@
 // The FCL checker (generic, on a synthetic sphere/capsule model with analytic distances), the
 // TX90 + SAH primitives and the paper's task scenes.
+#include "checker_threads.hpp"
+
 #include <doctest/doctest.h>
 
 #include "pcaprm/apps/task_files.hpp"
-#include "pcaprm/collision/fcl_checker.hpp"
 #include "pcaprm/apps/tx90_sah_checker.hpp"
+#include "pcaprm/collision/fcl_checker.hpp"
 #include "pcaprm/tasks/task.hpp"
 
 #include <Eigen/Core>
@@ -306,11 +308,11 @@ TEST_CASE("self-collisions are found: hand folded onto the forearm, thumb into t
         CHECK(std::string(cp.other_shape).find("forearm") == 0);
         // Without hand-hand pairs the fold is still a self-collision (hand vs arm)...
         auto arm_only = apps::make_tx90_sah_checker(apps::load_task("t-object"),
-                                                      robots::self_collision::arm_only);
+                                                    robots::self_collision::arm_only);
         CHECK_FALSE(arm_only.is_valid(folded));
         // ...and without self pairs it is not a collision at all.
-        auto none = apps::make_tx90_sah_checker(apps::load_task("t-object"),
-                                                  robots::self_collision::none);
+        auto none =
+            apps::make_tx90_sah_checker(apps::load_task("t-object"), robots::self_collision::none);
         CHECK(none.is_valid(folded));
     }
     // All PMDs at 0 with the thumb fully opposed: thumb through the index finger.
@@ -367,17 +369,7 @@ TEST_CASE("copies of the checker give the same answers on their own threads") {
     std::vector<char> serial(cs.size());
     for (std::size_t i = 0; i < cs.size(); ++i)
         serial[i] = serial_checker.is_valid(cs[i]);
-    std::array<std::vector<char>, 2> par{std::vector<char>(cs.size()),
-                                         std::vector<char>(cs.size())};
-    std::vector<std::thread> threads;
-    for (std::size_t w = 0; w < 2; ++w)
-        threads.emplace_back([&, w] {
-            auto mine = prototype; // one checker per thread
-            for (std::size_t i = 0; i < cs.size(); ++i)
-                par[w][i] = mine.is_valid(cs[i]);
-        });
-    for (auto& th : threads)
-        th.join();
+    const auto par = pcaprm_test::verdicts_on_two_threads(prototype, cs);
     CHECK(par[0] == serial);
     CHECK(par[1] == serial);
 }
