@@ -398,3 +398,53 @@ TEST_CASE("z_to: the rotation of Eigen's FromTwoVectors bit for bit, and a half 
     CHECK((flip * flip.transpose() - Eigen::Matrix3d::Identity()).norm() < 1e-15);
     CHECK(flip.determinant() == doctest::Approx(1.0));
 }
+
+// The forward kinematics computes each row's cos(alpha), sin(alpha) and the SAH mounts once
+// (robots/tx90_sah/modified_dh.hpp, dh_link): the chain below recomputes them per call, as the FK
+// did before, and must give the same bits for every frame.
+TEST_CASE("TX90+SAH FK with cached twists and mounts: the bits of the per-call chain") {
+    using pcaprm::robots::modified_dh;
+    const auto mount = [](const sah::mount& m) {
+        Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+        t.translation() << m.translation[0], m.translation[1], m.translation[2];
+        const Eigen::Vector3d axis(m.axis[0], m.axis[1], m.axis[2]);
+        t.linear() = Eigen::AngleAxisd(m.angle, axis.normalized()).toRotationMatrix();
+        return t;
+    };
+    const tx90_sah robot = tx90_sah::placed_at(-0.3185, 0.4251);
+    std::mt19937_64 rng(18);
+    std::uniform_real_distribution<double> u(-0.05, 1.05); // outside [0, 1] too: clamped
+    std::size_t mismatches = 0;
+    for (int n = 0; n < 20000; ++n) {
+        tx90_sah::configuration c;
+        for (int i = 0; i < 11; ++i)
+            c(i) = u(rng);
+        tx90_sah::frames_type got;
+        robot.link_frames(c, got);
+        std::array<Eigen::Isometry3d, 23> want;
+        const auto q = tx90_sah::arm_joints(c);
+        Eigen::Isometry3d t = robot.base;
+        for (std::size_t i = 0; i < 6; ++i) {
+            const auto& r = tx90::dh[i];
+            t = t *
+                modified_dh(r.alpha, r.a, r.theta_offset + q(static_cast<Eigen::Index>(i)), r.d);
+            want[i] = t;
+        }
+        const auto h = tx90_sah::hand_joints(c);
+        auto* f = want.data() + 6;
+        f[0] = want[5] * mount(sah::thumb_module) * modified_dh(0.0, 0.0, h(0), 0.0);
+        for (std::size_t g = 0; g < 4; ++g) {
+            const std::size_t j = 1 + 4 * g;
+            const auto k = static_cast<Eigen::Index>(j);
+            const Eigen::Isometry3d& parent = g == 0 ? f[0] : want[5];
+            f[j] = parent * mount(sah::finger_mount[g]) * modified_dh(0.0, 0.0, h(k), 0.0);
+            f[j + 1] = f[j] * modified_dh(sah::prox_alpha, 0.0, h(k + 1), 0.0);
+            f[j + 2] = f[j + 1] * modified_dh(0.0, sah::med_a, h(k + 2), 0.0);
+            f[j + 3] =
+                f[j + 2] * modified_dh(0.0, sah::dist_a, sah::dist_theta_offset + h(k + 3), 0.0);
+        }
+        for (std::size_t l = 0; l < 23; ++l)
+            if (!(got[l].matrix().array() == want[l].matrix().array()).all()) ++mismatches;
+    }
+    CHECK(mismatches == 0);
+}

@@ -167,18 +167,32 @@ using robots::modified_dh; // robots/modified_dh.hpp
 // joint's origin.
 inline void hand_frames(const Eigen::Isometry3d& palm, const joints& q,
                         std::array<Eigen::Isometry3d, joint_count>& frames) noexcept {
-    frames[0] = palm * sah_detail::mount_transform(thumb_module) *
-                sah_detail::modified_dh(0.0, 0.0, q(0), 0.0);
+    // The fixed transforms, computed once: the mounts, and the twists of the Prox rows.
+    struct constants {
+        Eigen::Isometry3d thumb_mount;
+        std::array<Eigen::Isometry3d, finger_count> finger_mount;
+        dh_link base, prox, med, dist;
+    };
+    static const constants k = [] {
+        constants c;
+        c.thumb_mount = sah_detail::mount_transform(thumb_module);
+        for (std::size_t f = 0; f < finger_count; ++f)
+            c.finger_mount[f] = sah_detail::mount_transform(sah::finger_mount[f]);
+        c.base = dh_link(0.0, 0.0, 0.0);
+        c.prox = dh_link(prox_alpha, 0.0, 0.0);
+        c.med = dh_link(0.0, med_a, 0.0);
+        c.dist = dh_link(0.0, dist_a, 0.0);
+        return c;
+    }();
+    frames[0] = palm * k.thumb_mount * k.base.transform(q(0));
     for (std::size_t f = 0; f < finger_count; ++f) {
         const std::size_t j = 1 + 4 * f;
-        const auto k = static_cast<Eigen::Index>(j);
+        const auto i = static_cast<Eigen::Index>(j);
         const Eigen::Isometry3d& parent = f == thumb_finger ? frames[0] : palm;
-        frames[j] = parent * sah_detail::mount_transform(finger_mount[f]) *
-                    sah_detail::modified_dh(0.0, 0.0, q(k), 0.0);
-        frames[j + 1] = frames[j] * sah_detail::modified_dh(prox_alpha, 0.0, q(k + 1), 0.0);
-        frames[j + 2] = frames[j + 1] * sah_detail::modified_dh(0.0, med_a, q(k + 2), 0.0);
-        frames[j + 3] =
-            frames[j + 2] * sah_detail::modified_dh(0.0, dist_a, dist_theta_offset + q(k + 3), 0.0);
+        frames[j] = parent * k.finger_mount[f] * k.base.transform(q(i));
+        frames[j + 1] = frames[j] * k.prox.transform(q(i + 1));
+        frames[j + 2] = frames[j + 1] * k.med.transform(q(i + 2));
+        frames[j + 3] = frames[j + 2] * k.dist.transform(dist_theta_offset + q(i + 3));
     }
 }
 

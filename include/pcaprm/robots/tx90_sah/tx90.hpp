@@ -83,11 +83,16 @@ using robots::modified_dh; // robots/modified_dh.hpp
 // Frames after joints 1..6 in world coordinates; frames[5] is the flange.
 inline void forward_kinematics(const vector6& q, const Eigen::Isometry3d& base,
                                std::array<Eigen::Isometry3d, joint_count>& frames) noexcept {
+    // The rows' twists' cosines and sines, computed once (the same bits as modified_dh's).
+    static const std::array<dh_link, joint_count> links = [] {
+        std::array<dh_link, joint_count> out;
+        for (std::size_t i = 0; i < joint_count; ++i)
+            out[i] = dh_link(dh[i].alpha, dh[i].a, dh[i].d);
+        return out;
+    }();
     Eigen::Isometry3d t = base;
     for (std::size_t i = 0; i < joint_count; ++i) {
-        const dh_row& r = dh[i];
-        t = t * tx90_detail::modified_dh(r.alpha, r.a,
-                                         r.theta_offset + q(static_cast<Eigen::Index>(i)), r.d);
+        t = t * links[i].transform(dh[i].theta_offset + q(static_cast<Eigen::Index>(i)));
         frames[i] = t;
     }
 }
