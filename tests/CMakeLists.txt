@@ -24,6 +24,7 @@ if(PCAPRM_WITH_FCL)
     pcaprm_add_test(test_${t} SOURCES test_${t}.cpp LIBS pcaprm::pcaprm)
   endforeach()
   pcaprm_add_test(test_collision SOURCES test_collision.cpp test_meshes.cpp test_broad_phase.cpp
+                  test_narrow_phase.cpp
                   LIBS pcaprm::pcaprm)
   # The application layer: profiles, settings, scene files (reads data/tasks of the source tree).
   find_package(nlohmann_json 3 REQUIRED)

@@ -1,0 +1,162 @@
+// The analytic narrow phase (collision/narrow_phase.hpp, issue 18 item 1) against FCL 0.7 on the
+// same pairs: every pair of kinds among box, capsule, cylinder and sphere, 20,000 random
+// placements each (sizes and rotations random, centres close enough that about half touch), and
+// the distances it is built on against brute-force minima. FCL is the reference: every
+// disagreement is a pair within FCL's own tolerance of touching (by FCL's other GJK), both
+// verdicts are frequent, and almost nothing is left undecided.
+#include <doctest/doctest.h>
+
+#include "pcaprm/collision/fcl_checker.hpp"
+#include "pcaprm/collision/narrow_phase.hpp"
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <random>
+#include <string>
+
+using namespace pcaprm;
+using collision::shape_kind;
+namespace narrow = collision::narrow;
+
+namespace {
+
+[[nodiscard]] collision::primitive make(shape_kind k, std::mt19937_64& rng) {
+    std::uniform_real_distribution<double> size(0.01, 0.2), u(-1.0, 1.0), c(-0.12, 0.12);
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.linear() = Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized().matrix();
+    pose.translation() = Eigen::Vector3d(c(rng), c(rng), c(rng));
+    switch (k) {
+    case shape_kind::box:
+        return collision::primitive::box(Eigen::Vector3d(size(rng), size(rng), size(rng)), pose);
+    case shape_kind::capsule:
+        return collision::primitive::capsule(0.5 * size(rng), size(rng), pose);
+    case shape_kind::cylinder:
+        return collision::primitive::cylinder(0.5 * size(rng), size(rng), pose);
+    default:
+        return collision::primitive::sphere(0.5 * size(rng), pose.translation());
+    }
+}
+
+[[nodiscard]] bool fcl_touch(const collision::primitive& a, const collision::primitive& b) {
+    const auto ga = collision::fcl_detail::make_geometry(a);
+    const auto gb = collision::fcl_detail::make_geometry(b);
+    fcl::CollisionRequestd req;
+    fcl::CollisionResultd res;
+    return fcl::collide(ga.get(), a.pose, gb.get(), b.pose, req, res) > 0;
+}
+
+// How far the two are from the verdict's boundary, by FCL's other GJK (GST_INDEP: its own GJK and
+// EPA, not libccd's): the penetration depth when it finds contact, else the distance.
+[[nodiscard]] double referee_gap(const collision::primitive& a, const collision::primitive& b) {
+    const auto ga = collision::fcl_detail::make_geometry(a);
+    const auto gb = collision::fcl_detail::make_geometry(b);
+    fcl::CollisionRequestd req(1, true);
+    req.gjk_solver_type = fcl::GST_INDEP;
+    fcl::CollisionResultd res;
+    if (fcl::collide(ga.get(), a.pose, gb.get(), b.pose, req, res) > 0)
+        return res.numContacts() > 0 ? res.getContact(0).penetration_depth : 0.0;
+    fcl::DistanceRequestd dreq;
+    dreq.gjk_solver_type = fcl::GST_INDEP;
+    fcl::DistanceResultd dres;
+    return std::abs(fcl::distance(ga.get(), a.pose, gb.get(), b.pose, dreq, dres));
+}
+
+[[nodiscard]] narrow::verdict ours(const collision::primitive& a, const collision::primitive& b) {
+    return narrow::intersect({a.kind, a.size, a.pose}, {b.kind, b.size, b.pose});
+}
+
+constexpr std::array<shape_kind, 4> kinds{shape_kind::sphere, shape_kind::capsule, shape_kind::box,
+                                          shape_kind::cylinder};
+
+} // namespace
+
+TEST_CASE("narrow phase: the verdict of FCL on 20,000 random pairs of every two kinds") {
+    std::mt19937_64 rng(1801);
+    for (std::size_t i = 0; i < kinds.size(); ++i)
+        for (std::size_t j = i; j < kinds.size(); ++j) {
+            CAPTURE(std::string(collision::to_string(kinds[i])) + "-" +
+                    collision::to_string(kinds[j]));
+            std::size_t agree = 0, disagree = 0, undecided = 0, touching = 0, symmetric = 0;
+            constexpr std::size_t n = 20000;
+            for (std::size_t k = 0; k < n; ++k) {
+                const auto a = make(kinds[i], rng), b = make(kinds[j], rng);
+                const auto v = ours(a, b);
+                symmetric += ours(b, a) == v ? 1 : 0;
+                if (v == narrow::verdict::undecided) {
+                    ++undecided;
+                    continue;
+                }
+                const bool want = fcl_touch(a, b);
+                touching += want ? 1 : 0;
+                if ((v == narrow::verdict::touching) == want) {
+                    ++agree;
+                    continue;
+                }
+                // FCL's libccd GJK decides within its tolerance (1e-6 m, GJKSolver_libccd's
+                // collision_tolerance): a disagreement must be a pair closer than that to
+                // touching, by the referee.
+                ++disagree;
+                const double gap = referee_gap(a, b);
+                CAPTURE(gap);
+                CHECK(gap <= 1e-6);
+            }
+            CHECK(disagree <= n / 2000);
+            CHECK(symmetric == n);
+            CHECK(undecided <= n / 1000);
+            // Both verdicts are frequent: the placements test the boundary, not only the easy
+            // cases.
+            CHECK(touching >= n / 5);
+            CHECK(agree + disagree - touching >= n / 5);
+        }
+}
+
+TEST_CASE("narrow phase: segment-box and point-cylinder distances against dense sampling") {
+    std::mt19937_64 rng(1802);
+    std::uniform_real_distribution<double> u(-1.0, 1.0), h(0.05, 0.5);
+    for (int n = 0; n < 2000; ++n) {
+        const Eigen::Vector3d half(h(rng), h(rng), h(rng));
+        const Eigen::Vector3d p0(u(rng), u(rng), u(rng)), p1(u(rng), u(rng), u(rng));
+        const double got = narrow::segment_box_distance2(p0, p1, half);
+        // The minimum over 4,001 points of the segment is an upper bound, close to the minimum.
+        double sampled = 1e300;
+        for (int k = 0; k <= 4000; ++k)
+            sampled =
+                std::min(sampled, narrow::point_box_distance2(p0 + (k / 4000.0) * (p1 - p0), half));
+        CHECK(got <= sampled + 1e-15);
+        CHECK(std::sqrt(sampled) - std::sqrt(got) <= (p1 - p0).norm() / 4000.0 + 1e-12);
+    }
+    // Point-cylinder: on the axis, beside it, beyond a cap, beyond the rim.
+    CHECK(narrow::point_cylinder_distance2({0.0, 0.0, 0.0}, 0.1, 0.2) == 0.0);
+    CHECK(narrow::point_cylinder_distance2({0.3, 0.0, 0.1}, 0.1, 0.2) == doctest::Approx(0.04));
+    CHECK(narrow::point_cylinder_distance2({0.0, 0.05, 0.5}, 0.1, 0.2) == doctest::Approx(0.09));
+    CHECK(narrow::point_cylinder_distance2({0.0, 0.4, 0.6}, 0.1, 0.2) ==
+          doctest::Approx(0.09 + 0.16));
+}
+
+TEST_CASE("narrow phase: touching, containment and meshes") {
+    const Eigen::Isometry3d id = Eigen::Isometry3d::Identity();
+    Eigen::Isometry3d moved = id;
+    // Two unit boxes sharing a face: touching counts as intersecting, as in FCL.
+    moved.translation() = Eigen::Vector3d(1.0, 0.0, 0.0);
+    const auto b1 = collision::primitive::box(Eigen::Vector3d::Ones(), id);
+    const auto b2 = collision::primitive::box(Eigen::Vector3d::Ones(), moved);
+    CHECK(ours(b1, b2) == narrow::verdict::touching);
+    moved.translation() = Eigen::Vector3d(1.0 + 1e-9, 0.0, 0.0);
+    CHECK(ours(b1, collision::primitive::box(Eigen::Vector3d::Ones(), moved)) ==
+          narrow::verdict::apart);
+    // A small cylinder inside a big box, a capsule through a cylinder: touching.
+    const auto big = collision::primitive::box(Eigen::Vector3d::Constant(10.0), id);
+    const auto cyl = collision::primitive::cylinder(0.1, 0.2, id);
+    CHECK(ours(big, cyl) == narrow::verdict::touching);
+    CHECK(ours(cyl, collision::primitive::capsule(0.01, 5.0, id)) == narrow::verdict::touching);
+    // A mesh is left to the caller.
+    auto mesh = std::make_shared<collision::triangle_mesh>();
+    mesh->vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    mesh->triangles = {{0, 1, 2}};
+    CHECK(ours(collision::primitive::triangles(mesh, id), b1) == narrow::verdict::undecided);
+}
