@@ -4,8 +4,11 @@
 // the distances it is built on against brute-force minima. FCL is the reference: every
 // disagreement is a pair within FCL's own tolerance of touching (by FCL's other GJK), both
 // verdicts are frequent, and almost nothing is left undecided.
+#include "narrow_phase_diff.hpp"
+
 #include <doctest/doctest.h>
 
+#include "pcaprm/apps/task_files.hpp"
 #include "pcaprm/collision/fcl_checker.hpp"
 #include "pcaprm/collision/narrow_phase.hpp"
 
@@ -159,4 +162,26 @@ TEST_CASE("narrow phase: touching, containment and meshes") {
     mesh->vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
     mesh->triangles = {{0, 1, 2}};
     CHECK(ours(collision::primitive::triangles(mesh, id), b1) == narrow::verdict::undecided);
+}
+
+// The short version of the checker-level differential test (the long one: tests/tools/
+// narrow_phase_diff, 10^6 configurations and more, docs/benchmarks.md).
+TEST_CASE("analytic narrow phase: the FCL checker's verdicts on every shipped task") {
+    for (const auto& name : apps::shipped_task_names()) {
+        CAPTURE(name);
+        const auto t = apps::load_task(name);
+        testing::checker_pair checkers(t);
+        testing::narrow_phase_counts n;
+        for (const auto& c : testing::planner_like_configurations(t, 2000, 18))
+            checkers.compare(c, n);
+        CAPTURE(n.disagree);
+        CAPTURE(n.largest_disagreeing_gap);
+        CHECK(n.configurations == 10000);
+        CHECK(n.disagree_outside_band == 0);
+        CHECK(n.disagree <= n.configurations / 1000);
+        CHECK(n.free >= n.configurations / 10);
+        CHECK(n.colliding >= n.configurations / 10);
+        // The analytic tests settle most pairs that used to reach FCL.
+        CHECK(n.fcl_calls_analytic * 5 < n.fcl_calls_fcl);
+    }
 }

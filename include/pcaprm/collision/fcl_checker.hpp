@@ -32,6 +32,7 @@
 
 #include "../robots/robot.hpp"
 #include "geometry_bounds.hpp"
+#include "narrow_phase.hpp"
 #include "shapes.hpp"
 
 #include <Eigen/Core>
@@ -190,36 +191,8 @@ struct placed {
     return g.norm();
 }
 
-// Squared distance between segments p1-q1 and p2-q2 (Ericson, Real-Time Collision Detection 5.1.9).
-[[nodiscard]] inline double segment_distance2(const Eigen::Vector3d& p1, const Eigen::Vector3d& q1,
-                                              const Eigen::Vector3d& p2,
-                                              const Eigen::Vector3d& q2) noexcept {
-    constexpr double eps = 1e-18;
-    const Eigen::Vector3d d1 = q1 - p1, d2 = q2 - p2, r = p1 - p2;
-    const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
-    double s = 0.0, t = 0.0;
-    if (a <= eps && e <= eps) return r.squaredNorm();
-    if (a <= eps) {
-        t = std::clamp(f / e, 0.0, 1.0);
-    } else {
-        const double c = d1.dot(r);
-        if (e <= eps) {
-            s = std::clamp(-c / a, 0.0, 1.0);
-        } else {
-            const double b = d1.dot(d2), denom = a * e - b * b;
-            s = denom > eps ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
-            t = (b * s + f) / e;
-            if (t < 0.0) {
-                t = 0.0;
-                s = std::clamp(-c / a, 0.0, 1.0);
-            } else if (t > 1.0) {
-                t = 1.0;
-                s = std::clamp((b - c) / a, 0.0, 1.0);
-            }
-        }
-    }
-    return (p1 + d1 * s - (p2 + d2 * t)).squaredNorm();
-}
+// Squared distance between segments (narrow_phase.hpp).
+using narrow::segment_distance2;
 
 // The cheap, conservative part of a pair test: false means "certainly apart".
 [[nodiscard]] inline bool may_touch(const placed& a, const placed& b) noexcept {
@@ -375,6 +348,16 @@ private:
 // ---------------------------------------------------------------------------------------------
 // The checker
 
+// The pair test behind the filters: FCL's collide for every pair (the reference: the strict
+// re-check of paths uses it), or the analytic tests of narrow_phase.hpp, with FCL for the pairs
+// they leave undecided (meshes; a GJK without a decision). The two agree but within FCL's own
+// tolerance (libccd's GJK decides cylinder pairs to ~1e-6 m; test_narrow_phase).
+enum class narrow_phase : std::uint8_t { fcl, analytic };
+
+[[nodiscard]] constexpr const char* to_string(narrow_phase n) noexcept {
+    return n == narrow_phase::fcl ? "fcl" : "analytic";
+}
+
 template <link_model Model>
 class fcl_checker {
 public:
@@ -480,6 +463,12 @@ public:
         return self_free();
     }
 
+    // The pair test behind the filters (default: FCL's).
+    void set_narrow_phase(narrow_phase n) noexcept { narrow_ = n; }
+    [[nodiscard]] narrow_phase narrow_phase_used() const noexcept { return narrow_; }
+    // Pair tests that reached fcl::collide so far (is_valid and is_valid_brute_force).
+    [[nodiscard]] std::size_t fcl_calls() const noexcept { return fcl_calls_; }
+
     // Number of is_valid calls so far (clearance does not count).
     [[nodiscard]] std::size_t checks() const noexcept { return checks_; }
     void reset_checks() noexcept { checks_ = 0; }
@@ -579,6 +568,11 @@ private:
 
     [[nodiscard]] bool collides(const fcl_detail::placed& a, const fcl_detail::placed& b) {
         if (!fcl_detail::may_touch(a, b)) return false;
+        if (narrow_ == narrow_phase::analytic) {
+            const auto v = narrow::intersect({a.kind, a.size, a.tf}, {b.kind, b.size, b.tf});
+            if (v != narrow::verdict::undecided) return v == narrow::verdict::touching;
+        }
+        ++fcl_calls_;
         result_.clear();
         return fcl::collide(a.geometry.get(), a.tf, b.geometry.get(), b.tf, request_, result_) > 0;
     }
@@ -627,6 +621,8 @@ private:
     fcl::CollisionRequestd request_;
     fcl::CollisionResultd result_;
     std::size_t checks_ = 0;
+    std::size_t fcl_calls_ = 0;
+    narrow_phase narrow_ = narrow_phase::fcl;
     hit last_; // the pair that collided last time
 };
 
