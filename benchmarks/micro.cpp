@@ -245,10 +245,15 @@ std::vector<vec> near_goal(const pcaprm::tasks::task& t, double r, std::size_t n
     return out;
 }
 
-// range(0): task; range(1): 0 goal, 1 uniform random in [0,1]^11, 2 near the goal (+-0.02).
+// range(0): task; range(1): 0 goal, 1 uniform random in [0,1]^11, 2 near the goal (+-0.02);
+// range(2): the narrow phase, 0 FCL, 1 analytic (collision/narrow_phase.hpp; issue 18). Counter
+// fcl_calls: pair tests per check that reached fcl::collide.
 void BM_CollisionCheck(benchmark::State& state) {
     const auto t = task_of(static_cast<int>(state.range(0)));
     auto checker = pcaprm::apps::make_tx90_sah_checker(t);
+    const auto narrow = state.range(2) == 0 ? pcaprm::collision::narrow_phase::fcl
+                                            : pcaprm::collision::narrow_phase::analytic;
+    checker.set_narrow_phase(narrow);
     std::vector<vec> cs;
     if (state.range(1) == 0)
         cs.assign(1024, t.goal);
@@ -264,10 +269,13 @@ void BM_CollisionCheck(benchmark::State& state) {
     }
     state.counters["free"] =
         benchmark::Counter(static_cast<double>(free), benchmark::Counter::kAvgIterations);
+    state.counters["fcl_calls"] = benchmark::Counter(static_cast<double>(checker.fcl_calls()),
+                                                     benchmark::Counter::kAvgIterations);
     static const char* where[] = {"goal", "random", "near_goal"};
-    state.SetLabel(std::string(t.name) + " " + where[state.range(1)]);
+    state.SetLabel(std::string(t.name) + " " + where[state.range(1)] + " " +
+                   pcaprm::collision::to_string(narrow));
 }
-BENCHMARK(BM_CollisionCheck)->ArgsProduct({{0, 1, 2}, {0, 1, 2}});
+BENCHMARK(BM_CollisionCheck)->ArgsProduct({{0, 1, 2}, {0, 1, 2}, {0, 1}});
 
 // Obstacle count (issue 19, item 6): t-object plus n (0: none) small boxes (half-sides 0.5-2 cm,
 // random orientation, fixed seed), near (around the robot's workspace: centre (-0.4, 0.8, 0.8),

@@ -31,6 +31,10 @@ if(PCAPRM_WITH_FCL)
   pcaprm_add_test(test_profiles SOURCES test_profiles.cpp test_scene_file.cpp test_view_file.cpp
                   LIBS pcaprm::pcaprm nlohmann_json::nlohmann_json CLI11::CLI11)
   target_compile_definitions(test_profiles PRIVATE PCAPRM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # The long differential test of the analytic narrow phase (10^6 configurations and more;
+  # docs/benchmarks.md): built on demand, `cmake --build build --target narrow_phase_diff`.
+  add_executable(narrow_phase_diff EXCLUDE_FROM_ALL tools/narrow_phase_diff.cpp)
+  target_link_libraries(narrow_phase_diff PRIVATE pcaprm::pcaprm pcaprm_warnings)
   # Peak memory of reading a scene file or a mesh, as a multiple of its size (issue 19; the
   # CTests input_memory_* in tests/cmake/reliability_tests.cmake, docs/benchmarks.md).
   add_executable(input_memory tools/input_memory.cpp)

@@ -212,6 +212,7 @@ using narrow::segment_distance2;
 class static_aabb_tree {
 public:
     static constexpr std::size_t leaf_size = 4;
+    static constexpr std::size_t scan_below = 16; // queries scan this many boxes or fewer
     static constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
 
     static_aabb_tree() = default;
@@ -247,7 +248,14 @@ public:
     [[nodiscard]] std::uint32_t find(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
                                      F&& f) const {
         if (nodes_.empty()) return none;
-        std::array<std::uint32_t, max_depth> stack{};
+        // A few boxes: one scan of them beats the descent (the same boxes, in leaf order).
+        if (items_.size() <= scan_below) {
+            for (const item& it : items_)
+                if (overlaps(it, lo, hi) && f(it.index)) return it.index;
+            return none;
+        }
+        std::array<std::uint32_t, max_depth>
+            stack; // not zeroed: written before read (a memset per query cost 8 % of a check)
         std::size_t top = 0;
         std::uint32_t n = 0;
         for (;;) {
