@@ -29,7 +29,7 @@ template <class Rng>
 [[nodiscard]] pcaprm::plan_result<configuration>
 plan_grasp_timed(const pcaprm::tasks::task& t, pcaprm::apps::sampler_kind kind, Rng& rng,
                  const pcaprm::apps::grasp_options& o, double& collision_s) {
-    auto base = pcaprm::apps::make_tx90_sah_checker(t, o.level);
+    auto base = pcaprm::apps::make_tx90_sah_checker(t, o.level, o.narrow);
     timed_checker<decltype(base)> checker{&base};
     auto r = pcaprm::apps::plan_grasp(checker, t, kind, rng, o);
     collision_s = checker.seconds;

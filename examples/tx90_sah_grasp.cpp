@@ -160,7 +160,7 @@ int main(int argc, char** argv) {
         task_name = task.name;
         opt.level = *self_collision_from_name(level_name);
         // A colliding start or goal is named now, with what it collides with.
-        checker.emplace(make_tx90_sah_checker(task, opt.level));
+        checker.emplace(make_tx90_sah_checker(task, opt.level, opt.narrow));
         for (const auto& [what, q] : {std::pair{"init", task.init}, std::pair{"goal", task.goal}}) {
             if (checker->is_valid(q)) continue;
             const auto c = checker->closest(q);

@@ -353,7 +353,7 @@ TEST_CASE("registry: an entry applies to the options types that have its member"
     CHECK(hand_arm == std::set<std::string>{"gaussian_sigma_arm", "gaussian_sigma_hand",
                                             "bridge_sigma_arm", "bridge_sigma_hand",
                                             "self_collision_redraws", "growth_hand_half_range",
-                                            "metric"});
+                                            "narrow_phase", "metric"});
     CHECK(prm_only.size() == 18);
     CHECK_FALSE(prm_only.count("half_width_sigmas"));
     CHECK(prm_only.count("neighbours"));

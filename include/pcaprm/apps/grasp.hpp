@@ -106,6 +106,10 @@ struct grasp_options {
     // Measured on t-object, PCA sampler, seeds 1..30, 40,000 samples: full 29/30 solved,
     // arm_only 19/30, none 19/30 (every path re-verified at resolution / 10).
     self_collision level = self_collision::full;
+    // The planner checker's pair tests (collision/fcl_checker.hpp): the analytic ones agree with
+    // FCL's but within FCL's own ~1e-6 m tolerance (test_narrow_phase, docs/benchmarks.md) and are
+    // cheaper; verify_path keeps FCL's, whatever this says.
+    collision::narrow_phase narrow = collision::narrow_phase::analytic;
     robots::hand_arm_region_options regions{};
     edge_metric metric = edge_metric::controls;
     baseline_region baseline = baseline_region::component_ball; // eq. 7
@@ -174,11 +178,12 @@ requires state_validity_checker<Checker, configuration>
                       tx90_sah_edge_metric{o.metric}, trace);
 }
 
-// Plans the task's query on a fresh FCL checker of the task (self-collision o.level).
+// Plans the task's query on a fresh checker of the task (self-collision o.level, narrow phase
+// o.narrow).
 template <random_engine Rng>
 [[nodiscard]] plan_result<configuration> plan_grasp(const tasks::task& t, sampler_kind kind,
                                                     Rng& rng, const grasp_options& o) {
-    auto checker = apps::make_tx90_sah_checker(t, o.level);
+    auto checker = apps::make_tx90_sah_checker(t, o.level, o.narrow);
     return plan_grasp(checker, t, kind, rng, o);
 }
 

@@ -204,6 +204,9 @@ inline const std::vector<profile_row> grasp_profile_table{
 // The registry's view of the hand-arm configuration and names agrees with the model's.
 static_assert(settings_detail::tx90_sah_arm == tx90_sah::arm_dimension);
 static_assert(settings_detail::tx90_sah_hand == tx90_sah::hand_dimension);
+static_assert(
+    settings_detail::narrow_phase_names[static_cast<int>(collision::narrow_phase::analytic)] ==
+    std::string_view(to_string(collision::narrow_phase::analytic)));
 static_assert(settings_detail::metric_names[static_cast<int>(edge_metric::joint_radians)] ==
               std::string_view(to_string(edge_metric::joint_radians)));
 static_assert(settings_detail::baseline_names[static_cast<int>(baseline_region::authors_2013)] ==

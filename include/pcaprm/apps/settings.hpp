@@ -119,6 +119,7 @@ inline constexpr std::array<std::string_view, 3> baseline_names{"component_ball"
                                                                 "fixed_goal_ball"};
 inline constexpr std::array<std::string_view, 2> metric_names{"controls", "joint_radians"};
 inline constexpr std::array<std::string_view, 2> region_space_names{"joint", "tip"};
+inline constexpr std::array<std::string_view, 2> narrow_phase_names{"fcl", "analytic"};
 
 // The hand-arm configuration: 6 arm controls, then 5 hand controls (robots::tx90_sah's
 // arm_dimension and hand_dimension; apps/grasp_profiles.hpp asserts they agree).
@@ -309,6 +310,13 @@ inline constexpr auto settings_registry = [] {
                  .unit = "control units",
                  .doc = "M_S hands: the centre's controls +- this (0: uniform over [0, 1])"},
                 PCAPRM_SETTING_MEMBER(regions.growth_hand_half_range)},
+        setting{{.key = "narrow_phase",
+                 .type = setting_type::named,
+                 .names = narrow_phase_names,
+                 .doc = "the planner's pair tests: analytic (collision/narrow_phase.hpp; FCL for "
+                        "what it leaves undecided) or FCL only; the strict re-check of a path "
+                        "always uses FCL"},
+                PCAPRM_SETTING_MEMBER(narrow)},
         setting{{.key = "metric",
                  .type = setting_type::named,
                  .names = metric_names,

@@ -26,11 +26,15 @@ using tx90_sah_checker = collision::fcl_checker<robots::tx90_sah>;
 }
 
 // The collision checker of a task: copy it for each thread.
+// The narrow phase is FCL's unless asked (the planners ask for grasp_options::narrow).
 [[nodiscard]] inline tx90_sah_checker
 make_tx90_sah_checker(const tasks::task& t,
-                      robots::self_collision level = robots::self_collision::full) {
-    return collision::make_robot_checker(make_tx90_sah(t), tasks::scene_primitives(t.obstacles),
-                                         robots::tx90_sah_self_pairs(level));
+                      robots::self_collision level = robots::self_collision::full,
+                      collision::narrow_phase narrow = collision::narrow_phase::fcl) {
+    auto c = collision::make_robot_checker(make_tx90_sah(t), tasks::scene_primitives(t.obstacles),
+                                           robots::tx90_sah_self_pairs(level));
+    c.set_narrow_phase(narrow);
+    return c;
 }
 
 // A checker of the hand's own pairs only (no scene, no arm pairs): whether a hand posture
