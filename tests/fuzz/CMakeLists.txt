@@ -21,4 +21,14 @@ foreach(t IN LISTS PCAPRM_FUZZ_TARGETS)
   target_link_options(${t} PRIVATE ${PCAPRM_FUZZ_SANITIZERS})
 endforeach()
 
+# The analytic narrow phase against FCL (the one target that needs FCL; its headers only, no
+# pcaprm::fcl, which needs the robots).
+find_package(fcl 0.7 REQUIRED)
+add_executable(fuzz_narrow_phase fuzz_narrow_phase.cpp fuzz_input.hpp)
+target_link_libraries(fuzz_narrow_phase PRIVATE pcaprm::core fcl)
+target_compile_options(fuzz_narrow_phase PRIVATE ${PCAPRM_FUZZ_SANITIZERS} -O1 -g
+                                                 -fno-omit-frame-pointer -UNDEBUG -Wall -Wextra)
+target_link_options(fuzz_narrow_phase PRIVATE ${PCAPRM_FUZZ_SANITIZERS})
+list(APPEND PCAPRM_FUZZ_TARGETS fuzz_narrow_phase)
+
 add_custom_target(fuzz DEPENDS ${PCAPRM_FUZZ_TARGETS})

@@ -251,8 +251,22 @@ def make_planner():
     write("fuzz_planner", "2d-max-samples-0", planner_seed(2, [], (0.1, 0.5), (0.9, 0.5), max_samples_zero=True))
 
 
+# --- fuzz_narrow_phase: [wild][shape a][shape b][move b next to a] ------------------------------
+# A shape: [kind][sizes: 3 x u16 unit][quaternion: 4 x u16][position: 3 x u16]; random bytes are
+# already good pairs, so a few generic inputs and one of each kind pair next to each other.
+def make_narrow_phase():
+    generic("fuzz_narrow_phase", 18)
+    rng = random.Random(1800)
+    for ka in range(4):
+        for kb in range(ka, 4):
+            body = bytes(rng.randrange(256) for _ in range(40))
+            write("fuzz_narrow_phase", "pair-%d-%d" % (ka, kb),
+                  bytes([0, ka]) + body[:20] + bytes([kb]) + body[20:] + bytes([1]))
+
+
 if __name__ == "__main__":
     make_pca()
     make_neighbors()
     make_regions()
     make_planner()
+    make_narrow_phase()
