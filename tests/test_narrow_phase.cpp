@@ -11,6 +11,7 @@
 #include "pcaprm/apps/task_files.hpp"
 #include "pcaprm/collision/fcl_checker.hpp"
 #include "pcaprm/collision/narrow_phase.hpp"
+#include "pcaprm/collision/robot_checker.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -19,6 +20,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <random>
 #include <string>
 
@@ -184,4 +186,29 @@ TEST_CASE("analytic narrow phase: the FCL checker's verdicts on every shipped ta
         // The analytic tests settle most pairs that used to reach FCL.
         CHECK(n.fcl_calls_analytic * 5 < n.fcl_calls_fcl);
     }
+}
+
+// Bad input (docs/errors.md g7, g8): a NaN rotation made every bound of the shape NaN, so it was
+// never tested; a NaN configuration made every robot bound NaN, so it was collision-free.
+TEST_CASE("the FCL checker refuses a NaN rotation and finds a NaN configuration not free") {
+    auto t = apps::load_task("t-object");
+    for (const auto narrow : {collision::narrow_phase::fcl, collision::narrow_phase::analytic}) {
+        auto checker = apps::make_tx90_sah_checker(t, robots::self_collision::full, narrow);
+        REQUIRE(checker.is_valid(t.goal));
+        auto c = t.goal;
+        c(3) = std::numeric_limits<double>::quiet_NaN();
+        CHECK_FALSE(checker.is_valid(c));
+        c(3) = std::numeric_limits<double>::infinity();
+        CHECK_FALSE(checker.is_valid_brute_force(c));
+    }
+    auto scene = tasks::scene_primitives(t.obstacles);
+    scene.back().pose.linear()(0, 0) = std::numeric_limits<double>::quiet_NaN();
+    std::string what = "no error";
+    try {
+        (void)collision::make_robot_checker(apps::make_tx90_sah(t), scene);
+    } catch (const pcaprm::error& e) {
+        what = e.what();
+    }
+    CHECK(what == "pcaprm: not finite: collision shape '" + scene.back().name +
+                      "' has a NaN or Inf rotation");
 }

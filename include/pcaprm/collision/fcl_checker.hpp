@@ -70,6 +70,10 @@ namespace fcl_detail {
     if (s.minCoeff() < 0.0)
         throw error(errc::non_positive_radius,
                     "collision shape '" + std::string(p.name) + "' has a negative size");
+    // A NaN in a rotation made every bound NaN: the shape was never tested.
+    if (!p.pose.linear().allFinite())
+        throw error(errc::not_finite,
+                    "collision shape '" + std::string(p.name) + "' has a NaN or Inf rotation");
     // The readers' bound (geometry_bounds.hpp): beyond it the filters' squares lose meaning. A
     // mesh: its vertices, as the mesh readers check them.
     const bool sized = p.kind == shape_kind::mesh
@@ -434,9 +438,11 @@ public:
         request_.enable_contact = false;
     }
 
-    // true = collision-free. Counts one check.
+    // true = collision-free. Counts one check. A configuration with a NaN or Inf coordinate is
+    // not collision-free: its frames are not finite, every bound would be NaN and no pair tested.
     [[nodiscard]] bool is_valid(const configuration& c) {
         ++checks_;
+        if (!finite(c)) return false;
         place(c);
         if (memo_hit()) return false;
         const fcl_detail::static_aabb_tree& tree = *tree_;
@@ -459,6 +465,7 @@ public:
     // check and shares the last-hit memo with is_valid.
     [[nodiscard]] bool is_valid_brute_force(const configuration& c) {
         ++checks_;
+        if (!finite(c)) return false;
         place(c);
         if (memo_hit()) return false;
         for (std::uint32_t i = 0; i < robot_.size(); ++i)
@@ -558,6 +565,13 @@ private:
         s.offset = p.offset;
         s.init_bounds();
         return s;
+    }
+
+    [[nodiscard]] static bool finite(const configuration& c) noexcept {
+        if constexpr (requires { c.allFinite(); })
+            return c.allFinite();
+        else
+            return true;
     }
 
     void place(const configuration& c) {
