@@ -3,13 +3,16 @@
 // link. The robot is a list of primitive shapes attached to links, the world a static list of
 // primitive obstacles, and self-collision a list of link pairs. is_valid(c) is the hot path:
 //
-//   1. model.link_frames(c, frames); world pose and world AABB of every robot shape;
+//   1. model.link_frames(c, frames); the pair that collided last time is tried first, with only
+//      its shapes placed; then the world pose and world AABB of every robot shape;
 //   2. broad phase: each robot shape's AABB, most distal link first (hands and tools hit things
 //      first), queries a static AABB tree over the obstacles' world AABBs (built once, with the
 //      checker; fcl_detail::static_aabb_tree), which yields only the obstacles whose AABBs
-//      overlap it; then the self pairs; the pair that collided last time is tried first;
-//   3. a pair reaches fcl::collide only if its AABBs overlap and its bounding capsules (exact for
-//      capsules, containing for boxes and cylinders) intersect; first collision returns false.
+//      overlap it; then the self pairs;
+//   3. a pair reaches the narrow phase only if its AABBs overlap and its bounding capsules (exact
+//      for capsules, containing for boxes and cylinders) intersect; first collision returns
+//      false. The narrow phase is fcl::collide, or with narrow_phase::analytic the closed-form
+//      tests and GJK of narrow_phase.hpp (FCL for the pairs they leave undecided: meshes).
 //
 // The broad phase only skips pairs whose AABBs do not overlap, which step 3 would refuse anyway,
 // so the verdict is the one of testing every pair (is_valid_brute_force, kept for tests and
@@ -443,8 +446,11 @@ public:
     [[nodiscard]] bool is_valid(const configuration& c) {
         ++checks_;
         if (!finite(c)) return false;
-        place(c);
-        if (memo_hit()) return false;
+        // The pair that collided last time first, with only its shapes placed: most checks of a
+        // planner collide, and mostly with that pair again.
+        model_.link_frames(c, frames_);
+        if (memo_hit_placing()) return false;
+        place_shapes();
         const fcl_detail::static_aabb_tree& tree = *tree_;
         for (std::uint32_t i = 0; i < robot_.size(); ++i) {
             const auto& a = robot_[i];
@@ -466,8 +472,9 @@ public:
     [[nodiscard]] bool is_valid_brute_force(const configuration& c) {
         ++checks_;
         if (!finite(c)) return false;
-        place(c);
-        if (memo_hit()) return false;
+        model_.link_frames(c, frames_);
+        if (memo_hit_placing()) return false;
+        place_shapes();
         for (std::uint32_t i = 0; i < robot_.size(); ++i)
             for (std::uint32_t k = 0; k < scene_.size(); ++k)
                 if (!(last_.scene && last_.i == i && last_.j == k) && !excluded(i, k) &&
@@ -576,10 +583,16 @@ private:
 
     void place(const configuration& c) {
         model_.link_frames(c, frames_);
-        for (std::size_t i = 0; i < robot_.size(); ++i) {
-            robot_[i].tf = frames_[robot_link_[i]] * robot_offset_[i];
-            robot_[i].update_bounds();
-        }
+        place_shapes();
+    }
+    // Robot shape i in the world, from the frames of the last link_frames call.
+    void place_shape(std::size_t i) {
+        robot_[i].tf = frames_[robot_link_[i]] * robot_offset_[i];
+        robot_[i].update_bounds();
+    }
+    void place_shapes() {
+        for (std::size_t i = 0; i < robot_.size(); ++i)
+            place_shape(i);
     }
 
     [[nodiscard]] bool excluded(std::uint32_t i, std::uint32_t k) const noexcept {
@@ -602,11 +615,16 @@ private:
         return collides(robot_[i], scene_[k]);
     }
 
-    // The pair that collided last time (placed already).
-    [[nodiscard]] bool memo_hit() {
+    // The pair that collided last time, its robot shapes placed first (the frames are).
+    [[nodiscard]] bool memo_hit_placing() {
         if (!last_.any) return false;
-        if (last_.scene) return collides_scene(last_.i, last_.j);
+        if (last_.scene) {
+            place_shape(last_.i);
+            return collides_scene(last_.i, last_.j);
+        }
         const auto& pr = self_[last_.j];
+        place_shape(pr.i);
+        place_shape(pr.j);
         return collides(robot_[pr.i], robot_[pr.j]);
     }
 
