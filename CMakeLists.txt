@@ -240,6 +240,15 @@ foreach(t pcaprm_plan bench_mbm bench_micro) # + the URDF robot's planning
     pcaprm_use_apps_compiled(${t} URDF)
   endif()
 endforeach()
+# Test programs with several sources that share heavy headers or instances as unity builds (one
+# unit each): what their sources share is compiled once, not once per source (docs/benchmarks.md,
+# "Build cost"). Not test_core: its sources share little, and five of them as one unit took more
+# CPU time than as five units (137 s against 119 s).
+foreach(t test_planner test_profiles test_ompl)
+  if(TARGET ${t})
+    set_target_properties(${t} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+  endif()
+endforeach()
 # Separate compilation is real: the demo's object file defines no planner instance and no scene
 # reader (it refers to those of pcaprm_apps_compiled), and does refer to them (not vacuous).
 if(PCAPRM_BUILD_TESTS AND TARGET pcaprm_apps_compiled AND TARGET tx90_sah_grasp)

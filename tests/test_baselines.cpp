@@ -9,16 +9,13 @@
 
 #include <pcaprm/pcaprm.hpp>
 
+#include "planar_worlds.hpp"
+
 using namespace pcaprm;
 
 namespace {
 using Q2 = Eigen::Vector2d;
-// A wall at x in [0.45, 0.55] with a gap y in [0.45, 0.55].
-struct wall_with_gap {
-    bool is_valid(const Q2& q) const {
-        return !(q.x() >= 0.45 && q.x() <= 0.55 && (q.y() < 0.45 || q.y() > 0.55));
-    }
-};
+using pcaprm_test::wall_with_gap;
 
 // A strategy that draws from one of the context's baseline regions and records, for every
 // draw, whether its centre is a node of the goal's component, whether it is the goal itself,

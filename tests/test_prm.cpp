@@ -7,6 +7,8 @@
 #include <pcaprm/pcaprm.hpp>
 #include <pcaprm/scenarios/oblique_slot.hpp>
 
+#include "planar_worlds.hpp"
+
 using namespace pcaprm;
 
 namespace {
@@ -14,12 +16,7 @@ using Q2 = Eigen::Vector2d;
 struct free_everywhere {
     bool is_valid(const Q2&) const { return true; }
 };
-// A vertical wall at x in [0.45, 0.55] with a gap y in [0.45, 0.55].
-struct wall_with_gap {
-    bool is_valid(const Q2& q) const {
-        return !(q.x() >= 0.45 && q.x() <= 0.55 && (q.y() < 0.45 || q.y() > 0.55));
-    }
-};
+using pcaprm_test::wall_with_gap;
 
 // Re-check a path's segments at `resolution` (the issue asks for 10x finer than planning).
 template <class Space, class Checker>
