@@ -158,7 +158,7 @@ if(PCAPRM_FUZZ) # the fuzz targets and nothing else (no tests, examples, benchma
 endif()
 # The apps layer compiled once for the project's own programs instead of in every program that
 # uses it (docs/benchmarks.md, "Build cost"): the planner instances (apps/impl/instances.hpp),
-# one unit per checker and region family, and the out-of-line functions (apps/impl/*.ipp),
+# one unit per region family (both checkers), and the out-of-line functions (apps/impl/*.ipp),
 # linked by the programs through pcaprm_apps_compiled, which defines PCAPRM_SEPARATE_COMPILATION
 # for them. Users get the same by the same macro (apps/impl/config.hpp).
 option(PCAPRM_SEPARATE_COMPILATION "Compile the apps layer once for the project's programs"
