@@ -1,7 +1,8 @@
 // OMPL's planners and ours side by side on the TX90 + SAH tasks: the same 11-D control space
-// ([0, 1]^11 as an ompl::base::RealVectorStateSpace), the same FCL checker (a fresh
-// make_tx90_sah_checker per run as the StateValidityChecker), the same motion resolution
-// (0.005 control units, as a fraction of the space's extent), the same time budget per run.
+// ([0, 1]^11 as an ompl::base::RealVectorStateSpace), the same checker (a fresh
+// make_tx90_sah_checker per run as the StateValidityChecker, with our planners' narrow phase), the
+// same motion resolution (0.005 control units, as a fraction of the space's extent), the same time
+// budget per run.
 //
 //   bench_ompl_peer --runs 10 --time 5 --json peer.json --ompl-log peer.log
 //   bench_ompl_peer --probe 400      (no planning: the goal pocket as OMPL sees it)
@@ -49,11 +50,14 @@ namespace {
 
 constexpr int D = 11;
 
-// The FCL checker of the task behind OMPL's interface; counts calls.
+// The checker of the task behind OMPL's interface, with the narrow phase our planners use
+// (grasp_options' default), so both sides check alike; counts calls.
 class fcl_validity : public ob::StateValidityChecker {
 public:
     fcl_validity(const ob::SpaceInformationPtr& si, const pcaprm::tasks::task& t)
-        : ob::StateValidityChecker(si), checker_(pcaprm::apps::make_tx90_sah_checker(t)) {}
+        : ob::StateValidityChecker(si),
+          checker_(pcaprm::apps::make_tx90_sah_checker(t, pcaprm::robots::self_collision::full,
+                                                       pcaprm::apps::grasp_options{}.narrow)) {}
     bool isValid(const ob::State* s) const override {
         ++calls_;
         const auto* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
