@@ -16,6 +16,7 @@ pcaprm_add_test(test_core SOURCES test_concepts.cpp test_pca.cpp test_regions.cp
                 test_apps.cpp test_output_files.cpp test_input_files.cpp LIBS pcaprm::core
                 CLI11::CLI11)
 pcaprm_add_test(test_planner SOURCES test_prm.cpp test_errors.cpp test_baselines.cpp test_composition.cpp
+                test_lazy_edges.cpp
                 LIBS pcaprm::core)
 # The statistical narrow-passage tests (tens of seconds): not part of the sanitizer run.
 pcaprm_add_test(test_narrow_passage SOURCES test_narrow_passage.cpp LIBS pcaprm::core)

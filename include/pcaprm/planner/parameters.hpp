@@ -25,6 +25,20 @@ enum class sample_source : unsigned { line = 1, vs = 2, ms = 4 };
 // Both are reported in every result (plan_result::samples, plan_result::attempts).
 enum class sample_counting { checks, attempts };
 
+// When an edge's segment is motion-checked:
+//  * eager:    when the edge is made (PRM-ADD), as the paper's PRM does; the components are
+//              those of free edges;
+//  * screened: PRM-ADD checks the edge at lazy_screen x resolution only (most colliding edges
+//              fail there, in a few checks) and makes it if that passes; the rest of the check
+//              waits until a candidate path needs the edge, as in Lazy PRM;
+//  * lazy:     PRM-ADD makes every edge unchecked (Lazy PRM, Bohlin and Kavraki 2000).
+// With screened and lazy edges, PRM-SOLVE checks the unchecked edges of the shortest path from
+// both ends inwards (at the final-path resolution when verify_factor > 1, which includes the
+// planning one), removes the first that fails and searches again. The components, and so
+// CONN-COMP(c_goal), S and the centres of M_S and G_S, count the unchecked edges (docs/paper.md,
+// "Lazy edges").
+enum class edge_evaluation { eager, screened, lazy };
+
 enum class delta_m_restart {
     query_distance, // paper: restart when delta_M > dist(pos(c_ini), pos(c_goal))
     goal_region,    // authors' code: restart when delta_M > delta_R
@@ -66,6 +80,8 @@ struct region_prm_parameters {
     // A found path is re-checked at resolution / verify_factor before it is returned; edges that
     // fail are removed and the search goes on (1 disables the extra check).
     double verify_factor = 10.0;
+    edge_evaluation edges = edge_evaluation::eager;
+    double lazy_screen = 4.0; // screened edges: the screen's step, in resolutions
     roadmap_parameters roadmap{};
     std::size_t max_dry_attempts = 10000; // consecutive attempts with no check: report a stall
 
@@ -84,6 +100,8 @@ struct region_prm_parameters {
             throw error(errc::non_positive_radius, "delta_G must be >= 0 (0: delta_R)");
         detail::require_positive(resolution, "motion resolution");
         detail::require_positive(verify_factor, "verify_factor");
+        detail::require_positive(lazy_screen, "lazy_screen");
+        if (!(lazy_screen >= 1.0)) throw error(errc::invalid_parameter, "lazy_screen must be >= 1");
         if (!(verify_factor >= 1.0))
             throw error(errc::invalid_parameter, "verify_factor must be >= 1");
         if (!std::isfinite(connect_query_probability) || !std::isfinite(goal_bias))

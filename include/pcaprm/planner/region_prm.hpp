@@ -82,6 +82,8 @@ public:
                   params.max_checks_per_motion),
           fine_(space, checker, params.resolution / params.verify_factor,
                 motion_subdivision::resolution, metric, params.max_checks_per_motion),
+          screen_(space, checker, params.resolution * params.lazy_screen, params.subdivision,
+                  metric, params.max_checks_per_motion),
           roadmap_(space, params.roadmap), delta_m_(params.delta_i) {}
     region_prm_context(const region_prm_context&) = delete; // the roadmap is not copyable
     region_prm_context& operator=(const region_prm_context&) = delete;
@@ -151,7 +153,7 @@ public:
                           "goal configuration is in collision", end_checks);
 
         init_ = roadmap_.add_vertex(init);
-        goal_ = roadmap_.add(goal, motion_);
+        goal_ = add(goal);
         const auto& prm = parameters();
         goal_pos_ = regions_->pos(goal);
         delta_m_max_ = prm.restart == delta_m_restart::query_distance
@@ -249,23 +251,75 @@ private:
     bool sample_and_solve(Strategy& strategy, const configuration& q, sample_source from,
                           result_type& r, Rng& rng) {
         ++free_;
-        const vertex v = roadmap_.add(q, motion_);
+        const vertex v = add(q);
         if ((parameters().connect_query_sources & static_cast<unsigned>(from)) != 0 &&
             parameters().connect_query_probability > 0.0 &&
             uniform01(rng) < parameters().connect_query_probability) {
-            roadmap_.connect(init_, v, motion_);
-            roadmap_.connect(goal_, v, motion_);
+            connect(init_, v);
+            connect(goal_, v);
         }
         const bool in_rs = (regions_->pos(q) - goal_pos_).norm() <= parameters().delta_r;
         strategy.observe(*this, q, in_rs && roadmap_.same_component(v, goal_));
         return try_solve(r);
     }
-    // PRM-SOLVE, then the path's edges re-checked at the fine resolution (once per edge);
-    // an edge that fails is removed and A* runs again on what is left.
+    [[nodiscard]] bool lazy() const noexcept {
+        return parameters().edges != edge_evaluation::eager;
+    }
+    // PRM-ADD and the direct start / goal attempts, with the edges of parameters().edges.
+    vertex add(const configuration& q) {
+        return with_edge_motion([&](auto& m) { return roadmap_.add(q, m); });
+    }
+    void connect(vertex u, vertex v) {
+        with_edge_motion([&](auto& m) { return roadmap_.connect(u, v, m); });
+    }
+    template <class F>
+    decltype(auto) with_edge_motion(F&& f) {
+        switch (parameters().edges) {
+        case edge_evaluation::screened: {
+            screened_motion<motion_type> screened{&screen_};
+            return f(screened);
+        }
+        case edge_evaluation::lazy: {
+            deferred_motion deferred;
+            return f(deferred);
+        }
+        case edge_evaluation::eager:
+            break;
+        }
+        return f(motion_);
+    }
+    // Lazy edges: checks the unchecked edges of `path`, alternately from the start and the goal
+    // end (OMPL's LazyPRM order), and removes the first that fails. At the final-path
+    // resolution when there is one (the edge is then verified too), else at the planning one.
+    bool check_lazy_edges(const std::vector<vertex>& path) {
+        const bool fine = parameters().verify_factor > 1.0;
+        std::size_t lo = 1, hi = path.size() - 1;
+        for (bool front = true; lo <= hi; front = !front) {
+            const std::size_t i = front ? lo++ : hi--;
+            const vertex u = path[i - 1], v = path[i];
+            auto& e = roadmap_.edge(u, v);
+            if (e.checked) continue;
+            if (!(fine ? fine_ : motion_).is_valid(roadmap_[u], roadmap_[v])) {
+                roadmap_.remove_edge(u, v);
+                ++lazy_rejected_edges_;
+                return false;
+            }
+            e.checked = true;
+            e.verified = fine;
+        }
+        return true;
+    }
+    // PRM-SOLVE (lazy edges of the path checked first), then the path's edges re-checked at the
+    // fine resolution (once per edge); an edge that fails is removed and A* runs again on what
+    // is left.
     bool try_solve(result_type& r) {
         while (roadmap_.same_component(init_, goal_)) {
             auto path = roadmap_.solve(init_, goal_);
             if (!path) return false;
+            if (lazy() && !check_lazy_edges(*path)) {
+                roadmap_.rebuild_components();
+                continue;
+            }
             bool valid = true;
             for (std::size_t i = 1; i < path->size(); ++i) {
                 const vertex u = (*path)[i - 1], v = (*path)[i];
@@ -298,10 +352,15 @@ private:
         r.free_samples = free_;
         r.nodes = roadmap_.num_vertices();
         r.edges = roadmap_.num_edges();
-        r.motion_checks = motion_.motions() + fine_.motions();
-        r.motion_config_checks = motion_.checks() + fine_.checks();
+        r.motion_checks = motion_.motions() + fine_.motions() + screen_.motions();
+        r.motion_config_checks = motion_.checks() + fine_.checks() + screen_.checks();
+        r.failed_motions =
+            motion_.failed_motions() + fine_.failed_motions() + screen_.failed_motions();
+        r.failed_motion_config_checks =
+            motion_.failed_checks() + fine_.failed_checks() + screen_.failed_checks();
         r.collision_checks = samples_ + r.motion_config_checks + end_checks;
         r.rejected_edges = rejected_edges_;
+        r.lazy_rejected_edges = lazy_rejected_edges_;
         if constexpr (requires(const Strategy& st) { st.set_size(); })
             r.pca_set_size = strategy.set_size();
         return r;
@@ -313,9 +372,12 @@ private:
     const region_prm_parameters* params_;
     std::size_t samples_ = 0, attempts_ = 0, free_ = 0;
     counted_checker<Checker> counted_;
-    discrete_motion_validator<Space, Checker, EdgeMetric> motion_;
-    discrete_motion_validator<Space, Checker, EdgeMetric> fine_; // final-path verification
-    std::size_t rejected_edges_ = 0;
+    using motion_type = discrete_motion_validator<Space, Checker, EdgeMetric>;
+    motion_type motion_;
+    motion_type fine_;   // final-path verification
+    motion_type screen_; // lazy edges' screen
+
+    std::size_t rejected_edges_ = 0, lazy_rejected_edges_ = 0;
     roadmap<Space, Index> roadmap_;
     vertex init_{}, goal_{};
     Eigen::VectorXd goal_pos_;

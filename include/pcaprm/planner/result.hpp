@@ -43,8 +43,11 @@ struct plan_result {
     std::size_t free_samples = 0; // of those, free ones added to the roadmap
     std::size_t nodes = 0;        // roadmap vertices (free samples + start + goal)
     std::size_t edges = 0;
-    std::size_t motion_checks = 0;        // segments validated
-    std::size_t motion_config_checks = 0; // configurations checked inside those segments
+    std::size_t motion_checks = 0;               // segments validated
+    std::size_t motion_config_checks = 0;        // configurations checked inside those segments
+    std::size_t failed_motions = 0;              // of the segments, those found in collision
+    std::size_t failed_motion_config_checks = 0; // the configurations checked on those
+    std::size_t lazy_rejected_edges = 0; // lazy edges: edges of candidate paths found in collision
     std::size_t collision_checks = 0; // all single-configuration checks (samples + motions + ends)
     std::size_t pca_set_size = 0;     // |S| at the end (PCA strategy)
     std::size_t rejected_edges = 0;   // edges removed by the final-path verification

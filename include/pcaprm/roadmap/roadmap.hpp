@@ -5,7 +5,8 @@
 //  * add(q, motion):  insert q, connect it to its k nearest neighbours (within max_edge_length)
 //                     whose straight segment is free; neighbours already in q's component are
 //                     skipped unless connect_same_component (saves motion checks; the paths of a
-//                     forest are shortcut afterwards if wanted);
+//                     forest are shortcut afterwards if wanted). With deferred_motion the edges
+//                     are lazy: unchecked, and the components count them (Lazy PRM);
 //  * same_component(u, v), component_members(v): the incremental components;
 //  * solve(u, v):     A* on the roadmap with the space's distance as admissible heuristic.
 #include <algorithm>
@@ -20,9 +21,9 @@
 #include <boost/pending/disjoint_sets.hpp>
 
 #include "../neighbors/neighbor_index.hpp"
-#include "roadmap_parameters.hpp"
 #include "../space/configuration_space.hpp"
 #include "../validity/motion_validator.hpp"
+#include "roadmap_parameters.hpp"
 
 namespace pcaprm {
 
@@ -35,6 +36,33 @@ struct roadmap_vertex {
 struct roadmap_edge {
     double length = 0.0;
     bool verified = false; // re-checked at the final-path resolution
+    bool checked = true;   // motion-checked at the planning resolution (false: a lazy edge)
+};
+
+// Lazy edges (roadmap_edge::checked false), to be checked when a path needs them
+// (edge_evaluation::lazy): add() and connect() with one of these make them.
+//  * deferred_motion: checks nothing (Lazy PRM);
+//  * screened_motion: a coarser validator screens the edge first (most colliding edges fail
+//    there in a few checks), and only edges that pass are made.
+struct deferred_motion {
+    static constexpr bool defers = true;
+    template <class Q>
+    [[nodiscard]] constexpr bool is_valid(const Q&, const Q&) const noexcept {
+        return true;
+    }
+};
+template <class Motion>
+struct screened_motion {
+    static constexpr bool defers = true;
+    Motion* screen;
+    template <class Q>
+    [[nodiscard]] bool is_valid(const Q& a, const Q& b) {
+        return screen->is_valid(a, b);
+    }
+};
+template <class M>
+inline constexpr bool defers_motion_v = requires {
+    requires M::defers;
 };
 
 template <configuration_space Space, neighbor_index<configuration_t<Space>> Index>
@@ -77,7 +105,8 @@ public:
             const auto u = static_cast<vertex>(n.id);
             if (!params_.connect_same_component && same_component(u, v)) continue;
             if (!motion.is_valid(graph_[u].q, q)) continue;
-            boost::add_edge(u, v, roadmap_edge{n.distance}, graph_);
+            boost::add_edge(u, v, roadmap_edge{n.distance, false, !defers_motion_v<Motion>},
+                            graph_);
             merge(u, v);
         }
         return v;
@@ -87,7 +116,10 @@ public:
     template <motion_validator<configuration> Motion>
     bool connect(vertex u, vertex v, Motion& motion) {
         if (same_component(u, v) || !motion.is_valid(graph_[u].q, graph_[v].q)) return false;
-        boost::add_edge(u, v, roadmap_edge{space_->distance(graph_[u].q, graph_[v].q)}, graph_);
+        boost::add_edge(u, v,
+                        roadmap_edge{space_->distance(graph_[u].q, graph_[v].q), false,
+                                     !defers_motion_v<Motion>},
+                        graph_);
         merge(u, v);
         return true;
     }

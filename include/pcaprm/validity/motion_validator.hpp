@@ -115,11 +115,17 @@ public:
         ++motions_;
         const auto n = motion_parts(metric_(*space_, a, b), resolution_, mode_, max_checks_);
         const double inv = n > 0 ? 1.0 / static_cast<double>(n) : 0.0;
-        return for_each_bisection_index(n, [&](std::uint64_t i) {
+        const std::size_t before = checks_;
+        const bool free = for_each_bisection_index(n, [&](std::uint64_t i) {
             ++checks_;
             scratch_ = space_->interpolate(a, b, static_cast<double>(i) * inv);
             return static_cast<bool>(checker_->is_valid(scratch_));
         });
+        if (!free) {
+            ++failed_motions_;
+            failed_checks_ += checks_ - before;
+        }
+        return free;
     }
 
     [[nodiscard]] double resolution() const noexcept { return resolution_; }
@@ -127,6 +133,9 @@ public:
     [[nodiscard]] std::size_t motions() const noexcept { return motions_; }
     // Configurations checked while validating motions.
     [[nodiscard]] std::size_t checks() const noexcept { return checks_; }
+    // Of those, the motions found in collision and the checks spent on them.
+    [[nodiscard]] std::size_t failed_motions() const noexcept { return failed_motions_; }
+    [[nodiscard]] std::size_t failed_checks() const noexcept { return failed_checks_; }
 
 private:
     const Space* space_;
@@ -135,7 +144,7 @@ private:
     motion_subdivision mode_;
     Metric metric_;
     std::uint64_t max_checks_;
-    std::size_t motions_ = 0, checks_ = 0;
+    std::size_t motions_ = 0, checks_ = 0, failed_motions_ = 0, failed_checks_ = 0;
     configuration scratch_;
 };
 
