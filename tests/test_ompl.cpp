@@ -233,7 +233,7 @@ TEST_CASE("RegionPRM: an OMPL parameter for every registry key of region_prm_par
         if (e.info.key != "resolution") expected.insert(std::string(e.info.key)); // OMPL's own
     });
     CHECK(std::set<std::string>(declared.begin(), declared.end()) == expected);
-    CHECK(expected.size() == 17);
+    CHECK(expected.size() == 19);
     // The registry's parsing and words: 1e1 is an integer, 1.5 is not; the old value stays.
     CHECK(planner->params().setParam("k_vs", "1e1"));
     CHECK(planner->parameters().k_vs == 10);
@@ -246,6 +246,9 @@ TEST_CASE("RegionPRM: an OMPL parameter for every registry key of region_prm_par
     CHECK_FALSE(planner->params().setParam("restart", "sometimes"));
     CHECK(planner->params().setParam("count_free_vs", "true"));
     CHECK(planner->parameters().count_free_vs);
+    CHECK(planner->params().setParam("edges", "screened")); // issue 18: OMPL's users get it too
+    CHECK(planner->parameters().edges == pcaprm::edge_evaluation::screened);
+    CHECK_FALSE(planner->params().setParam("lazy_screen", "0.5"));
     // validate() too: k_VS and k_MS not both 0.
     CHECK(planner->params().setParam("k_ms", "0"));
     CHECK_FALSE(planner->params().setParam("k_vs", "0"));

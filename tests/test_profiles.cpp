@@ -90,6 +90,7 @@ TEST_CASE("profiles: names round-trip, the table holds the sources' values") {
         CHECK(o.prm.connect_query_probability == 0.0);
         CHECK(o.prm.resolution == 0.005);
         CHECK(o.prm.verify_factor == 10.0);
+        CHECK(o.prm.edges == pcaprm::edge_evaluation::eager); // the paper's PRM
         CHECK(o.metric == edge_metric::controls);
         CHECK(o.level == self_collision::full);
     }
@@ -98,6 +99,8 @@ TEST_CASE("profiles: names round-trip, the table holds the sources' values") {
     CHECK(s.baseline == pcaprm::baseline_region::component_ball);
     CHECK(s.prm.budget == pcaprm::sample_counting::checks);
     CHECK(s.prm.subdivision == pcaprm::motion_subdivision::resolution);
+    CHECK(s.prm.edges == pcaprm::edge_evaluation::screened); // docs/paper.md, 1b
+    CHECK(s.prm.lazy_screen == 4.0);
     // strict on yellow-can: no line samples or direct attempts, 40 neighbours, M_S hands near
     // the centre's; on t-object the general rows (20 neighbours, line samples).
     CHECK(s.prm.interpolated_samples == 0);
@@ -122,6 +125,7 @@ TEST_CASE("profiles: names round-trip, the table holds the sources' values") {
     CHECK(kyc.prm.count_free_ms);
     CHECK(kyc.prm.resolution == 0.5);
     CHECK(kyc.prm.verify_factor == 1.0);
+    CHECK(kyc.prm.edges == pcaprm::edge_evaluation::eager);
     CHECK(kyc.prm.subdivision == pcaprm::motion_subdivision::power_of_two);
     CHECK(kyc.metric == edge_metric::joint_radians);
     CHECK(kyc.prm.budget == pcaprm::sample_counting::attempts);
@@ -311,6 +315,13 @@ TEST_CASE("registry: one rule for integers (10 and 1e1 alike, 1.5 refused), numb
                          pcaprm::error);
     CHECK_THROWS_WITH_AS(apply_setting("verify_factor=0.5", o),
                          doctest::Contains("'0.5' is not a finite number >= 1"), pcaprm::error);
+    CHECK_THROWS_WITH_AS(apply_setting("lazy_screen=0.5", o),
+                         doctest::Contains("'0.5' is not a finite number >= 1"), pcaprm::error);
+    CHECK_THROWS_WITH_AS(apply_setting("edges=sometimes", o),
+                         doctest::Contains("'sometimes' is not eager, screened or lazy"),
+                         pcaprm::error);
+    apply_setting("edges=lazy", o);
+    CHECK(o.prm.edges == pcaprm::edge_evaluation::lazy);
     CHECK_THROWS_WITH_AS(apply_setting("pca_window=1", o),
                          doctest::Contains("'1' is not 0 (no forgetting) or an integer in [2, "),
                          pcaprm::error);
@@ -354,7 +365,7 @@ TEST_CASE("registry: an entry applies to the options types that have its member"
                                             "bridge_sigma_arm", "bridge_sigma_hand",
                                             "self_collision_redraws", "growth_hand_half_range",
                                             "narrow_phase", "metric"});
-    CHECK(prm_only.size() == 18);
+    CHECK(prm_only.size() == 20);
     CHECK_FALSE(prm_only.count("half_width_sigmas"));
     CHECK(prm_only.count("neighbours"));
     CHECK_THROWS_WITH_AS(apply_setting("metric=controls", r),

@@ -6,12 +6,13 @@
 // renamed copy of a task file plans with the same options.
 //
 //  * strict (default): pcaprm at its best measured settings, strict edge checking (0.005 control
-//    units, re-check at 1/10), baselines per eq. 7 (docs/benchmarks.md has the measurements);
+//    units, re-check at 1/10), screened edges (checked at 0.02 when made, in full on a candidate
+//    path), baselines per eq. 7 (docs/benchmarks.md has the measurements);
 //  * paper: the values the paper's text gives (delta_R 150 mm, delta_I 50 mm, k_VS 10, k_MS 1,
 //    40,000 samples, delta_M restart at dist(pos(c_ini), pos(c_goal)), Gaussian / bridge in
 //    G_S(delta_I) of eq. 7, Hsu's midpoint bridge), nothing the text does not describe (no
-//    init-goal line samples, no direct start/goal attempts), strict edge checking; the PCA box
-//    stays +-3 sigma (docs/paper.md: +-1.5 sigma cannot grow along a passage);
+//    init-goal line samples, no direct start/goal attempts), strict eager edge checking; the PCA
+//    box stays +-3 sigma (docs/paper.md: +-1.5 sigma cannot grow along a passage);
 //  * kautham-2013: the authors' setup: the per-task values of their 2013 demo files (Kautham,
 //    demos/IOC_demos/HandArmPRMPCA_AURO2013, commit c226b33d; see docs/paper.md; in the task
 //    files' planner.profiles), their local
@@ -96,6 +97,8 @@ inline const std::vector<profile_row> grasp_profile_table{
       "restart=query_distance",
       "resolution=0.005",
       "verify_factor=10",
+      "edges=screened",
+      "lazy_screen=4",
       "subdivision=resolution",
       "metric=controls",
       "budget=checks",
@@ -121,6 +124,7 @@ inline const std::vector<profile_row> grasp_profile_table{
       "restart=query_distance",
       "resolution=0.005",
       "verify_factor=10",
+      "edges=eager",
       "subdivision=resolution",
       "metric=controls",
       "budget=checks",
@@ -146,6 +150,7 @@ inline const std::vector<profile_row> grasp_profile_table{
       "restart=goal_region",
       "resolution=0.5",
       "verify_factor=1",
+      "edges=eager",
       "subdivision=power_of_two",
       "metric=joint_radians",
       "budget=attempts",

@@ -120,6 +120,7 @@ inline constexpr std::array<std::string_view, 3> baseline_names{"component_ball"
 inline constexpr std::array<std::string_view, 2> metric_names{"controls", "joint_radians"};
 inline constexpr std::array<std::string_view, 2> region_space_names{"joint", "tip"};
 inline constexpr std::array<std::string_view, 2> narrow_phase_names{"fcl", "analytic"};
+inline constexpr std::array<std::string_view, 3> edge_evaluation_names{"eager", "screened", "lazy"};
 
 // The hand-arm configuration: 6 arm controls, then 5 hand controls (robots::tx90_sah's
 // arm_dimension and hand_dimension; apps/grasp_profiles.hpp asserts they agree).
@@ -245,6 +246,18 @@ inline constexpr auto settings_registry = [] {
                  .range = at_least(1),
                  .doc = "a found path is re-checked at resolution / verify_factor (1: not)"},
                 PCAPRM_SETTING_MEMBER(prm.verify_factor)},
+        setting{{.key = "edges",
+                 .type = setting_type::named,
+                 .names = edge_evaluation_names,
+                 .doc = "when an edge is motion-checked: when made (eager, the paper's PRM), "
+                        "screened at lazy_screen x resolution then finished on a candidate path, "
+                        "or only on a candidate path (lazy)"},
+                PCAPRM_SETTING_MEMBER(prm.edges)},
+        setting{{.key = "lazy_screen",
+                 .range = at_least(1),
+                 .unit = "resolutions",
+                 .doc = "screened edges: the step of the check when an edge is made"},
+                PCAPRM_SETTING_MEMBER(prm.lazy_screen)},
         setting{{.key = "half_width_sigmas",
                  .range = positive(),
                  .unit = "standard deviations",
@@ -313,9 +326,9 @@ inline constexpr auto settings_registry = [] {
         setting{{.key = "narrow_phase",
                  .type = setting_type::named,
                  .names = narrow_phase_names,
-                 .doc = "the planner's pair tests: analytic (collision/narrow_phase.hpp; FCL for "
-                        "what it leaves undecided) or FCL only; the strict re-check of a path "
-                        "always uses FCL"},
+                 .doc = "the planner's pair tests: analytic (collision/narrow_phase.hpp, a "
+                        "mesh's bounding box first; FCL for what it leaves undecided) or FCL "
+                        "only; the strict re-check of a path always uses FCL"},
                 PCAPRM_SETTING_MEMBER(narrow)},
         setting{{.key = "metric",
                  .type = setting_type::named,
