@@ -1,13 +1,14 @@
 // Micro-benchmarks of the whole-robot check of a URDF robot: the Panda (11 collision meshes,
-// 21 checked self pairs) in MotionBenchMaker scenes (data/examples/panda-*.json), FCL exact
-// narrow phase. Part of bench_micro (its main is in micro.cpp).
+// 21 checked self pairs) in MotionBenchMaker scenes (data/examples/panda-*.json), with FCL's narrow
+// phase alone (/0) and with the analytic one (/1: a mesh's bounding box first, FCL for what
+// overlaps; the planners' default). Part of bench_micro (its main is in micro.cpp).
 //
 //   bench_micro --benchmark_filter=Panda --benchmark_repetitions=5
 //
 // Configurations: per scene, 500 evenly spaced on the straight line start -> goal (where a
 // planner's first edge checks go) and 500 uniform in the joint limits (fixed seed), visited in a
 // fixed shuffled order, so every run measures the same inputs. Counters: the share of colliding
-// configurations, and the time per check.
+// configurations, FCL's calls per check, and the time per check.
 #include <benchmark/benchmark.h>
 
 #include <pcaprm/apps/robot_planning.hpp>
@@ -57,7 +58,10 @@ const panda_case& panda_scene(std::size_t i) {
 
 void BM_PandaCheck(benchmark::State& state) {
     const auto& c = panda_scene(static_cast<std::size_t>(state.range(0)));
-    auto checker = pcaprm::apps::make_robot_task_checker(c.task);
+    // range(1): the narrow phase, 0 FCL only, 1 analytic (a mesh's bounding box first).
+    auto checker = pcaprm::apps::make_robot_task_checker(
+        c.task, state.range(1) ? pcaprm::collision::narrow_phase::analytic
+                               : pcaprm::collision::narrow_phase::fcl);
     std::size_t k = 0, colliding = 0, n = 0;
     for (auto _ : state) {
         const bool ok = checker.is_valid(c.configurations[k]);
@@ -67,9 +71,11 @@ void BM_PandaCheck(benchmark::State& state) {
         k = (k + 1) % c.configurations.size();
     }
     state.counters["colliding"] = static_cast<double>(colliding) / static_cast<double>(n);
-    state.SetLabel(panda_scenes[state.range(0)]);
+    state.counters["fcl_calls"] = static_cast<double>(checker.fcl_calls()) / static_cast<double>(n);
+    state.SetLabel(std::string(panda_scenes[state.range(0)]) +
+                   (state.range(1) ? " analytic" : " fcl"));
 }
-BENCHMARK(BM_PandaCheck)->Arg(0)->Arg(1);
+BENCHMARK(BM_PandaCheck)->ArgsProduct({{0, 1}, {0, 1}});
 
 // The same configurations, FK only (the kinematics' share of a check).
 void BM_PandaFk(benchmark::State& state) {

@@ -128,7 +128,7 @@ int main(int argc, char** argv) {
         for (const auto& s : all)
             apply_setting(s, opt);
         opt.prm.validate();
-        checker.emplace(make_robot_task_checker(task));
+        checker.emplace(make_robot_task_checker(task, opt.narrow));
         for (const auto& [what, q] : {std::pair{"init", task.init}, std::pair{"goal", task.goal}}) {
             if (checker->is_valid(q)) continue;
             const auto c = checker->closest(q);

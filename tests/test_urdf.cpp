@@ -386,6 +386,71 @@ TEST_CASE("urdf: the FCL checker of the Panda: ready is free, a folded arm hits 
     CHECK(hit.distance <= 0.0);
 }
 
+TEST_CASE("urdf: a Panda mesh's bounding capsule holds every vertex, no larger than its box's") {
+    const auto p = panda();
+    const auto volume = [](const collision::fcl_detail::placed& s) {
+        return s.r * s.r * (2.0 * s.half + 4.0 / 3.0 * s.r);
+    };
+    int tighter = 0;
+    for (const auto& b : p.collision_bodies()) {
+        if (b.shape.kind != collision::shape_kind::mesh) continue;
+        CAPTURE(b.shape.name);
+        collision::fcl_detail::placed box_only, fitted;
+        for (auto* s : {&box_only, &fitted}) {
+            s->kind = b.shape.kind;
+            s->size = b.shape.size;
+            s->offset = b.shape.offset;
+            s->init_bounds();
+        }
+        fitted.fit_mesh_capsule(b.shape.mesh->vertices);
+        CHECK(volume(fitted) <= volume(box_only));
+        tighter += volume(fitted) < 0.8 * volume(box_only);
+        // In the shape's frame (tf identity): every vertex within r of the segment.
+        fitted.update_bounds();
+        for (const auto& v : b.shape.mesh->vertices)
+            REQUIRE(collision::narrow::segment_distance2(v, v, fitted.p0, fitted.p1) <=
+                    fitted.r * fitted.r);
+    }
+    CHECK(tighter >= 8); // of 11: the links are rounder than their boxes
+}
+
+TEST_CASE("urdf: the analytic narrow phase gives the Panda FCL's verdicts with fewer FCL calls") {
+    const auto p = panda();
+    // A table, a post, a ball and a shelf board around the arm (MotionBenchMaker's primitives).
+    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+    std::vector<collision::primitive> scene;
+    t.translation() = Eigen::Vector3d(0.55, 0.0, 0.2);
+    scene.push_back(collision::primitive::box(Eigen::Vector3d(0.4, 0.8, 0.05), t, "table"));
+    t.translation() = Eigen::Vector3d(0.0, 0.45, 0.4);
+    scene.push_back(collision::primitive::cylinder(0.05, 0.8, t, "post"));
+    scene.push_back(collision::primitive::sphere(0.1, Eigen::Vector3d(0.3, -0.35, 0.6), "ball"));
+    t = Eigen::Isometry3d(Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()));
+    t.translation() = Eigen::Vector3d(-0.2, -0.4, 0.7);
+    scene.push_back(collision::primitive::box(Eigen::Vector3d(0.3, 0.5, 0.02), t, "board"));
+    auto reference = collision::make_robot_checker(p, scene);
+    auto analytic = collision::make_robot_checker(p, scene);
+    analytic.set_narrow_phase(collision::narrow_phase::analytic);
+    std::mt19937_64 rng(23);
+    const Eigen::VectorXd ready = p.named_state("ready");
+    int disagreements = 0, colliding = 0;
+    const int n = 6000;
+    for (int k = 0; k < n; ++k) {
+        // Uniform in the limits, and along segments from "ready" (the close calls of an edge).
+        Eigen::VectorXd q = random_in(p, rng);
+        if (k % 2) q = ready + std::uniform_real_distribution<double>(0, 1)(rng) * (q - ready);
+        const bool a = reference.is_valid(q), b = analytic.is_valid(q);
+        disagreements += a != b;
+        colliding += !a;
+    }
+    MESSAGE("Panda, 4 primitives: ", colliding, "/", n, " colliding; FCL calls ",
+            reference.fcl_calls(), " (fcl) against ", analytic.fcl_calls(), " (analytic)");
+    CHECK(disagreements == 0);
+    CHECK(colliding > n / 10);
+    CHECK(colliding < n * 9 / 10);
+    CHECK(static_cast<double>(analytic.fcl_calls()) <
+          0.8 * static_cast<double>(reference.fcl_calls()));
+}
+
 TEST_CASE("urdf: the tip Jacobian equals finite differences (revolute, prismatic, mimic)") {
     urdf_robot_options o;
     o.urdf = data_dir / "mixed_joints.urdf";

@@ -54,6 +54,9 @@ struct robot_plan_options {
     double joint_bridge_sigma = 0.05;
     region_space region_kind = region_space::joint; // setting "regions"
     double lift_perturbation = 0.1; // rad: tip lift's start around the centre configuration
+    // The planner's pair tests (setting narrow_phase): analytic tests a mesh's bounding box
+    // first and leaves the rest to FCL, so a mesh robot gets FCL's verdicts, sooner.
+    collision::narrow_phase narrow = collision::narrow_phase::analytic;
 
     // The defaults of one region space, in one place:
     //  joint: delta_R 1.0 rad, delta_I 0.3 rad (a 7-D ball of 0.3 rad holds the MotionBenchMaker
@@ -83,9 +86,14 @@ struct robot_plan_options {
 
 using robot_checker = collision::fcl_checker<robots::urdf_robot>;
 
-// The FCL checker of the task's robot in its scene (every self pair of the robot).
-[[nodiscard]] inline robot_checker make_robot_task_checker(const robot_task& t) {
-    return collision::make_robot_checker(*t.robot, tasks::scene_primitives(t.obstacles));
+// The FCL checker of the task's robot in its scene (every self pair of the robot), with the
+// given narrow phase (verify_robot_path's: FCL's).
+[[nodiscard]] inline robot_checker
+make_robot_task_checker(const robot_task& t,
+                        collision::narrow_phase narrow = collision::narrow_phase::analytic) {
+    auto c = collision::make_robot_checker(*t.robot, tasks::scene_primitives(t.obstacles));
+    c.set_narrow_phase(narrow);
+    return c;
 }
 
 [[nodiscard]] inline box_space<> robot_space(const robots::urdf_robot& r) {
@@ -123,7 +131,7 @@ plan_robot(Checker& checker, const robot_task& t, sampler_kind kind, Rng& rng,
 [[nodiscard]] inline path_verification verify_robot_path(const robot_task& t,
                                                          const std::vector<Eigen::VectorXd>& path,
                                                          double resolution) {
-    auto checker = make_robot_task_checker(t);
+    auto checker = make_robot_task_checker(t, collision::narrow_phase::fcl);
     return verify_path(robot_space(*t.robot), checker, path, resolution);
 }
 

@@ -125,6 +125,8 @@ struct placed {
     Eigen::Vector3d p0 = Eigen::Vector3d::Zero(), p1 = Eigen::Vector3d::Zero();
     double r = 0.0;
     Eigen::Vector3d offset = Eigen::Vector3d::Zero(); // a mesh's bounds centre (local)
+    // A mesh: its local bounding box in the world (size `size`), the analytic filter's solid.
+    Eigen::Isometry3d box_tf = Eigen::Isometry3d::Identity();
     // Local bounding capsule: half-segment along local axis `axis`, radius r (set once).
     int axis = 2;
     double half = 0.0;
@@ -157,6 +159,41 @@ struct placed {
         }
     }
 
+    // A mesh: a capsule around its vertices through the box's centre along one of its axes,
+    // with the radius of the farthest vertex from that axis and the half-length the farthest
+    // along it needs; the axis of the smallest volume, if it is smaller than the box's capsule.
+    // The capsule is convex, so it holds the triangles too.
+    void fit_mesh_capsule(const std::vector<Eigen::Vector3d>& vertices) noexcept {
+        if (vertices.empty()) return;
+        const auto volume = [](double rad, double h) {
+            return rad * rad * (2.0 * h + 4.0 / 3.0 * rad);
+        };
+        double best = volume(r, half);
+        for (int k = 0; k < 3; ++k) {
+            double r2 = 0.0;
+            for (const auto& v : vertices) {
+                Eigen::Vector3d d = v - offset;
+                d(k) = 0.0;
+                r2 = std::max(r2, d.squaredNorm());
+            }
+            const double fr = std::sqrt(r2) * (1.0 + 1e-12) + 1e-12; // rounding: stay outside
+            double fh = 0.0;
+            for (const auto& v : vertices) {
+                Eigen::Vector3d d = v - offset;
+                const double t = std::abs(d(k));
+                d(k) = 0.0;
+                fh = std::max(fh, t - std::sqrt(std::max(0.0, fr * fr - d.squaredNorm())));
+            }
+            fh = fh * (1.0 + 1e-12) + 1e-12;
+            if (volume(fr, fh) < best) {
+                best = volume(fr, fh);
+                axis = k;
+                r = fr;
+                half = fh;
+            }
+        }
+    }
+
     void update_bounds() noexcept {
         const Eigen::Matrix3d& R = tf.linear();
         const Eigen::Vector3d c = kind == shape_kind::mesh ? tf * offset : tf.translation();
@@ -185,6 +222,10 @@ struct placed {
         const Eigen::Vector3d d = R.col(axis) * half;
         p0 = c - d;
         p1 = c + d;
+        if (kind == shape_kind::mesh) {
+            box_tf.linear() = R;
+            box_tf.translation() = c;
+        }
     }
 };
 
@@ -571,6 +612,7 @@ private:
         s.size = p.size;
         s.offset = p.offset;
         s.init_bounds();
+        if (p.kind == shape_kind::mesh && p.mesh) s.fit_mesh_capsule(p.mesh->vertices);
         return s;
     }
 
@@ -604,8 +646,13 @@ private:
     [[nodiscard]] bool collides(const fcl_detail::placed& a, const fcl_detail::placed& b) {
         if (!fcl_detail::may_touch(a, b)) return false;
         if (narrow_ == narrow_phase::analytic) {
-            const auto v = narrow::intersect({a.kind, a.size, a.tf}, {b.kind, b.size, b.tf});
-            if (v != narrow::verdict::undecided) return v == narrow::verdict::touching;
+            // A mesh is tested as its bounding box first: apart means apart; else FCL decides.
+            const bool ma = a.kind == shape_kind::mesh, mb = b.kind == shape_kind::mesh;
+            const auto v =
+                narrow::intersect({ma ? shape_kind::box : a.kind, a.size, ma ? a.box_tf : a.tf},
+                                  {mb ? shape_kind::box : b.kind, b.size, mb ? b.box_tf : b.tf});
+            if (v == narrow::verdict::apart) return false;
+            if (v == narrow::verdict::touching && !ma && !mb) return true;
         }
         ++fcl_calls_;
         result_.clear();
