@@ -41,25 +41,13 @@
 
 #include <unistd.h>
 
+#include "seeds.hpp"
+
 namespace bench {
 
 using clock_type = std::chrono::steady_clock;
 
-// ---------------------------------------------------------------------------------------------
-// Seeds
-
-[[nodiscard]] constexpr std::uint64_t splitmix64(std::uint64_t x) noexcept {
-    x += 0x9E3779B97F4A7C15ULL;
-    x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-    return x ^ (x >> 31);
-}
-
-// The seed of run `run` (0-based) under --seed `base`. The same run index gets the same seed for
-// every task, sampler and grid cell (common random numbers across the compared configurations).
-[[nodiscard]] constexpr std::uint64_t run_seed(std::uint64_t base, std::size_t run) noexcept {
-    return splitmix64(splitmix64(base) ^ (0xD1B54A32D192ED03ULL * (run + 1)));
-}
+// Seeds: splitmix64 and run_seed are in seeds.hpp.
 
 // log's properties are written from this list. f(name, value, ompl) with `ompl` the property name
 // in the OMPL benchmark log (nullptr: not in the log). R is record or const record.

@@ -5,10 +5,10 @@
 // compile against an older include/ too (docs/benchmarks.md, "The exact check, cheaper"):
 //
 //   git -C REPO archive 050b7a1 include | tar -x -C old
-//   g++ -std=c++20 -O3 -DNDEBUG -I old/include -I /usr/include/eigen3 \
-//       benchmarks/check_side_by_side.cpp -o before -lfcl -lccd
-//   g++ -std=c++20 -O3 -DNDEBUG -DNEW -I include -I /usr/include/eigen3 \
-//       benchmarks/check_side_by_side.cpp -o after -lfcl -lccd
+//   g++ -std=c++20 -O3 -DNDEBUG -I old/include -I /usr/include/eigen3
+//       benchmarks/check_side_by_side.cpp -o before -lfcl -lccd        (one command)
+//   g++ -std=c++20 -O3 -DNDEBUG -DNEW -I include -I /usr/include/eigen3
+//       benchmarks/check_side_by_side.cpp -o after -lfcl -lccd         (one command)
 //   export PCAPRM_DATA_DIR=$PWD/data
 //   for i in 1 2 3; do ./before; ./after 0; ./after 1; done   # after: 0 fcl, 1 analytic
 #include <algorithm>
@@ -22,21 +22,11 @@
 #include <random>
 #include <string>
 #include <vector>
+
+#include "seeds.hpp"
 using namespace pcaprm;
 using clk = std::chrono::steady_clock;
-static std::uint64_t sm(std::uint64_t x) {
-    x += 0x9E3779B97F4A7C15ULL;
-    x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-    return x ^ (x >> 31);
-}
-static std::uint64_t run_seed(std::uint64_t b, std::size_t r) {
-    return sm(sm(b) ^ (0xD1B54A32D192ED03ULL * (r + 1)));
-}
-static double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
+using bench::run_seed;
 int main(int argc, char** argv) {
     const int narrow = argc > 1 ? std::atoi(argv[1]) : 0;
     const int runs = argc > 2 ? std::atoi(argv[2]) : 72;
@@ -75,7 +65,7 @@ int main(int argc, char** argv) {
                                (100.0 * set.size()));
                 if (f == 12345) std::printf("!");
             }
-            std::printf(" %.0f", median(reps));
+            std::printf(" %.0f", bench::median_of(reps));
         }
         if (std::string(name) == "t-object-three-cans") {
             std::printf("\n");
@@ -101,6 +91,6 @@ int main(int argc, char** argv) {
             checks += res.collision_checks;
         }
         std::printf(" | plan median %.4f s, %zu/%d solved, %zu verified, samples %zu, checks %zu\n",
-                    median(times), solved, runs, verified, samples, checks);
+                    bench::median_of(times), solved, runs, verified, samples, checks);
     }
 }

@@ -22,21 +22,11 @@
 #include <random>
 #include <string>
 #include <vector>
+
+#include "seeds.hpp"
 using namespace pcaprm;
 using clk = std::chrono::steady_clock;
-static std::uint64_t sm(std::uint64_t x) {
-    x += 0x9E3779B97F4A7C15ULL;
-    x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-    return x ^ (x >> 31);
-}
-static std::uint64_t run_seed(std::uint64_t b, std::size_t r) {
-    return sm(sm(b) ^ (0xD1B54A32D192ED03ULL * (r + 1)));
-}
-static double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
+using bench::run_seed;
 int main(int argc, char** argv) {
     const int mode = argc > 1 ? std::atoi(argv[1]) : 0;
     const int runs = argc > 2 ? std::atoi(argv[2]) : 72;
@@ -96,7 +86,7 @@ int main(int argc, char** argv) {
         std::printf("%s mode %d: median %.4f s, %zu/%d solved, %zu verified; median checks %.0f; "
                     "mean: samples %.0f, motions %.0f (failed %.0f), motion checks %.0f (in failed "
                     "%.0f), lazy rej %.1f, fine rej %.1f, nodes %.0f edges %.0f S %.0f\n",
-                    name, mode, median(times), solved, runs, verified, median(checks), samples / n,
+                    name, mode, bench::median_of(times), solved, runs, verified, bench::median_of(checks), samples / n,
                     motions / n, fmot / n, mconf / n, fconf / n, lrej / n, rej / n, nodes / n,
                     edges / n, pcs / n);
     }

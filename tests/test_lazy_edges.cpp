@@ -15,18 +15,7 @@
 using namespace pcaprm;
 
 namespace {
-// Every waypoint and segment of a path free at `resolution`.
-template <class Space, class Checker>
-bool segments_free(const Space& space, Checker& checker,
-                   const std::vector<typename Space::configuration>& path, double resolution) {
-    if (path.empty()) return false;
-    for (const auto& q : path)
-        if (!checker.is_valid(q)) return false;
-    discrete_motion_validator mv(space, checker, resolution);
-    for (std::size_t i = 1; i < path.size(); ++i)
-        if (!mv.is_valid(path[i - 1], path[i])) return false;
-    return true;
-}
+using pcaprm_test::path_free;
 
 constexpr int slot_dim = 6;
 using slot_q = Eigen::Matrix<double, slot_dim, 1>;
@@ -107,7 +96,7 @@ TEST_CASE("lazy and screened edges: every returned path re-verifies at 10x finer
                 CHECK(r.path.front() == world.start());
                 CHECK(r.path.back() == world.goal());
                 auto checker = world;
-                CHECK(segments_free(space, checker, r.path, p.resolution / 10.0));
+                CHECK(path_free(space, checker, r.path, p.resolution / 10.0));
             }
         };
         check(pca_sampling<slot_dim>{});

@@ -18,18 +18,7 @@ struct free_everywhere {
 };
 using pcaprm_test::wall_with_gap;
 
-// Re-check a path's segments at `resolution` (the issue asks for 10x finer than planning).
-template <class Space, class Checker>
-bool path_valid(const Space& space, Checker& checker,
-                const std::vector<typename Space::configuration>& path, double resolution) {
-    if (path.empty()) return false;
-    for (const auto& q : path)
-        if (!checker.is_valid(q)) return false;
-    discrete_motion_validator mv(space, checker, resolution);
-    for (std::size_t i = 1; i < path.size(); ++i)
-        if (!mv.is_valid(path[i - 1], path[i])) return false;
-    return true;
-}
+using pcaprm_test::path_free;
 } // namespace
 
 TEST_CASE("roadmap: PRM-ADD connects free neighbours, components merge, A* finds the path") {
@@ -53,7 +42,7 @@ TEST_CASE("roadmap: PRM-ADD connects free neighbours, components merge, A* finds
     const auto path = std::optional(rm.configurations(*vertices));
     CHECK(path->front() == Q2(0.2, 0.2));
     CHECK(path->back() == Q2(0.8, 0.2));
-    CHECK(path_valid(space, world, *path, 0.0005));
+    CHECK(path_free(space, world, *path, 0.0005));
 }
 
 TEST_CASE("planner: a free world is solved by the direct segment, with zero samples") {
@@ -90,7 +79,7 @@ TEST_CASE("every path returned re-verifies at 10x finer resolution, for every sa
             CHECK(r.path.front() == world.start());
             CHECK(r.path.back() == world.goal());
             auto checker = world;
-            CHECK(path_valid(space, checker, r.path, p.resolution / 10.0));
+            CHECK(path_free(space, checker, r.path, p.resolution / 10.0));
             CHECK(r.collision_checks >= r.samples + r.motion_config_checks);
             CHECK(r.nodes == r.free_samples + 2);
         }
