@@ -158,10 +158,23 @@ add_test(NAME layering_scene_files_need_no_planner_or_fcl
 set_tests_properties(layering_scene_files_need_no_planner_or_fcl PROPERTIES PASS_REGULAR_EXPRESSION "layering-ok")
 
 # No pcaprm namespace hides another: with every pcaprm namespace opened, `ompl::`, urdfdom's
-# `urdf::` and pcaprm's `detail::` still resolve (tests/compile_ok/namespaces.cpp).
+# `urdf::` and pcaprm's `detail::` still resolve (tests/compile_ok/namespaces.cpp). With the
+# planner instances declared extern (PCAPRM_SEPARATE_COMPILATION) the names are the same and the
+# check takes 33 s instead of 88 s.
 if(TARGET pcaprm::ompl AND TARGET pcaprm::urdf AND PCAPRM_WITH_FCL)
   add_test(NAME namespaces_hide_nothing
            COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -I${PROJECT_SOURCE_DIR}/include
                    -isystem ${_eigen_inc} -isystem ${OMPL_INCLUDE_DIRS} -DPCAPRM_DATA_DIR="x"
+                   -DPCAPRM_SEPARATE_COMPILATION
                    ${CMAKE_CURRENT_SOURCE_DIR}/compile_ok/namespaces.cpp)
 endif()
+
+# The longest tests here (30-90 s each on 2 cores: a compile, the package builds, the
+# statistical narrow-passage tests) start first (once their fixtures are done), so `ctest -j2` on
+# a fresh build (no cost data yet) does not end with one of them running alone.
+foreach(_long namespaces_hide_nothing package_components package_component_urdf
+        test_narrow_passage)
+  if(TEST ${_long})
+    set_tests_properties(${_long} PROPERTIES COST 1000)
+  endif()
+endforeach()
