@@ -174,6 +174,11 @@ TEST_CASE("lazy_screen below 1 or not finite is refused by name") {
     p.lazy_screen = std::numeric_limits<double>::infinity();
     CHECK_THROWS_WITH_AS(p.validate(), doctest::Contains("lazy_screen must be a finite number"),
                          pcaprm::error);
+    p.resolution = 10.0;
+    p.lazy_screen = 1e308; // finite, but the screen's step 1e308 x 10 is not
+    CHECK_THROWS_WITH_AS(p.validate(), doctest::Contains("lazy_screen x resolution"),
+                         pcaprm::error);
     p.lazy_screen = 1.0;
     CHECK_NOTHROW(p.validate());
+    p.resolution = 0.01;
 }

@@ -102,6 +102,9 @@ struct region_prm_parameters {
         detail::require_positive(verify_factor, "verify_factor");
         detail::require_positive(lazy_screen, "lazy_screen");
         if (!(lazy_screen >= 1.0)) throw error(errc::invalid_parameter, "lazy_screen must be >= 1");
+        if (!std::isfinite(lazy_screen * resolution))
+            throw error(errc::not_finite, "lazy_screen x resolution (the screen's step) must be "
+                                          "finite");
         if (!(verify_factor >= 1.0))
             throw error(errc::invalid_parameter, "verify_factor must be >= 1");
         if (!std::isfinite(connect_query_probability) || !std::isfinite(goal_bias))
