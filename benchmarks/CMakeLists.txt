@@ -4,6 +4,7 @@
 #   bench_micro   Google Benchmark micro-benchmarks                         benchmark
 #   bench_ompl_peer  OMPL planners on the same tasks (only if OMPL is found)
 #   bench_mbm     MotionBenchMaker problems, pcaprm and OMPL (OMPL + pcaprm::apps)
+#   bench_certify the certified re-check of paths against the sampled one (pcaprm::apps)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
@@ -22,6 +23,12 @@ foreach(name table1 fig6)
                           nlohmann_json::nlohmann_json Threads::Threads pcaprm_warnings)
   endif()
 endforeach()
+
+# The certified re-check against the sampled one (TX90 + SAH tasks and URDF scene files).
+if(TARGET pcaprm::apps)
+  add_executable(bench_certify certify.cpp)
+  target_link_libraries(bench_certify PRIVATE pcaprm::apps pcaprm_warnings)
+endif()
 
 if(benchmark_FOUND AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/micro.cpp)
   if(TARGET pcaprm::urdf) # + the Panda's whole-robot check (its own TU: compiles in parallel)

@@ -24,7 +24,7 @@ if(PCAPRM_WITH_FCL)
   foreach(t robot hand_arm)
     pcaprm_add_test(test_${t} SOURCES test_${t}.cpp LIBS pcaprm::pcaprm)
   endforeach()
-  pcaprm_add_test(test_collision SOURCES test_collision.cpp test_meshes.cpp test_broad_phase.cpp
+  pcaprm_add_test(test_collision SOURCES test_collision.cpp test_meshes.cpp test_broad_phase.cpp test_certified.cpp
                   test_narrow_phase.cpp
                   LIBS pcaprm::pcaprm)
   # The application layer: profiles, settings, scene files (reads data/tasks of the source tree).

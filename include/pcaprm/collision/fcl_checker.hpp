@@ -130,6 +130,8 @@ struct placed {
     // Local bounding capsule: half-segment along local axis `axis`, radius r (set once).
     int axis = 2;
     double half = 0.0;
+    // A mesh: its distinct vertices (shape frame), whose hull the clearance bounds use.
+    std::shared_ptr<const std::vector<Eigen::Vector3d>> points;
 
     void init_bounds() noexcept {
         const auto& s = size;
@@ -415,7 +417,12 @@ enum class narrow_phase : std::uint8_t { fcl, analytic };
 }
 
 template <link_model Model>
+class motion_certifier;
+
+template <link_model Model>
 class fcl_checker {
+    friend class motion_certifier<Model>;
+
 public:
     using model_type = Model;
     using configuration = typename Model::configuration;
@@ -438,6 +445,7 @@ public:
                                                          std::string(ls.shape.name) +
                                                          "' on a link out of range");
             robot_.push_back(make_placed(ls.shape));
+            robot_shapes_.push_back(ls);
             robot_link_.push_back(ls.link);
             robot_offset_.push_back(ls.shape.pose);
             robot_name_.push_back(ls.shape.name);
@@ -612,7 +620,17 @@ private:
         s.size = p.size;
         s.offset = p.offset;
         s.init_bounds();
-        if (p.kind == shape_kind::mesh && p.mesh) s.fit_mesh_capsule(p.mesh->vertices);
+        if (p.kind == shape_kind::mesh && p.mesh) {
+            s.fit_mesh_capsule(p.mesh->vertices);
+            auto pts = p.mesh->vertices;
+            std::sort(pts.begin(), pts.end(),
+                      [](const Eigen::Vector3d& x, const Eigen::Vector3d& y) {
+                          return std::lexicographical_compare(x.data(), x.data() + 3, y.data(),
+                                                              y.data() + 3);
+                      });
+            pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
+            s.points = std::make_shared<const std::vector<Eigen::Vector3d>>(std::move(pts));
+        }
         return s;
     }
 
@@ -692,6 +710,7 @@ private:
     std::size_t link_count_ = 0;
     frames_type frames_{};
     std::vector<fcl_detail::placed> robot_;
+    std::vector<link_shape> robot_shapes_; // as given, in robot_'s order (displacement bounds)
     std::vector<std::size_t> robot_link_;
     std::vector<Eigen::Isometry3d> robot_offset_;
     std::vector<std::string> robot_name_;

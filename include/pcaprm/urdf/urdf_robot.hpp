@@ -67,6 +67,7 @@
 #include "../collision/shapes.hpp"
 #include "../collision/triangle_mesh.hpp"
 #include "../error.hpp"
+#include "../robots/motion_bound.hpp"
 #include "../robots/robot.hpp"
 #include "srdf.hpp"
 #include "xml_detail.hpp"
@@ -203,6 +204,33 @@ public:
                 jacobian.col(k).template head<3>() += multiplier_[i] * z;
             }
         }
+    }
+
+    // The kinematic tree of link_frames, for displacement bounds (robots/motion_bound.hpp): a
+    // joint's value is multiplier * q[source] + offset (mimic joints too), so its rate is
+    // |multiplier|; joints without a coordinate are folded into their origins (fixed).
+    [[nodiscard]] std::vector<tree_link> kinematic_tree() const {
+        std::vector<tree_link> t(link_names_.size());
+        for (std::size_t i = 0; i < t.size(); ++i) {
+            auto& l = t[i];
+            if (i == 0) {
+                l.origin = base_;
+                continue;
+            }
+            l.parent = parent_[i];
+            l.origin = origin_[i];
+            l.axis = axis_[i];
+            if (kind_[i] == joint_kind::fixed || source_[i] < 0) continue;
+            l.motion =
+                kind_[i] == joint_kind::revolute ? joint_motion::revolute : joint_motion::prismatic;
+            const auto k = static_cast<std::size_t>(source_[i]);
+            l.rates = {{k, std::abs(multiplier_[i])}};
+            const double a = multiplier_[i] * lower_[source_[i]] + offset_[i];
+            const double b = multiplier_[i] * upper_[source_[i]] + offset_[i];
+            l.lower = std::min(a, b);
+            l.upper = std::max(a, b);
+        }
+        return t;
     }
 
     [[nodiscard]] const std::string& name() const noexcept { return name_; }

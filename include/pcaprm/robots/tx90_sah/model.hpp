@@ -6,6 +6,7 @@
 // q_i = lower_i + c_i (upper_i - lower_i). The palm frame coincides with the flange frame
 // (Kautham TX90_RHand.dh: joint Palm, DH all zero, parent Tcp). Metres and radians.
 
+#include "pcaprm/robots/motion_bound.hpp"
 #include "pcaprm/robots/robot.hpp"
 #include "pcaprm/robots/tx90_sah/geometry.hpp"
 #include "pcaprm/robots/tx90_sah/sah.hpp"
@@ -59,6 +60,50 @@ struct tx90_sah {
     [[nodiscard]] std::vector<fixed_body> fixed_bodies() const {
         return {{geometry_detail::base_obstacle(base), {tx90_sah_links::shoulder}}};
     }
+    // The kinematic tree of link_frames, for displacement bounds (robots/motion_bound.hpp): the
+    // arm's rows RotX(alpha) TransX(a) RotZ(theta) TransZ(d) = [RotX TransX TransZ](d) RotZ(theta)
+    // (TransZ and RotZ commute), the hand's mounts and rows; every joint turns about its link's z.
+    // Rates: an arm joint is lower + c (upper - lower); a hand joint is lower + p (upper - lower)
+    // with p the clamped sum_k eigenvalue_k v_jk (h_k - 0.5), Lipschitz in each h_k with
+    // (upper - lower) eigenvalue_k |v_jk| (clamping never increases a change).
+    [[nodiscard]] std::vector<tree_link> kinematic_tree() const {
+        using namespace tx90_sah_links;
+        std::vector<tree_link> t(link_count);
+        for (std::size_t i = 0; i < tx90::joint_count; ++i) {
+            auto& l = t[i];
+            l.parent = i == 0 ? no_parent : i - 1;
+            l.origin = modified_dh(tx90::dh[i].alpha, tx90::dh[i].a, 0.0, tx90::dh[i].d);
+            if (i == 0) l.origin = base * l.origin;
+            l.motion = joint_motion::revolute;
+            l.rates = {{i, tx90::upper[i] - tx90::lower[i]}};
+        }
+        for (std::size_t j = 0; j < sah::joint_count; ++j) {
+            auto& l = t[hand_link_offset + j];
+            l.motion = joint_motion::revolute;
+            if (j == sah::thumb_rotation) {
+                l.parent = palm;
+                l.origin = sah::sah_detail::mount_transform(sah::thumb_module);
+            } else {
+                const std::size_t f = (j - 1) / 4, p = (j - 1) % 4;
+                if (p == sah::base_joint) {
+                    l.parent = f == sah::thumb_finger ? thumb_module : palm;
+                    l.origin = sah::sah_detail::mount_transform(sah::finger_mount[f]);
+                } else {
+                    l.parent = hand_link_offset + j - 1;
+                    l.origin = p == sah::prox_joint  ? modified_dh(sah::prox_alpha, 0.0, 0.0, 0.0)
+                               : p == sah::med_joint ? modified_dh(0.0, sah::med_a, 0.0, 0.0)
+                                                     : modified_dh(0.0, sah::dist_a, 0.0, 0.0);
+                }
+            }
+            for (std::size_t k = 0; k < sah::control_count; ++k) {
+                const double r = (sah::upper[j] - sah::lower[j]) * sah::eigenvalue[k] *
+                                 std::abs(sah::direction[j][k]);
+                if (r > 0.0) l.rates.push_back({arm_dimension + k, r});
+            }
+        }
+        return t;
+    }
+
     // Which part of the robot a link belongs to (the viewer colours by it).
     [[nodiscard]] static std::string link_group(std::size_t link) {
         using namespace tx90_sah_links;
