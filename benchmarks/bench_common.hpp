@@ -9,6 +9,7 @@
 #include <pcaprm/apps/grasp_cli.hpp>
 #include <pcaprm/apps/task_files.hpp>
 
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <initializer_list>
@@ -53,12 +54,14 @@ struct job {
 struct record {
     job j;
     bool solved = false;
-    bool verified = false; // solved and collision-free under the strict re-check
+    bool verified = false;  // solved and collision-free under the check of the returned path
+    bool certified = false; // ... certified free (verification certified, the default)
     std::string status;
     std::size_t samples = 0, attempts = 0, free_samples = 0, nodes = 0, edges = 0,
                 motion_checks = 0, motion_config_checks = 0, collision_checks = 0, pca_set_size = 0,
-                rejected_edges = 0, path_waypoints = 0, verify_checks = 0;
-    double time_s = 0.0, collision_time_s = 0.0, path_length = 0.0;
+                rejected_edges = 0, path_waypoints = 0, verify_checks = 0, verify_queries = 0,
+                certification_queries = 0;
+    double time_s = 0.0, collision_time_s = 0.0, path_length = 0.0, verify_s = 0.0;
 };
 
 // Every field of a record, declared once: the JSON and CSV columns (in this order) and the OMPL
@@ -90,8 +93,12 @@ void for_each_field(R& r, F&& f) {
     f("path_waypoints", r.path_waypoints, ompl_property{"solution segments", true, true});
     f("path_length", r.path_length, ompl_property{"solution length", true});
     f("verify_checks", r.verify_checks, ompl_property{});
+    f("certified", r.certified, ompl_property{});
+    f("verify_queries", r.verify_queries, ompl_property{});
+    f("certification_queries", r.certification_queries, ompl_property{});
     f("time_s", r.time_s, ompl_property{"time"});
     f("collision_time_s", r.collision_time_s, ompl_property{"collision time"});
+    f("verify_s", r.verify_s, ompl_property{});
 }
 
 // One value as CSV / OMPL log text: integers in full, reals with 9 digits, flags as 0 / 1,
@@ -157,11 +164,15 @@ void for_each_field(R& r, F&& f) {
     r.path_waypoints = p.path.size();
     r.path_length = p.solved() ? path_length(p.path) : 0.0;
     r.time_s = p.time_s;
+    r.certification_queries = p.certification_queries;
     if (p.solved()) {
-        const auto v =
-            verify_path(task, self_collision::full, p.path, strict_verification_resolution);
+        const auto t0 = std::chrono::steady_clock::now();
+        const auto v = check_path(task, self_collision::full, p.path, opt.verification);
+        r.verify_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         r.verified = v.valid;
+        r.certified = v.certified;
         r.verify_checks = v.checks;
+        r.verify_queries = v.queries;
     }
     return r;
 }

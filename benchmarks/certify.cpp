@@ -88,6 +88,11 @@ void compare(row& r, const Space& space, Checker& checker, Cert& cert, const Pat
         for (std::size_t k = 0; k < 8 && k < top.size(); ++k)
             std::printf("   %zu %s\n", top[k].first, cert.pair_name(top[k].second).c_str());
     }
+    if (c.status == pcaprm::collision::motion_status::collision && !c.waypoint) {
+        // The configuration the certificate names, on the sampled re-check's checker.
+        const auto q = space.interpolate(path[c.index], path[c.index + 1], c.t);
+        r.verdict += checker.is_valid(q) ? " [checker: free there]" : " [checker: collides there]";
+    }
     if (!c.certified())
         r.verdict += " segment " + std::to_string(c.index) + " t " + std::to_string(c.t) + " " +
                      c.body + " / " + c.other + (c.reason.empty() ? "" : " (" + c.reason + ")");

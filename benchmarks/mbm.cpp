@@ -14,18 +14,24 @@
 // Planners (--planners, comma-separated, or all):
 //   <strategy>-<regions>  pcaprm's region PRM: strategy pca, gaussian, bridge or growth-region in
 //                         the V_S slot, regions in joint space or on the tip position
-//                         (docs/robots.md); the scene's settings, then --set. It re-checks a
-//                         found path at resolution / verify_factor (10) before returning it
-//                         (and searches on when an edge fails), so its paths pass the re-check
+//                         (docs/robots.md); the scene's settings, then --set. It certifies a
+//                         found path's edges (motion_check certified, the URDF robots' default)
+//                         before returning it (and searches on when an edge fails), so its
+//                         paths pass the check
+//   <strategy>-<regions>-sampled  the same with motion_check sampled: a found path's edges
+//                         re-checked at resolution / 10 instead of certified (as before issue 26)
 //   <strategy>-<regions>-lean  the same with verify_factor 1: edges checked at the planning
 //                         resolution only, as OMPL's planners do (a path that then fails the
 //                         re-check is a failed run, as theirs)
 //   ompl-rrtconnect, ompl-prm, ompl-lazyprm, ompl-bitrrt, ompl-kpiece1: OMPL's, default
 //                         parameters
+//   ompl-rrtconnect-certified  RRTConnect whose edges are certified (pcaprm's
+//                         certified_motion_validator) instead of sampled at --resolution
 //   ompl-rrtconnect-pca   RRTConnect drawing half its targets from pcaprm's V_S (seeded near
 //                         the goal: pcaprm::ompl_bridge::pca_state_sampler)
 //
-// Every returned path is re-checked (every waypoint, every segment at --verify-resolution, every
+// Every returned path is checked (every waypoint; every segment certified, or with
+// --verification sampled at --verify-resolution; every
 // self pair) and counted as solved only if it passes; then shortcut (--smooth tries at the
 // planning resolution) and re-checked again: path_length is the shortcut path's when that passes,
 // else the raw path's. A problem that cannot be loaded, or whose start or goal is in collision,
@@ -50,6 +56,7 @@
 #include <pcaprm/apps/robot_planning.hpp>
 #include <pcaprm/apps/scene_file.hpp>
 #include <pcaprm/apps/settings.hpp>
+#include <pcaprm/ompl/certified_motion_validator.hpp>
 #include <pcaprm/ompl/pca_sampler.hpp>
 
 #include "bench_runner.hpp"
@@ -102,10 +109,11 @@ struct mbm_record {
     bool verified = false; // the returned path passed the re-check
     std::string status, reason;
     std::size_t samples = 0, nodes = 0, edges = 0, motion_checks = 0, collision_checks = 0,
-                path_waypoints = 0, verify_checks = 0, shortcuts = 0;
+                path_waypoints = 0, verify_checks = 0, shortcuts = 0, verify_queries = 0;
     bool shortcut_verified = false;
+    bool certified = false; // the returned path was certified free (verification certified)
     double time_s = 0.0, collision_time_s = 0.0, path_length_raw = 0.0, path_length = 0.0,
-           shortcut_s = 0.0;
+           shortcut_s = 0.0, verify_s = 0.0;
 };
 
 template <class R, class F>
@@ -134,6 +142,9 @@ void for_each_field(R& r, F&& f) {
     f("shortcut_verified", r.shortcut_verified, ompl_property{});
     f("shortcut_s", r.shortcut_s, ompl_property{"simplification time", true});
     f("verify_checks", r.verify_checks, ompl_property{});
+    f("certified", r.certified, ompl_property{});
+    f("verify_queries", r.verify_queries, ompl_property{});
+    f("verify_s", r.verify_s, ompl_property{});
     f("time_s", r.time_s, ompl_property{"time"});
     f("collision_time_s", r.collision_time_s, ompl_property{"collision time"});
 }
@@ -217,22 +228,31 @@ struct planner_spec {
     bool ompl = false;
     pcaprm::apps::sampler_kind kind = pcaprm::apps::sampler_kind::pca;
     pcaprm::apps::region_space regions = pcaprm::apps::region_space::joint;
-    bool lean = false; // verify_factor 1: no internal re-check of the found path
+    bool lean = false;    // verify_factor 1: no internal re-check of the found path
+    bool sampled = false; // motion_check sampled: the found path re-sampled at 1/10 (before
+                          // certified motions, every pcaprm planner did this)
 };
 
-const std::vector<std::string> ompl_names = {"ompl-rrtconnect", "ompl-prm",
-                                             "ompl-lazyprm",    "ompl-bitrrt",
-                                             "ompl-kpiece1",    "ompl-rrtconnect-pca"};
+const std::vector<std::string> ompl_names = {"ompl-rrtconnect",
+                                             "ompl-prm",
+                                             "ompl-lazyprm",
+                                             "ompl-bitrrt",
+                                             "ompl-kpiece1",
+                                             "ompl-rrtconnect-pca",
+                                             "ompl-rrtconnect-certified"};
 
 std::vector<planner_spec> all_planners() {
     std::vector<planner_spec> out;
-    for (const bool lean : {false, true})
+    for (const int variant : {0, 1, 2}) // plain, -lean, -sampled
         for (const auto regions :
              {pcaprm::apps::region_space::joint, pcaprm::apps::region_space::tip})
             for (const std::string_view s : pcaprm::apps::sampler_kind_names)
                 out.push_back({std::string(s) + "-" + pcaprm::apps::to_string(regions) +
-                                   (lean ? "-lean" : ""),
-                               false, *pcaprm::apps::sampler_kind_from_name(s), regions, lean});
+                                   (variant == 1   ? "-lean"
+                                    : variant == 2 ? "-sampled"
+                                                   : ""),
+                               false, *pcaprm::apps::sampler_kind_from_name(s), regions,
+                               variant == 1, variant == 2});
     for (const auto& n : ompl_names)
         out.push_back({n, true});
     return out;
@@ -262,7 +282,10 @@ std::vector<planner_spec> planner_list(const std::string& arg) {
 struct bench_settings {
     double time_budget = 10.0;
     double resolution = 0.01;        // rad: the planners' motion checks
-    double verify_resolution = 1e-3; // rad: the re-check of every returned path
+    double verify_resolution = 1e-3; // rad: the re-check of every returned path (sampled)
+    // The check of every returned path: certified (collision/certified_motion.hpp) or sampled
+    // at verify_resolution.
+    pcaprm::path_check verification = pcaprm::path_check::certified;
     std::size_t smooth = 100;
     std::vector<std::string> settings; // --set, on top of the scene's
 };
@@ -279,7 +302,11 @@ pcaprm::apps::robot_plan_options pcaprm_options(const pcaprm::apps::scene_file& 
     for (const auto& s : all)
         if (s.rfind("regions=", 0) != 0) pcaprm::apps::apply_setting(s, o);
     o.region_kind = p.regions; // the planner's name decides
-    if (p.lean) o.prm.verify_factor = 1.0;
+    if (p.lean) {
+        o.prm.verify_factor = 1.0;
+        o.prm.motion_check = pcaprm::motion_checking::sampled;
+    }
+    if (p.sampled) o.prm.motion_check = pcaprm::motion_checking::sampled;
     o.prm.validate();
     return o;
 }
@@ -324,7 +351,13 @@ void run_ompl(const planner_spec& p, const loaded_problem& lp, const bench_setti
     pcaprm::ompl_bridge::to_state(t.goal, goal.get());
     ss.setStartAndGoalStates(start, goal);
     const auto t0 = clock_type::now();
-    if (p.name == "ompl-rrtconnect" || p.name == "ompl-rrtconnect-pca")
+    if (p.name == "ompl-rrtconnect-certified") // edges proved free instead of sampled
+        si->setMotionValidator(
+            std::make_shared<
+                pcaprm::ompl_bridge::certified_motion_validator<pcaprm::robots::urdf_robot>>(
+                si, *lp.checker));
+    if (p.name == "ompl-rrtconnect" || p.name == "ompl-rrtconnect-pca" ||
+        p.name == "ompl-rrtconnect-certified")
         ss.setPlanner(std::make_shared<og::RRTConnect>(si));
     else if (p.name == "ompl-prm")
         ss.setPlanner(std::make_shared<og::PRM>(si));
@@ -414,17 +447,24 @@ mbm_record run_mbm_job(const mbm_job& j, const std::vector<planner_spec>& planne
     // re-check of the shortcut path.
     const auto space = pcaprm::apps::robot_space(*lp.task->robot);
     robot_checker checker = *lp.checker;
-    const auto v = pcaprm::verify_path(space, checker, path, b.verify_resolution);
+    const auto tv = clock_type::now();
+    const auto v =
+        pcaprm::collision::check_path(space, checker, path, b.verification, b.verify_resolution);
+    r.verify_s = std::chrono::duration<double>(clock_type::now() - tv).count();
     r.verified = v.valid;
+    r.certified = v.certified;
     r.verify_checks = v.checks;
+    r.verify_queries = v.queries;
     r.path_waypoints = path.size();
     r.path_length_raw = pcaprm::path_length(space, path);
     r.path_length = r.path_length_raw;
     if (!v.valid) {
-        r.reason = "the returned path failed the re-check at " +
-                   std::to_string(b.verify_resolution) + " rad (" +
-                   (v.invalid_waypoint ? "waypoint " : "segment ") +
-                   std::to_string(v.first_invalid) + ")";
+        r.reason = b.verification == pcaprm::path_check::certified
+                       ? "the returned path is not certified: " + v.detail
+                       : "the returned path failed the re-check at " +
+                             std::to_string(b.verify_resolution) + " rad (" +
+                             (v.invalid_waypoint ? "waypoint " : "segment ") +
+                             std::to_string(v.first_invalid) + ")";
         return r;
     }
     r.solved = true;
@@ -433,7 +473,8 @@ mbm_record run_mbm_job(const mbm_job& j, const std::vector<planner_spec>& planne
         path_type shorter = path;
         std::mt19937_64 rng(splitmix64(r.j.seed));
         r.shortcuts = pcaprm::shortcut_path(space, checker, shorter, b.resolution, b.smooth, rng);
-        const auto vs = pcaprm::verify_path(space, checker, shorter, b.verify_resolution);
+        const auto vs = pcaprm::collision::check_path(space, checker, shorter, b.verification,
+                                                      b.verify_resolution);
         r.shortcut_s = std::chrono::duration<double>(clock_type::now() - t0).count();
         r.shortcut_verified = vs.valid;
         r.verify_checks += vs.checks;
@@ -761,6 +802,13 @@ int main(int argc, char** argv) {
                    "Step of the re-check of every returned path [rad]")
         ->check(pcaprm::apps::positive_number())
         ->capture_default_str();
+    app.add_option("--verification", bs.verification,
+                   "How every returned path is checked: certified (a proof) or sampled at "
+                   "--verify-resolution")
+        ->transform(CLI::CheckedTransformer(
+            std::map<std::string, pcaprm::path_check>{{"certified", pcaprm::path_check::certified},
+                                                      {"sampled", pcaprm::path_check::sampled}}))
+        ->capture_default_str();
     app.add_option("--smooth", bs.smooth, "Shortcutting tries per solved path (0: none)")
         ->check(pcaprm::apps::count_in(0, 1'000'000))
         ->capture_default_str();
@@ -822,6 +870,7 @@ int main(int argc, char** argv) {
                   {"time", bs.time_budget},
                   {"resolution", bs.resolution},
                   {"verify_resolution", bs.verify_resolution},
+                  {"verification", pcaprm::to_string(bs.verification)},
                   {"smooth", bs.smooth},
                   {"settings", bs.settings}};
         return all;

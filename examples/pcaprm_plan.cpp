@@ -5,9 +5,15 @@
 //               --out path.json --viewer-out view.json   (one line)
 //
 // Prints a summary, then as the last line one JSON object with the run's numbers. Every returned
-// path gets the strict re-check on a fresh checker (every waypoint, every segment at the planning
-// resolution / 10, at most 0.001 rad, every self pair), after shortcutting: "verified" in the JSON
-// line. Exit code: 0 solved and verified, 1 not solved (or not verified), 2 bad arguments or input.
+// path is checked on a fresh FCL checker after shortcutting (every waypoint, every self pair,
+// every segment certified free as a whole: collision/certified_motion.hpp; with --set
+// verification=sampled, at the planning resolution / 10, at most 0.001 rad): "verified" and
+// "certified" in the JSON line and the path file. Exit code: 0 solved and verified, 1 not solved
+// (or not verified), 2 bad arguments or input.
+//
+//   pcaprm_plan --scene S --verify PATH_FILE     checks a path (ours, or a plain list of
+//                                                configurations: apps/path_file.hpp) and exits
+//                                                0 only when it is certified, 1 when not
 // The TX90 + SAH scenes ("model": "tx90-sah") are planned by tx90_sah_grasp.
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -15,6 +21,7 @@
 #include <pcaprm/apps/atomic_file.hpp>
 #include <pcaprm/apps/cli.hpp>
 #include <pcaprm/apps/grasp_cli.hpp>
+#include <pcaprm/apps/path_file.hpp>
 #include <pcaprm/apps/robot_planning.hpp>
 #include <pcaprm/apps/scene_file.hpp>
 #include <pcaprm/apps/settings.hpp>
@@ -43,9 +50,12 @@ nlohmann::json numbers(const Eigen::VectorXd& v) {
 }
 
 nlohmann::json path_json(const pcaprm::apps::robot_task& t, const path_type& path,
-                         const std::string& sampler, std::uint64_t seed) {
+                         const std::string& sampler, std::uint64_t seed,
+                         const pcaprm::path_verification& v, pcaprm::path_check mode) {
     nlohmann::json j;
     j["task"] = t.name;
+    j["certified"] = v.certified; // every segment proved free (collision/certified_motion.hpp)
+    j["verification"] = pcaprm::to_string(mode);
     j["robot"] = t.robot->name();
     j["sampler"] = sampler;
     j["seed"] = seed;
@@ -71,7 +81,7 @@ int main(int argc, char** argv) {
     using namespace pcaprm::apps;
     CLI::App app{"Plan the query of a scene file with a URDF robot (the region PRM with the "
                  "adaptive PCA-based sampling of Rosell et al. 2013, or a baseline)."};
-    std::string scene_path, sampler_name = "pca", out_file, viewer_file;
+    std::string scene_path, sampler_name = "pca", out_file, viewer_file, verify_file;
     std::uint64_t seed = 1;
     std::uint64_t smooth = 0;
     double viewer_step = default_view_step;
@@ -93,6 +103,9 @@ int main(int argc, char** argv) {
     app.add_option(
         "--viewer-out", viewer_file,
         "Write the browser viewer's file (viewer/, docs/viewer.md); also when not solved");
+    app.add_option("--verify", verify_file,
+                   "Only check this path file (ours, or one configuration per line) in the "
+                   "scene: exit 0 when certified, 1 when not");
     app.add_option("--viewer-step", viewer_step,
                    "Configuration-space distance between frames [rad]")
         ->check(positive_number())
@@ -129,6 +142,47 @@ int main(int argc, char** argv) {
             apply_setting(s, opt);
         opt.prm.validate();
         checker.emplace(make_robot_task_checker(task, opt.narrow));
+        if (!verify_file.empty()) {
+            if (app.count("--out") + app.count("--viewer-out") > 0)
+                throw pcaprm::error(pcaprm::errc::invalid_parameter,
+                                    "--verify: checks a path only; --out and --viewer-out are "
+                                    "for planning");
+            const auto path = read_path_file(verify_file, task.robot->dimension(), "positions");
+            for (std::size_t i = 0; i < path.size(); ++i)
+                for (Eigen::Index k = 0; k < path[i].size(); ++k)
+                    if (!(path[i][k] >= task.robot->lower()[k] &&
+                          path[i][k] <= task.robot->upper()[k]))
+                        throw pcaprm::error(
+                            pcaprm::errc::invalid_parameter,
+                            verify_file + ": waypoint " + std::to_string(i) + ": joint '" +
+                                task.robot->coordinate_names()[static_cast<std::size_t>(k)] +
+                                "' = " + std::to_string(path[i][k]) + " is outside its limits [" +
+                                std::to_string(task.robot->lower()[k]) + ", " +
+                                std::to_string(task.robot->upper()[k]) + "]");
+            const double strict = std::min(opt.prm.resolution, 0.01) / 10.0;
+            const auto v = check_robot_path(task, path, opt.verification, strict);
+            std::printf("%s: %zu waypoints, %s: %s%s%s\n", verify_file.c_str(), path.size(),
+                        pcaprm::to_string(opt.verification),
+                        v.certified ? "certified free"
+                                    : (v.valid ? "free at the samples" : "not verified"),
+                        v.detail.empty() ? "" : ": ", v.detail.c_str());
+            nlohmann::json j;
+            j["verify"] = verify_file;
+            j["scene"] = scene_path;
+            j["waypoints"] = path.size();
+            j["verification"] = pcaprm::to_string(opt.verification);
+            j["certified"] = v.certified;
+            j["verified"] = v.valid;
+            j["verdict"] = v.certified ? "certified"
+                           : v.valid   ? "free at the samples"
+                                       : v.detail.substr(0, v.detail.find(' '));
+            j["detail"] = v.detail;
+            j["checks"] = v.checks;
+            j["queries"] = v.queries;
+            j["configurations"] = v.configurations;
+            std::cout << j.dump() << std::endl;
+            return v.certified ? 0 : 1;
+        }
         for (const auto& [what, q] : {std::pair{"init", task.init}, std::pair{"goal", task.goal}}) {
             if (checker->is_valid(q)) continue;
             const auto c = checker->closest(q);
@@ -194,7 +248,9 @@ int main(int argc, char** argv) {
     const auto space = robot_space(*task.robot);
     path_type path = r.path;
     const double raw_length = pcaprm::path_length(space, path);
-    bool verified = false;
+    bool verified = false, certified = false;
+    std::size_t verify_queries = 0;
+    std::string verify_detail;
     // The strict re-check: a tenth of the planning resolution, and never coarser than 0.001 rad
     // (a tenth of the default 0.01), whatever --set resolution says.
     const double strict =
@@ -210,10 +266,19 @@ int main(int argc, char** argv) {
                 static_cast<unsigned long long>(smooth), applied, path.size(), raw_length,
                 pcaprm::path_length(space, path));
         }
-        const auto v = verify_robot_path(task, path, strict);
+        const auto v = check_robot_path(task, path, opt.verification, strict);
         verified = v.valid;
-        std::printf("strict verification at %.6g rad, every self pair: %s (%zu checks)\n", strict,
-                    v.valid ? "collision-free" : "FAILED", v.checks);
+        certified = v.certified;
+        verify_queries = v.queries;
+        verify_detail = v.detail;
+        if (opt.verification == pcaprm::path_check::certified)
+            std::printf("certified verification, every self pair: %s (%zu clearance bounds, %zu "
+                        "configurations)%s%s\n",
+                        v.certified ? "certified free" : "NOT CERTIFIED", v.queries,
+                        v.configurations, v.detail.empty() ? "" : ": ", v.detail.c_str());
+        else
+            std::printf("sampled verification at %.6g rad, every self pair: %s (%zu checks)\n",
+                        strict, v.valid ? "collision-free" : "FAILED", v.checks);
         // The viewer file's frames for this path, before any file is written (exit 2: nothing).
         if (!viewer_file.empty()) {
             try {
@@ -225,8 +290,9 @@ int main(int argc, char** argv) {
         }
         if (v.valid && !out_file.empty()) {
             try {
-                write_file_atomically(out_file,
-                                      path_json(task, path, sampler_name, seed).dump(1) + "\n");
+                write_file_atomically(
+                    out_file,
+                    path_json(task, path, sampler_name, seed, v, opt.verification).dump(1) + "\n");
             } catch (const std::exception& e) {
                 std::cerr << "error: " << e.what() << "\n";
                 return 2;
@@ -260,6 +326,10 @@ int main(int argc, char** argv) {
     j["seed"] = seed;
     j["solved"] = r.solved();
     j["verified"] = verified;
+    j["certified"] = certified;
+    j["verification"] = pcaprm::to_string(opt.verification);
+    j["verify_queries"] = verify_queries;
+    if (!verify_detail.empty()) j["verify_detail"] = verify_detail;
     j["status"] = pcaprm::to_string(r.status);
     j["samples"] = r.samples;
     j["attempts"] = r.attempts;

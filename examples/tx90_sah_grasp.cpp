@@ -5,15 +5,23 @@
 //
 // Prints a summary, then as the last line one JSON object with the run's numbers (path_length and
 // path_waypoints of the final path, after --smooth; path_length_raw before it). Every returned
-// path gets the strict re-check on a fresh checker (every waypoint, every segment at 0.0005
-// control units, full self-collision), whatever the profile: "verified" in the JSON line.
-// Exit code: 0 solved and verified, 1 not solved (or solved but not verified), 2 bad arguments.
+// path is checked on a fresh FCL checker, whatever the profile (every waypoint, full
+// self-collision, every segment certified free as a whole: collision/certified_motion.hpp; with
+// --set verification=sampled, at 0.0005 control units): "verified" and "certified" in the JSON
+// line and the path file. Exit code: 0 solved and verified, 1 not solved (or solved but not
+// verified), 2 bad arguments.
+//
+//   tx90_sah_grasp --task t-object --verify PATH_FILE   checks a path (ours: "controls", or a
+//                                                       plain list of 11 controls per line:
+//                                                       apps/path_file.hpp); exit 0 only when
+//                                                       it is certified, 1 when not
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include <pcaprm/apps/atomic_file.hpp>
 #include <pcaprm/apps/cli.hpp>
 #include <pcaprm/apps/grasp_cli.hpp>
+#include <pcaprm/apps/path_file.hpp>
 #include <pcaprm/apps/scene_file.hpp>
 #include <pcaprm/apps/task_files.hpp>
 #include <pcaprm/apps/view_file.hpp>
@@ -46,11 +54,14 @@ nlohmann::json vec_json(const auto& v, double scale = 1.0) {
 }
 
 nlohmann::json path_json(const pcaprm::tasks::task& t, const path_type& path,
-                         const std::string& sampler, std::uint64_t seed, const char* level) {
+                         const std::string& sampler, std::uint64_t seed, const char* level,
+                         bool certified, pcaprm::path_check mode) {
     constexpr double rad2deg = 180.0 / 3.14159265358979323846;
     const tx90_sah model = pcaprm::apps::make_tx90_sah(t);
     nlohmann::json j;
     j["task"] = std::string(t.name);
+    j["certified"] = certified; // every segment proved free (collision/certified_motion.hpp)
+    j["verification"] = pcaprm::to_string(mode);
     j["sampler"] = sampler;
     j["seed"] = seed;
     j["self_collision"] = level;
@@ -94,6 +105,7 @@ int main(int argc, char** argv) {
                 profile_name = "strict", scene_path;
     std::uint64_t seed = 1;
     int smooth = 0;
+    std::string verify_file;
     std::vector<std::string> settings; // --set and the named planner flags, in order
     const auto names = [](const auto& list) {
         return std::vector<std::string>(std::begin(list), std::end(list));
@@ -129,6 +141,9 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     app.add_option("--out", out_file,
                    "Write the path (controls, joints, flange) and scene as JSON, if verified");
+    app.add_option("--verify", verify_file,
+                   "Only check this path file (ours, or 11 controls per line) in the task's "
+                   "scene, full self-collision: exit 0 when certified, 1 when not");
     std::string viewer_file;
     double viewer_step = pcaprm::apps::default_view_step;
     app.add_option(
@@ -161,6 +176,43 @@ int main(int argc, char** argv) {
         opt.level = *self_collision_from_name(level_name);
         // A colliding start or goal is named now, with what it collides with.
         checker.emplace(make_tx90_sah_checker(task, opt.level, opt.narrow));
+        if (!verify_file.empty()) {
+            if (app.count("--out") + app.count("--viewer-out") > 0)
+                throw pcaprm::error(pcaprm::errc::invalid_parameter,
+                                    "--verify: checks a path only; --out and --viewer-out are "
+                                    "for planning");
+            const auto rows = pcaprm::apps::read_path_file(verify_file, 11, "controls");
+            path_type path;
+            for (std::size_t i = 0; i < rows.size(); ++i) {
+                if (!((rows[i].array() >= 0.0).all() && (rows[i].array() <= 1.0).all()))
+                    throw pcaprm::error(pcaprm::errc::invalid_parameter,
+                                        verify_file + ": waypoint " + std::to_string(i) +
+                                            ": controls must be in [0, 1]");
+                path.push_back(rows[i]);
+            }
+            const auto v = check_path(task, self_collision::full, path, opt.verification);
+            std::printf("%s: %zu waypoints, %s: %s%s%s\n", verify_file.c_str(), path.size(),
+                        pcaprm::to_string(opt.verification),
+                        v.certified ? "certified free"
+                                    : (v.valid ? "free at the samples" : "not verified"),
+                        v.detail.empty() ? "" : ": ", v.detail.c_str());
+            nlohmann::json j;
+            j["verify"] = verify_file;
+            j["task"] = task.name;
+            j["waypoints"] = path.size();
+            j["verification"] = pcaprm::to_string(opt.verification);
+            j["certified"] = v.certified;
+            j["verified"] = v.valid;
+            j["verdict"] = v.certified ? "certified"
+                           : v.valid   ? "free at the samples"
+                                       : v.detail.substr(0, v.detail.find(' '));
+            j["detail"] = v.detail;
+            j["checks"] = v.checks;
+            j["queries"] = v.queries;
+            j["configurations"] = v.configurations;
+            std::cout << j.dump() << std::endl;
+            return v.certified ? 0 : 1;
+        }
         for (const auto& [what, q] : {std::pair{"init", task.init}, std::pair{"goal", task.goal}}) {
             if (checker->is_valid(q)) continue;
             const auto c = checker->closest(q);
@@ -227,7 +279,9 @@ int main(int argc, char** argv) {
 
     path_type path = r.path;
     const double raw_length = path_length(path);
-    bool verified = false;
+    bool verified = false, certified = false;
+    std::size_t verify_queries = 0;
+    std::string verify_detail;
     if (r.solved()) {
         const double raw = raw_length;
         std::printf("path: %zu waypoints, length %.4f (control space)\n", path.size(), raw);
@@ -240,17 +294,27 @@ int main(int argc, char** argv) {
             std::printf("smoothing: %d tries, %zu shortcuts, %zu waypoints, length %.4f -> %.4f\n",
                         smooth, applied, path.size(), raw, path_length(path));
         }
-        // The strict re-check, whatever the profile and flags: full self-collision, every
-        // waypoint, every segment at strict_verification_resolution control units.
-        const auto v =
-            verify_path(task, self_collision::full, path, strict_verification_resolution);
+        // The check of the returned path, whatever the profile and flags: full self-collision,
+        // every waypoint, every segment certified (or sampled at strict_verification_resolution
+        // control units with verification=sampled).
+        const auto v = check_path(task, self_collision::full, path, opt.verification);
         verified = v.valid;
-        if (v.valid)
-            std::printf("strict verification at %.6g control units, full self-collision: "
+        certified = v.certified;
+        verify_queries = v.queries;
+        verify_detail = v.detail;
+        if (opt.verification == pcaprm::path_check::certified)
+            std::printf("certified verification, full self-collision: %s (%zu clearance bounds, "
+                        "%zu configurations)%s%s\n",
+                        v.certified ? "certified free"
+                                    : "NOT CERTIFIED (solved, not verified; no --out file written)",
+                        v.queries, v.configurations, v.detail.empty() ? "" : ": ",
+                        v.detail.c_str());
+        else if (v.valid)
+            std::printf("sampled verification at %.6g control units, full self-collision: "
                         "collision-free (%zu checks)\n",
                         strict_verification_resolution, v.checks);
         else
-            std::printf("strict verification at %.6g control units, full self-collision: "
+            std::printf("sampled verification at %.6g control units, full self-collision: "
                         "FAILED at %s %zu (solved, not verified; no --out file written)\n",
                         strict_verification_resolution, v.invalid_waypoint ? "waypoint" : "segment",
                         v.first_invalid);
@@ -266,8 +330,10 @@ int main(int argc, char** argv) {
         if (v.valid && !out_file.empty()) {
             try {
                 pcaprm::apps::write_file_atomically(
-                    out_file,
-                    path_json(task, path, sampler_name, seed, to_string(opt.level)).dump(1) + "\n");
+                    out_file, path_json(task, path, sampler_name, seed, to_string(opt.level),
+                                        v.certified, opt.verification)
+                                      .dump(1) +
+                                  "\n");
             } catch (const std::exception& e) {
                 std::cerr << "error: " << e.what() << "\n";
                 return 2;
@@ -298,7 +364,11 @@ int main(int argc, char** argv) {
     j["profile"] = profile_name;
     j["seed"] = seed;
     j["solved"] = r.solved();
-    j["verified"] = verified; // the strict re-check
+    j["verified"] = verified; // the check of the returned path
+    j["certified"] = certified;
+    j["verification"] = pcaprm::to_string(opt.verification);
+    j["verify_queries"] = verify_queries;
+    if (!verify_detail.empty()) j["verify_detail"] = verify_detail;
     j["status"] = pcaprm::to_string(r.status);
     j["samples"] = r.samples;   // configurations checked by the samplers (the caption)
     j["attempts"] = r.attempts; // sampler attempts (the authors' count)

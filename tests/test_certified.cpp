@@ -14,6 +14,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -208,4 +209,33 @@ TEST_CASE("certified: the shipped tasks' random edges: certified edges are free 
     CHECK(edges >= 100);
     CHECK(certified >= edges / 4);
     CHECK(colliding >= 1);
+}
+
+namespace {
+// A robot with no kinematic tree: one link turning about z with a sphere on it.
+struct turning_sphere {
+    using configuration = Eigen::Matrix<double, 1, 1>;
+    static constexpr std::size_t link_count = 1;
+    using frames_type = std::array<Eigen::Isometry3d, 1>;
+    void link_frames(const configuration& q, frames_type& out) const noexcept {
+        out[0] = Eigen::Isometry3d(Eigen::AngleAxisd(q(0), Eigen::Vector3d::UnitZ()));
+    }
+};
+} // namespace
+
+TEST_CASE("certified error c4: a robot with no displacement bound is sampled, and says so") {
+    static_assert(!robots::has_kinematic_tree<turning_sphere>);
+    static_assert(
+        !motion_certifying<collision::fcl_checker<turning_sphere>, turning_sphere::configuration>);
+    static_assert(motion_certifying<apps::tx90_sah_checker, config>);
+    const std::vector<collision::link_shape> body{
+        {0, collision::primitive::sphere(0.1, Eigen::Vector3d(1, 0, 0), "ball")}};
+    collision::fcl_checker<turning_sphere> checker(turning_sphere{}, body, {}, {});
+    const box_space<1> space(Eigen::Matrix<double, 1, 1>(-1.0), Eigen::Matrix<double, 1, 1>(1.0));
+    const std::vector<turning_sphere::configuration> path{turning_sphere::configuration(0.0),
+                                                          turning_sphere::configuration(0.5)};
+    const auto v = collision::check_path(space, checker, path, path_check::certified, 0.01);
+    CHECK(v.valid);      // free at the samples
+    CHECK(!v.certified); // but not a proof
+    CHECK(v.detail == "not certified: the robot gives no displacement bound (sampled instead)");
 }

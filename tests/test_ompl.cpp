@@ -233,7 +233,7 @@ TEST_CASE("RegionPRM: an OMPL parameter for every registry key of region_prm_par
         if (e.info.key != "resolution") expected.insert(std::string(e.info.key)); // OMPL's own
     });
     CHECK(std::set<std::string>(declared.begin(), declared.end()) == expected);
-    CHECK(expected.size() == 19);
+    CHECK(expected.size() == 20);
     // The registry's parsing and words: 1e1 is an integer, 1.5 is not; the old value stays.
     CHECK(planner->params().setParam("k_vs", "1e1"));
     CHECK(planner->parameters().k_vs == 10);

@@ -16,7 +16,11 @@
 
 #include <pcaprm/apps/grasp_profiles.hpp>
 #include <pcaprm/apps/task_files.hpp>
+#include <pcaprm/ompl/certified_motion_validator.hpp>
 #include <pcaprm/ompl/region_prm_planner.hpp>
+#include <pcaprm/planner/path_tools.hpp>
+
+#include <random>
 
 namespace ob = ompl::base;
 
@@ -24,7 +28,8 @@ TEST_CASE("RegionPRM with the wrist regions solves t-object and yellow-can throu
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
     using namespace pcaprm::apps;
     using planner_type =
-        pcaprm::ompl_bridge::region_prm_planner<grasp_regions, pcaprm::pca_sampling<dimension>, dimension>;
+        pcaprm::ompl_bridge::region_prm_planner<grasp_regions, pcaprm::pca_sampling<dimension>,
+                                                dimension>;
     for (const auto* name : {"t-object", "yellow-can"}) {
         const auto scene = pcaprm::apps::load_task_scene(name);
         const auto& t = scene.task;
@@ -41,6 +46,12 @@ TEST_CASE("RegionPRM with the wrist regions solves t-object and yellow-can throu
                 return checker->is_valid(pcaprm::ompl_bridge::to_vector<dimension>(s));
             });
             si->setStateValidityCheckingResolution(o.prm.resolution / space->getMaximumExtent());
+            // The strict profile certifies a found path's edges: through OMPL, with pcaprm's
+            // certifying MotionValidator.
+            si->setMotionValidator(
+                std::make_shared<
+                    pcaprm::ompl_bridge::certified_motion_validator<pcaprm::robots::tx90_sah>>(
+                    si, pcaprm::apps::make_tx90_sah_checker(t)));
             si->setup();
             auto pdef = std::make_shared<ob::ProblemDefinition>(si);
             ob::ScopedState<> start(space), goal(space);
@@ -73,4 +84,78 @@ TEST_CASE("RegionPRM with the wrist regions solves t-object and yellow-can throu
                                   << runs);
         CHECK(solved >= 4);
     }
+}
+
+TEST_CASE("certified_motion_validator: OMPL's checkMotion certifies, and reports the proved part") {
+    // Edges near the t-object goal (low clearance): a certified edge is free when sampled at
+    // 1e-5 controls; an edge that is not certified reports lastValid with [0, t] proved free,
+    // its state valid; RegionPRM with motion_check certified refuses a plain validator.
+    using namespace pcaprm::apps;
+    const auto t = load_task("t-object");
+    auto space = std::make_shared<ob::RealVectorStateSpace>(dimension);
+    space->setBounds(0.0, 1.0);
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    auto checker = std::make_shared<tx90_sah_checker>(make_tx90_sah_checker(t));
+    si->setStateValidityChecker([checker](const ob::State* s) {
+        return checker->is_valid(pcaprm::ompl_bridge::to_vector<dimension>(s));
+    });
+    auto mv =
+        std::make_shared<pcaprm::ompl_bridge::certified_motion_validator<pcaprm::robots::tx90_sah>>(
+            si, make_tx90_sah_checker(t));
+    si->setMotionValidator(mv);
+    si->setup();
+    const auto box = pcaprm::box_space<dimension>::unit_cube();
+    std::mt19937_64 rng(5);
+    std::normal_distribution<double> n01;
+    ob::ScopedState<> a(space), b(space), last(space);
+    int certified = 0, refused = 0;
+    for (int it = 0; it < 4000 && (certified < 20 || refused < 10); ++it) {
+        configuration qa = t.goal, qb;
+        for (auto& x : qa)
+            x += 0.004 * n01(rng);
+        qa = qa.cwiseMax(0.0).cwiseMin(1.0);
+        qb = qa;
+        for (auto& x : qb)
+            x += (it % 4 ? 0.001 : 0.02) * n01(rng);
+        qb = qb.cwiseMax(0.0).cwiseMin(1.0);
+        if (!checker->is_valid(qa)) continue;
+        pcaprm::ompl_bridge::to_state(qa, a.get());
+        pcaprm::ompl_bridge::to_state(qb, b.get());
+        std::pair<ob::State*, double> lv{last.get(), -1.0};
+        if (si->checkMotion(a.get(), b.get(), lv)) {
+            ++certified;
+            CHECK(pcaprm::verify_path(box, *checker, std::vector{qa, qb}, 1e-5).valid);
+        } else {
+            ++refused;
+            CHECK(lv.second >= 0.0);
+            CHECK(lv.second < 1.0);
+            CHECK(checker->is_valid(pcaprm::ompl_bridge::to_vector<dimension>(last.get())));
+            const configuration qv = qa + lv.second * (qb - qa);
+            CHECK(pcaprm::verify_path(box, *checker, std::vector{qa, qv}, 1e-5).valid);
+        }
+    }
+    CHECK(certified >= 20);
+    CHECK(refused >= 10);
+    CHECK(mv->getValidMotionCount() == static_cast<unsigned>(certified));
+    CHECK(mv->getInvalidMotionCount() == static_cast<unsigned>(refused));
+
+    // RegionPRM, motion_check certified, OMPL's default validator: refused, not run uncertified.
+    auto si2 = std::make_shared<ob::SpaceInformation>(space);
+    si2->setStateValidityChecker([checker](const ob::State* s) {
+        return checker->is_valid(pcaprm::ompl_bridge::to_vector<dimension>(s));
+    });
+    si2->setup();
+    auto p = pcaprm::ompl_bridge::ompl_region_prm_parameters();
+    p.motion_check = pcaprm::motion_checking::certified;
+    pcaprm::ompl_bridge::region_prm_planner<> planner(si2, pcaprm::ball_regions<Eigen::VectorXd>(),
+                                                      pcaprm::pca_sampling<>(), p);
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si2);
+    ob::ScopedState<> s0(space), s1(space);
+    pcaprm::ompl_bridge::to_state(t.init, s0.get());
+    pcaprm::ompl_bridge::to_state(t.goal, s1.get());
+    pdef->setStartAndGoalStates(s0, s1);
+    planner.setProblemDefinition(pdef);
+    planner.setup();
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    CHECK(planner.solve(ob::timedPlannerTerminationCondition(5.0)) == ob::PlannerStatus::ABORT);
 }

@@ -364,8 +364,9 @@ TEST_CASE("registry: an entry applies to the options types that have its member"
     CHECK(hand_arm == std::set<std::string>{"gaussian_sigma_arm", "gaussian_sigma_hand",
                                             "bridge_sigma_arm", "bridge_sigma_hand",
                                             "self_collision_redraws", "growth_hand_half_range",
-                                            "narrow_phase", "metric"});
-    CHECK(prm_only.size() == 20);
+                                            "narrow_phase", "verification", "metric"});
+    CHECK(prm_only.size() == 21);
+    CHECK(prm_only.count("motion_check"));
     CHECK_FALSE(prm_only.count("half_width_sigmas"));
     CHECK(prm_only.count("neighbours"));
     CHECK_THROWS_WITH_AS(apply_setting("metric=controls", r),

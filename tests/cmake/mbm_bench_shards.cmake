@@ -29,7 +29,7 @@ import json, sys
 def runs(f):
     rs = json.load(open(f))["runs"]
     for r in rs:
-        for k in ("time_s", "collision_time_s", "shortcut_s"):
+        for k in ("time_s", "collision_time_s", "shortcut_s", "verify_s"):
             r.pop(k)
     return rs
 whole, merged = runs(sys.argv[1]), runs(sys.argv[2])

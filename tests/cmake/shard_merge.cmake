@@ -15,7 +15,8 @@ run(${common} --csv ${WORK}/full.csv --json ${WORK}/full.json --ompl-log ${WORK}
 run(${common} --shard 0/2 --threads 1 --json ${WORK}/s0.json)
 run(${common} --shard 1/2 --threads 2 --json ${WORK}/s1.json)
 run(--merge ${WORK}/s1.json ${WORK}/s0.json --csv ${WORK}/merged.csv --quiet)
-# Compare record by record, all columns but the two timings (time_s, collision_time_s).
+# Compare record by record, all columns but the three timings (time_s, collision_time_s,
+# verify_s).
 file(STRINGS ${WORK}/full.csv full)
 file(STRINGS ${WORK}/merged.csv merged)
 list(LENGTH full n_full)
@@ -27,8 +28,8 @@ math(EXPR last "${n_full} - 1")
 foreach(i RANGE ${last})
   list(GET full ${i} a)
   list(GET merged ${i} b)
-  string(REGEX REPLACE ",[^,]*,[^,]*$" "" a "${a}")
-  string(REGEX REPLACE ",[^,]*,[^,]*$" "" b "${b}")
+  string(REGEX REPLACE ",[^,]*,[^,]*,[^,]*$" "" a "${a}")
+  string(REGEX REPLACE ",[^,]*,[^,]*,[^,]*$" "" b "${b}")
   if(NOT a STREQUAL b)
     message(FATAL_ERROR "record ${i} differs:\n  unsharded: ${a}\n  merged:    ${b}")
   endif()

@@ -112,6 +112,8 @@ struct grasp_options {
     collision::narrow_phase narrow = collision::narrow_phase::analytic;
     robots::hand_arm_region_options regions{};
     edge_metric metric = edge_metric::controls;
+    // How a returned path is checked before it is called verified (setting verification).
+    path_check verification = path_check::certified;
     baseline_region baseline = baseline_region::component_ball; // eq. 7
     configuration gaussian_sigma = robots::default_baseline_sigma();
     configuration bridge_sigma = robots::default_baseline_sigma();
@@ -202,6 +204,16 @@ plan_grasp(const tasks::task& t, sampler_kind kind, std::uint64_t seed, const gr
     const auto space = box_space<dimension>::unit_cube();
     auto checker = make_tx90_sah_checker(t, level);
     return pcaprm::verify_path(space, checker, path, resolution);
+}
+
+// A path checked on a fresh checker of the task (FCL's exact tests, self-collision `level`):
+// certified (every waypoint, every segment proved free) or sampled at
+// strict_verification_resolution.
+[[nodiscard]] inline path_verification check_path(const tasks::task& t, self_collision level,
+                                                  const std::vector<configuration>& path,
+                                                  path_check mode = path_check::certified) {
+    return collision::check_path(box_space<dimension>::unit_cube(), make_tx90_sah_checker(t, level),
+                                 path, mode, strict_verification_resolution);
 }
 
 // Random shortcutting of a path on a fresh checker of the task (pcaprm::shortcut_path).

@@ -57,6 +57,8 @@ struct robot_plan_options {
     // The planner's pair tests (setting narrow_phase): analytic tests a mesh's bounding box
     // first and leaves the rest to FCL, so a mesh robot gets FCL's verdicts, sooner.
     collision::narrow_phase narrow = collision::narrow_phase::analytic;
+    // How a returned path is checked before it is called verified (setting verification).
+    path_check verification = path_check::certified;
 
     // The defaults of one region space, in one place:
     //  joint: delta_R 1.0 rad, delta_I 0.3 rad (a 7-D ball of 0.3 rad holds the MotionBenchMaker
@@ -66,6 +68,8 @@ struct robot_plan_options {
         region_prm_parameters p;
         p.resolution = 0.01;
         p.max_samples = 40000;
+        // A found path's edges are certified, not re-sampled at 0.001 rad (docs/mbm.md).
+        p.motion_check = motion_checking::certified;
         if (s == region_space::joint) {
             p.delta_r = 1.0;
             p.delta_i = 0.3;
@@ -133,6 +137,16 @@ plan_robot(Checker& checker, const robot_task& t, sampler_kind kind, Rng& rng,
                                                          double resolution) {
     auto checker = make_robot_task_checker(t, collision::narrow_phase::fcl);
     return verify_path(robot_space(*t.robot), checker, path, resolution);
+}
+
+// The path checked on a fresh checker (FCL's exact tests, every self pair): certified, or
+// sampled at `resolution`.
+[[nodiscard]] inline path_verification check_robot_path(const robot_task& t,
+                                                        const std::vector<Eigen::VectorXd>& path,
+                                                        path_check mode, double resolution) {
+    return collision::check_path(robot_space(*t.robot),
+                                 make_robot_task_checker(t, collision::narrow_phase::fcl), path,
+                                 mode, resolution);
 }
 
 template <random_engine Rng>

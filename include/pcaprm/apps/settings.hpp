@@ -121,6 +121,8 @@ inline constexpr std::array<std::string_view, 2> metric_names{"controls", "joint
 inline constexpr std::array<std::string_view, 2> region_space_names{"joint", "tip"};
 inline constexpr std::array<std::string_view, 2> narrow_phase_names{"fcl", "analytic"};
 inline constexpr std::array<std::string_view, 3> edge_evaluation_names{"eager", "screened", "lazy"};
+inline constexpr std::array<std::string_view, 2> motion_check_names{"sampled", "certified"};
+inline constexpr std::array<std::string_view, 2> verification_names{"certified", "sampled"};
 
 // The hand-arm configuration: 6 arm controls, then 5 hand controls (robots::tx90_sah's
 // arm_dimension and hand_dimension; apps/grasp_profiles.hpp asserts they agree).
@@ -253,6 +255,13 @@ inline constexpr auto settings_registry = [] {
                         "screened at lazy_screen x resolution then finished on a candidate path, "
                         "or only on a candidate path (lazy)"},
                 PCAPRM_SETTING_MEMBER(prm.edges)},
+        setting{{.key = "motion_check",
+                 .type = setting_type::named,
+                 .names = motion_check_names,
+                 .doc = "how a found path's edges are proved free before it is returned: "
+                        "re-checked at resolution / verify_factor (sampled) or certified by "
+                        "clearance and displacement bounds (collision/certified_motion.hpp)"},
+                PCAPRM_SETTING_MEMBER(prm.motion_check)},
         setting{{.key = "lazy_screen",
                  .range = at_least(1),
                  .unit = "resolutions",
@@ -330,6 +339,13 @@ inline constexpr auto settings_registry = [] {
                         "mesh's bounding box first; FCL for what it leaves undecided) or FCL "
                         "only; the strict re-check of a path always uses FCL"},
                 PCAPRM_SETTING_MEMBER(narrow)},
+        setting{{.key = "verification",
+                 .type = setting_type::named,
+                 .names = verification_names,
+                 .doc = "how a returned path is checked before it is called verified, on a "
+                        "fresh FCL checker: every segment certified (a proof) or sampled at the "
+                        "strict resolution (the paper's reproduction)"},
+                PCAPRM_SETTING_MEMBER(verification)},
         setting{{.key = "metric",
                  .type = setting_type::named,
                  .names = metric_names,

@@ -41,13 +41,16 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
 
 #include "../error.hpp"
+#include "../planner/path_tools.hpp"
 #include "../robots/motion_bound.hpp"
 #include "clearance.hpp"
 #include "fcl_checker.hpp"
@@ -73,6 +76,7 @@ enum class motion_status : std::uint8_t { certified, collision, undecided };
 struct motion_certificate {
     motion_status status = motion_status::certified;
     double t = 0.0;          // collision: where on the motion (0 = start, 1 = end)
+    double free_until = 0.0; // not certified: [0, free_until] is certified free
     std::string_view body;   // collision, undecided: the robot body of the pair (may be empty)
     std::string_view other;  // the obstacle or the other robot body
     bool self = false;       // the pair is a self pair
@@ -108,10 +112,10 @@ public:
     using configuration = typename Model::configuration;
     using checker_type = fcl_checker<Model>;
 
-    static_assert(robots::has_kinematic_tree<Model>,
-                  "motion_certifier needs a robot with a kinematic tree (robots/motion_bound.hpp)");
-
-    explicit motion_certifier(checker_type checker, certifier_options o = {})
+    // The robot must describe its kinematic tree (robots/motion_bound.hpp): a robot that cannot
+    // bound its motions is checked by sampling (pcaprm::verify_path), and says so.
+    explicit motion_certifier(checker_type checker,
+                              certifier_options o = {}) requires robots::has_kinematic_tree<Model>
         : c_(std::move(checker)), o_(o) {
         o_.validate();
         const std::size_t dof = static_cast<std::size_t>(c_.model_.dof());
@@ -356,6 +360,7 @@ private:
             out.status = motion_status::undecided;
             out.reason = "a pair is not proved free on an interval shorter than min_step";
             out.t = t0;
+            out.free_until = t0;
             name(out, buf_[begin].pair);
             return false;
         }
@@ -363,6 +368,7 @@ private:
             out.status = motion_status::undecided;
             out.reason = "the clearance query budget (max_queries) is spent";
             out.t = t0;
+            out.free_until = t0;
             name(out, buf_[begin].pair);
             return false;
         }
@@ -382,6 +388,7 @@ private:
             const double dm = bound_pair(e.pair, need);
             if (dm < 0.0) {
                 collided(tm, e.pair);
+                out.free_until = t0; // intervals are proved left to right
                 return false;
             }
             if (e.d0 + dm <= muh) buf_[left + nl++] = {e.pair, e.d0, dm};
@@ -481,6 +488,29 @@ private:
 };
 
 // ---------------------------------------------------------------------------------------------
+// fcl_checker's certified motions
+
+template <link_model Model>
+motion_certificate fcl_checker<Model>::certify_motion(
+    const configuration& a, const configuration& b) requires robots::has_kinematic_tree<Model> {
+    if (!certifier_.p) certifier_.p = std::make_unique<motion_certifier<Model>>(*this);
+    return certifier_.p->certify(a, b);
+}
+
+template <link_model Model>
+bool fcl_checker<Model>::motion_certified(
+    const configuration& a, const configuration& b) requires robots::has_kinematic_tree<Model> {
+    return certify_motion(a, b).certified();
+}
+
+template <link_model Model>
+std::pair<std::size_t, std::size_t> fcl_checker<Model>::certification_counts() const noexcept {
+    if constexpr (robots::has_kinematic_tree<Model>)
+        if (certifier_.p) return {certifier_.p->queries(), certifier_.p->configurations()};
+    return {0, 0};
+}
+
+// ---------------------------------------------------------------------------------------------
 // Paths
 
 struct path_certificate {
@@ -534,6 +564,51 @@ certify_path(motion_certifier<Model>& cert,
         }
     }
     return out;
+}
+
+// A path certificate as planner/path_tools.hpp's path_verification (valid = certified; detail
+// names the segment, where on it, the pair, and for undecided the reason).
+[[nodiscard]] inline path_verification as_verification(const path_certificate& c) {
+    path_verification v;
+    v.valid = c.certified();
+    v.certified = c.certified();
+    v.checks = c.fcl_checks;
+    v.queries = c.queries;
+    v.configurations = c.configurations;
+    v.first_invalid = c.index;
+    v.invalid_waypoint = c.waypoint;
+    if (!c.certified()) {
+        char buf[96];
+        if (c.waypoint)
+            std::snprintf(buf, sizeof buf, "%s at waypoint %zu", to_string(c.status), c.index);
+        else
+            std::snprintf(buf, sizeof buf, "%s in segment %zu at t = %.6f", to_string(c.status),
+                          c.index, c.t);
+        v.detail = buf;
+        if (!c.body.empty())
+            v.detail += ": " + c.body + (c.self ? " with robot body " : " with ") + c.other;
+        if (!c.reason.empty()) v.detail += " (" + c.reason + ")";
+    }
+    return v;
+}
+
+// The path checked the way `mode` says: certified (the certifier made from `checker` when its
+// robot has a kinematic tree; else sampled at `resolution`, with the reason in detail) or sampled.
+template <configuration_space Space, link_model Model>
+[[nodiscard]] path_verification check_path(const Space& space, fcl_checker<Model> checker,
+                                           const std::vector<typename Model::configuration>& path,
+                                           path_check mode, double resolution) {
+    if (mode == path_check::certified) {
+        if constexpr (robots::has_kinematic_tree<Model>) {
+            motion_certifier<Model> cert(std::move(checker));
+            return as_verification(certify_path(cert, path));
+        } else {
+            auto v = pcaprm::verify_path(space, checker, path, resolution);
+            v.detail = "not certified: the robot gives no displacement bound (sampled instead)";
+            return v;
+        }
+    }
+    return pcaprm::verify_path(space, checker, path, resolution);
 }
 
 } // namespace pcaprm::collision

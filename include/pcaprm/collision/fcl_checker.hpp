@@ -33,6 +33,7 @@
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 
+#include "../robots/motion_bound.hpp"
 #include "../robots/robot.hpp"
 #include "geometry_bounds.hpp"
 #include "narrow_phase.hpp"
@@ -418,6 +419,25 @@ enum class narrow_phase : std::uint8_t { fcl, analytic };
 
 template <link_model Model>
 class motion_certifier;
+struct motion_certificate;
+
+namespace fcl_detail {
+// A pointer that a copy does not share: the copy starts empty (a checker's certifier holds a
+// checker of its own, so each copy makes its own on first use).
+template <class T>
+struct fresh_on_copy {
+    std::unique_ptr<T> p;
+    fresh_on_copy() = default;
+    fresh_on_copy(const fresh_on_copy&) noexcept {}
+    fresh_on_copy& operator=(const fresh_on_copy&) noexcept {
+        p.reset();
+        return *this;
+    }
+    fresh_on_copy(fresh_on_copy&&) noexcept = default;
+    fresh_on_copy& operator=(fresh_on_copy&&) noexcept = default;
+    ~fresh_on_copy() = default;
+};
+} // namespace fcl_detail
 
 template <link_model Model>
 class fcl_checker {
@@ -539,6 +559,18 @@ public:
     [[nodiscard]] narrow_phase narrow_phase_used() const noexcept { return narrow_; }
     // Pair tests that reached fcl::collide so far (is_valid and is_valid_brute_force).
     [[nodiscard]] std::size_t fcl_calls() const noexcept { return fcl_calls_; }
+
+    // Certified motions (collision/certified_motion.hpp): the straight motion a -> b proved free
+    // as a whole, by a motion_certifier made from a copy of this checker at the first call (FCL's
+    // exact tests, whatever the narrow phase; a copy of the checker starts without one).
+    [[nodiscard]] bool
+    motion_certified(const configuration& a,
+                     const configuration& b) requires robots::has_kinematic_tree<Model>;
+    [[nodiscard]] motion_certificate
+    certify_motion(const configuration& a,
+                   const configuration& b) requires robots::has_kinematic_tree<Model>;
+    // Clearance bounds and configurations the certified motions took so far.
+    [[nodiscard]] std::pair<std::size_t, std::size_t> certification_counts() const noexcept;
 
     // Number of is_valid calls so far (clearance does not count).
     [[nodiscard]] std::size_t checks() const noexcept { return checks_; }
@@ -730,6 +762,10 @@ private:
     std::size_t fcl_calls_ = 0;
     narrow_phase narrow_ = narrow_phase::fcl;
     hit last_; // the pair that collided last time
+    fcl_detail::fresh_on_copy<motion_certifier<Model>> certifier_;
 };
 
 } // namespace pcaprm::collision
+
+// The certified motion check and fcl_checker's members that use it.
+#include "certified_motion.hpp"

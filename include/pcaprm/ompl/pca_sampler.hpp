@@ -1,5 +1,6 @@
 #pragma once
-// The adaptive PCA sampler (Algorithm 1) inside OMPL 1.5 (CMake component pcaprm::ompl, namespace pcaprm::ompl_bridge).
+// The adaptive PCA sampler (Algorithm 1) inside OMPL 1.5 (CMake component pcaprm::ompl, namespace
+// pcaprm::ompl_bridge).
 //
 //   namespace ob = ompl::base;
 //   pcaprm::ompl_bridge::pca_sampler_options opt;
@@ -22,6 +23,7 @@
 #include <utility>
 
 #include <Eigen/Core>
+#include <ompl/base/MotionValidator.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateSampler.h>
 #include <ompl/base/ValidStateSampler.h>
@@ -82,19 +84,40 @@ template <int Dim = Eigen::Dynamic>
 
 // A pcaprm validity checker over SpaceInformation::isValid, for configurations of any size (one
 // scratch state, not shared across threads).
+// The base of MotionValidators whose checkMotion is a proof (certified_motion_validator.hpp):
+// what RegionPRM's motion_check=certified asks the SpaceInformation's validator to be.
+class certifying_motion_validator : public ob::MotionValidator {
+public:
+    using ob::MotionValidator::MotionValidator;
+};
+
 class space_information_checker {
 public:
     explicit space_information_checker(const ob::SpaceInformation* si)
-        : si_(si), scratch_(si->allocState(), [si](ob::State* s) { si->freeState(s); }) {}
+        : si_(si), scratch_(si->allocState(), [si](ob::State* s) { si->freeState(s); }),
+          scratch2_(si->allocState(), [si](ob::State* s) { si->freeState(s); }) {}
     template <class Derived>
     [[nodiscard]] bool is_valid(const Eigen::MatrixBase<Derived>& q) const {
         to_state(q, scratch_.get());
         return si_->isValid(scratch_.get());
     }
+    // The SpaceInformation's checkMotion: a proof only when its validator is a
+    // certifying_motion_validator (certifies() says; RegionPRM checks it before a query).
+    template <class Derived>
+    [[nodiscard]] bool motion_certified(const Eigen::MatrixBase<Derived>& a,
+                                        const Eigen::MatrixBase<Derived>& b) const {
+        to_state(a, scratch_.get());
+        to_state(b, scratch2_.get());
+        return si_->checkMotion(scratch_.get(), scratch2_.get());
+    }
+    [[nodiscard]] bool certifies() const {
+        return dynamic_cast<const certifying_motion_validator*>(si_->getMotionValidator().get()) !=
+               nullptr;
+    }
 
 private:
     const ob::SpaceInformation* si_;
-    std::shared_ptr<ob::State> scratch_;
+    std::shared_ptr<ob::State> scratch_, scratch2_;
 };
 
 // A std::uniform_random_bit_generator seeded from OMPL's RNG, so ompl::RNG::setSeed makes our

@@ -4,8 +4,8 @@
 // through OMPL (SimpleSetup, Benchmark, MoveIt's OMPL interface), can select it like PRM.
 //
 //   auto planner = pcaprm::ompl_bridge::make_region_prm(si);                // identity projection
-//   auto planner = pcaprm::ompl_bridge::make_region_prm(si, my_regions);    // wrist projection + lifts
-//   ss.setPlanner(planner); ss.solve(10.0);
+//   auto planner = pcaprm::ompl_bridge::make_region_prm(si, my_regions);    // wrist projection +
+//   lifts ss.setPlanner(planner); ss.solve(10.0);
 //
 // The regions I_S, R_S, M_S are a pcaprm::region_family over Eigen::VectorXd (the projection
 // pos(c) and its lifts; ball_regions<Eigen::VectorXd> is the identity). The strategy defaults to
@@ -115,6 +115,13 @@ public:
         const configuration init = to_eigen(start, dim), goal = to_eigen(goal_state, dim);
         space_ = box_space_of<Dim>(*si_->getStateSpace());
         space_information_checker checker(si_.get());
+        if (settings_.motion_check == motion_checking::certified && !checker.certifies()) {
+            ompl_log(::ompl::msg::LOG_ERROR, getName(),
+                     "motion_check certified: the SpaceInformation's MotionValidator is not a "
+                     "certifying one (set pcaprm::ompl_bridge::certified_motion_validator, or "
+                     "motion_check=sampled)");
+            return ob::PlannerStatus::ABORT;
+        }
         std::mt19937_64 engine = engine_from_ompl();
         try {
             planner_type prm(*space_, checker, regions_, strategy_, settings_);
@@ -216,8 +223,8 @@ private:
             return "0,1";
         case apps::setting_type::named: {
             std::string out;
-            for (const auto n : s.names) { // appended, not "," + string: GCC 12's -Wrestrict
-                if (!out.empty()) out += ',';  // misfires on operator+(const char*, string&&)
+            for (const auto n : s.names) {    // appended, not "," + string: GCC 12's -Wrestrict
+                if (!out.empty()) out += ','; // misfires on operator+(const char*, string&&)
                 out += n;
             }
             return out;

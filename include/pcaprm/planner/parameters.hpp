@@ -39,6 +39,14 @@ enum class sample_counting { checks, attempts };
 // "Lazy edges").
 enum class edge_evaluation { eager, screened, lazy };
 
+// How the edges of a found path are proved free before it is returned (the final-path check):
+//  * sampled:   every edge re-checked at resolution / verify_factor (points in bisection order);
+//  * certified: every edge proved free as a whole by clearance and displacement bounds
+//               (collision/certified_motion.hpp), by a checker that can (motion_certifying:
+//               collision::fcl_checker of a robot with a kinematic tree); verify_factor is then
+//               not used. A query with another checker throws.
+enum class motion_checking { sampled, certified };
+
 enum class delta_m_restart {
     query_distance, // paper: restart when delta_M > dist(pos(c_ini), pos(c_goal))
     goal_region,    // authors' code: restart when delta_M > delta_R
@@ -81,6 +89,7 @@ struct region_prm_parameters {
     // fail are removed and the search goes on (1 disables the extra check).
     double verify_factor = 10.0;
     edge_evaluation edges = edge_evaluation::eager;
+    motion_checking motion_check = motion_checking::sampled;
     double lazy_screen = 4.0; // screened edges: the screen's step, in resolutions
     roadmap_parameters roadmap{};
     std::size_t max_dry_attempts = 10000; // consecutive attempts with no check: report a stall

@@ -11,6 +11,7 @@
 // The checker is used as given (pass a fresh one for an independent re-check).
 #include <cstddef>
 #include <random>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -26,7 +27,24 @@ struct path_verification {
     std::size_t checks = 0;        // configurations checked
     std::size_t first_invalid = 0; // waypoint index, or segment i (waypoints i, i+1)
     bool invalid_waypoint = false; // the failure is a waypoint (else a segment interior)
+    // A certified check (collision/certified_motion.hpp): valid is then a proof; queries and
+    // configurations are its clearance bounds and the configurations placed; `detail` names a
+    // collision's configuration and bodies or why the check could not decide.
+    bool certified = false;
+    std::size_t queries = 0, configurations = 0;
+    std::string detail;
 };
+
+// How a returned path is checked before it is called verified (setting `verification`):
+//  * certified: every waypoint checked and every segment proved free as a whole
+//               (collision/certified_motion.hpp); a robot that cannot bound its motions is
+//               sampled instead, and the result says so (certified false);
+//  * sampled:   every waypoint and every segment at a resolution (the paper's reproduction).
+enum class path_check { certified, sampled };
+
+[[nodiscard]] constexpr const char* to_string(path_check c) noexcept {
+    return c == path_check::certified ? "certified" : "sampled";
+}
 
 template <configuration_space Space, class Checker>
 requires state_validity_checker<Checker, typename Space::configuration>
@@ -37,11 +55,20 @@ requires state_validity_checker<Checker, typename Space::configuration>
     path_verification v;
     for (std::size_t i = 0; i < path.size(); ++i) {
         ++v.checks;
-        if (!checker.is_valid(path[i])) return {false, v.checks, i, true};
+        if (!checker.is_valid(path[i])) {
+            v.valid = false;
+            v.first_invalid = i;
+            v.invalid_waypoint = true;
+            return v;
+        }
     }
     for (std::size_t i = 0; i + 1 < path.size(); ++i)
-        if (!motion.is_valid(path[i], path[i + 1]))
-            return {false, v.checks + motion.checks(), i, false};
+        if (!motion.is_valid(path[i], path[i + 1])) {
+            v.valid = false;
+            v.checks += motion.checks();
+            v.first_invalid = i;
+            return v;
+        }
     v.checks += motion.checks();
     return v;
 }

@@ -143,6 +143,15 @@ public:
     result_type run(Strategy& strategy, const configuration& init, const configuration& goal,
                     Rng& rng, Stop&& stop = {}) {
         result_type r;
+        if (parameters().motion_check == motion_checking::certified) {
+            if constexpr (!motion_certifying<Checker, configuration>)
+                throw error(errc::invalid_parameter,
+                            "motion_check certified: this checker cannot certify motions (it needs "
+                            "motion_certified(a, b), e.g. collision::fcl_checker of a robot with a "
+                            "kinematic tree)");
+            if constexpr (requires { checker_->certification_counts(); })
+                certification_before_ = checker_->certification_counts();
+        }
         std::size_t end_checks = 0;
         counted_checker<Checker> ends(*checker_, end_checks);
         if (!ends.is_valid(init))
@@ -289,17 +298,21 @@ private:
         return f(motion_);
     }
     // Lazy edges: checks the unchecked edges of `path`, alternately from the start and the goal
-    // end (OMPL's LazyPRM order), and removes the first that fails. At the final-path
-    // resolution when there is one (the edge is then verified too), else at the planning one.
+    // end (OMPL's LazyPRM order), and removes the first that fails. With certified motions, the
+    // edge is certified (and so verified); else at the final-path resolution when there is one
+    // (the edge is then verified too), else at the planning one.
     bool check_lazy_edges(const std::vector<vertex>& path) {
-        const bool fine = parameters().verify_factor > 1.0;
+        const bool certified = parameters().motion_check == motion_checking::certified;
+        const bool fine = certified || parameters().verify_factor > 1.0;
         std::size_t lo = 1, hi = path.size() - 1;
         for (bool front = true; lo <= hi; front = !front) {
             const std::size_t i = front ? lo++ : hi--;
             const vertex u = path[i - 1], v = path[i];
             auto& e = roadmap_.edge(u, v);
             if (e.checked) continue;
-            if (!(fine ? fine_ : motion_).is_valid(roadmap_[u], roadmap_[v])) {
+            const bool ok = certified ? final_edge_free(roadmap_[u], roadmap_[v])
+                                      : (fine ? fine_ : motion_).is_valid(roadmap_[u], roadmap_[v]);
+            if (!ok) {
                 roadmap_.remove_edge(u, v);
                 ++lazy_rejected_edges_;
                 return false;
@@ -325,7 +338,7 @@ private:
                 const vertex u = (*path)[i - 1], v = (*path)[i];
                 auto& e = roadmap_.edge(u, v);
                 if (e.verified) continue;
-                if (parameters().verify_factor <= 1.0 || fine_.is_valid(roadmap_[u], roadmap_[v])) {
+                if (final_edge_free(roadmap_[u], roadmap_[v])) {
                     e.verified = true;
                 } else {
                     roadmap_.remove_edge(u, v);
@@ -342,9 +355,26 @@ private:
         }
         return false;
     }
+    // The final-path check of one edge (parameters().motion_check).
+    bool final_edge_free(const configuration& a, const configuration& b) {
+        if (parameters().motion_check == motion_checking::certified) {
+            if constexpr (motion_certifying<Checker, configuration>) {
+                ++certified_motions_;
+                return static_cast<bool>(checker_->motion_certified(a, b));
+            }
+        }
+        return parameters().verify_factor <= 1.0 || fine_.is_valid(a, b);
+    }
     template <class Strategy>
     result_type& finish(const Strategy& strategy, result_type& r, plan_status s, std::string msg,
                         std::size_t end_checks) {
+        r.certified_motions = certified_motions_;
+        if constexpr (requires { checker_->certification_counts(); })
+            if (parameters().motion_check == motion_checking::certified) {
+                const auto now = checker_->certification_counts();
+                r.certification_queries = now.first - certification_before_.first;
+                r.certification_configurations = now.second - certification_before_.second;
+            }
         r.status = s;
         r.message = std::move(msg);
         r.samples = samples_;
@@ -377,7 +407,8 @@ private:
     motion_type fine_;   // final-path verification
     motion_type screen_; // lazy edges' screen
 
-    std::size_t rejected_edges_ = 0, lazy_rejected_edges_ = 0;
+    std::size_t rejected_edges_ = 0, lazy_rejected_edges_ = 0, certified_motions_ = 0;
+    std::pair<std::size_t, std::size_t> certification_before_{0, 0}; // queries, configurations
     roadmap<Space, Index> roadmap_;
     vertex init_{}, goal_{};
     Eigen::VectorXd goal_pos_;

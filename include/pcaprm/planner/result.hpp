@@ -51,6 +51,11 @@ struct plan_result {
     std::size_t collision_checks = 0; // all single-configuration checks (samples + motions + ends)
     std::size_t pca_set_size = 0;     // |S| at the end (PCA strategy)
     std::size_t rejected_edges = 0;   // edges removed by the final-path verification
+    // motion_check certified: the path's edges proved free by the checker (motion_certified),
+    // and the clearance bounds and configurations that took.
+    std::size_t certified_motions = 0;
+    std::size_t certification_queries = 0;
+    std::size_t certification_configurations = 0;
     double time_s = 0.0;
     std::string message; // human-readable reason on failure
 

@@ -25,6 +25,13 @@ concept motion_validator = requires(M& m, const Q& a, const Q& b) {
     { m.is_valid(a, b) } -> std::convertible_to<bool>;
 };
 
+// A checker that can prove a straight motion free as a whole (collision::fcl_checker of a robot
+// with a kinematic tree: collision/certified_motion.hpp): true only when it is proved free.
+template <class C, class Q>
+concept motion_certifying = requires(C& c, const Q& a, const Q& b) {
+    { c.motion_certified(a, b) } -> std::convertible_to<bool>;
+};
+
 // Calls f(i) for i = 1 .. n-1 in bisection order of the grid i/n (midpoint first, then the
 // quarter points, ...); stops when f returns false and then returns false. Each index is visited
 // once: the power-of-two grid j/N (N = bit_ceil(n)) is walked in bisection order and each j maps

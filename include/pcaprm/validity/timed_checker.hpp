@@ -24,6 +24,18 @@ struct timed_checker {
         ++calls;
         return ok;
     }
+    // The certified motion check, when the checker has it (timed as checking time too).
+    template <class Configuration>
+    requires requires(Checker& c, const Configuration& q) { c.motion_certified(q, q); }
+    [[nodiscard]] bool motion_certified(const Configuration& a, const Configuration& b) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const bool ok = inner->motion_certified(a, b);
+        seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        return ok;
+    }
+    template <class C = Checker>
+    requires requires(const C& c) { c.certification_counts(); }
+    [[nodiscard]] auto certification_counts() const { return inner->certification_counts(); }
 };
 
 } // namespace pcaprm
