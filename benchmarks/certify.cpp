@@ -78,6 +78,15 @@ void compare(row& r, const Space& space, Checker& checker, Cert& cert, const Pat
     r.configurations = c.configurations;
     r.certified_s = tc[tc.size() / 2];
     r.verdict = pcaprm::collision::to_string(c.status);
+    if (std::getenv("PCAPRM_SEGMENTS")) // per segment: its length, the ends' clearance, the work
+        for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+            const auto m = cert.certify(path[i], path[i + 1]);
+            std::printf("   segment %zu: length %.4f, clearance %.4f -> %.4f m, %zu queries, %zu "
+                        "configurations, %s\n",
+                        i, (path[i + 1] - path[i]).norm(), checker.clearance(path[i]),
+                        checker.clearance(path[i + 1]), m.queries, m.configurations,
+                        pcaprm::collision::to_string(m.status));
+        }
     if (std::getenv("PCAPRM_PAIR_COUNTS")) {
         cert.enable_pair_counts();
         (void)pcaprm::collision::certify_path(cert, path);

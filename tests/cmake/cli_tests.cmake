@@ -230,3 +230,45 @@ if(_no_jsonschema EQUAL 0)
                    ${PROJECT_SOURCE_DIR}/data/scene.schema.json ${PROJECT_SOURCE_DIR}/data
                    ${PROJECT_SOURCE_DIR}/docs/scene-format.md)
 endif()
+
+# --verify PATH_FILE (apps/path_file.hpp; docs/errors.md rows c6-c13): a bad path file gets one
+# line and exit 2; a path is certified (exit 0) or not (exit 1, the verdict and the pair named).
+set(_paths ${PROJECT_SOURCE_DIR}/tests/data/paths)
+set(_bookshelf ${PROJECT_SOURCE_DIR}/data/examples/panda-bookshelf.json)
+pcaprm_cli_error(verify_missing pcaprm_plan "missing.txt: path file missing or not a file"
+                 --scene ${_bookshelf} --verify ${_paths}/missing.txt)
+pcaprm_cli_error(verify_count pcaprm_plan "panda_six_numbers.txt: line 2: expected 7 numbers, got 6"
+                 --scene ${_bookshelf} --verify ${_paths}/panda_six_numbers.txt)
+pcaprm_cli_error(verify_word pcaprm_plan "panda_word.txt: line 1: 'abc 0 0 0' is not a number"
+                 --scene ${_bookshelf} --verify ${_paths}/panda_word.txt)
+pcaprm_cli_error(verify_nan pcaprm_plan "panda_nan.txt: line 2: a number is not finite"
+                 --scene ${_bookshelf} --verify ${_paths}/panda_nan.txt)
+pcaprm_cli_error(verify_limits pcaprm_plan "panda_limits.txt: waypoint 0: joint 'panda_joint7' = 9.000000 is outside its limits"
+                 --scene ${_bookshelf} --verify ${_paths}/panda_limits.txt)
+pcaprm_cli_error(verify_empty pcaprm_plan "panda_empty.txt: the file: has no configuration"
+                 --scene ${_bookshelf} --verify ${_paths}/panda_empty.txt)
+pcaprm_cli_error(verify_json_count pcaprm_plan "panda_short.json: /path/0/positions: expected 7 numbers, got 2"
+                 --scene ${_bookshelf} --verify ${_paths}/panda_short.json)
+pcaprm_cli_error(verify_not_json pcaprm_plan "panda_not_json.json: byte 31: not valid JSON"
+                 --scene ${_bookshelf} --verify ${_paths}/panda_not_json.json)
+pcaprm_cli_error(verify_with_out pcaprm_plan "--verify: checks a path only; --out and --viewer-out are for planning"
+                 --scene ${_bookshelf} --verify ${_paths}/panda_straight.txt --out ${CMAKE_BINARY_DIR}/verify-out.json)
+pcaprm_cli_error(verify_controls_range tx90_sah_grasp "tx90_controls_range.txt: waypoint 0: controls must be in \\[0, 1\\]"
+                 --task t-object --verify ${_paths}/tx90_controls_range.txt)
+if(TARGET pcaprm_plan AND TARGET tx90_sah_grasp)
+  # The straight line from the bookshelf's start to its goal: not certified, a collision named.
+  add_test(NAME verify_straight_line_collides
+           COMMAND sh -c "\"$0\" \"$@\"; echo \"exit=$?\"" $<TARGET_FILE:pcaprm_plan>
+                   --scene ${_bookshelf} --verify ${_paths}/panda_straight.txt)
+  set_tests_properties(verify_straight_line_collides PROPERTIES PASS_REGULAR_EXPRESSION
+    "\"certified\":false[^\n]*\"detail\":\"collision in segment 0 at t = [0-9.]+: panda_[a-z0-9]+ with [A-Za-z0-9]+\"[^\n]*\"verdict\":\"collision\"[^\n]*\nexit=1\n")
+  # A planned path, written and read back: certified (exit 0), for both programs.
+  add_test(NAME verify_planned_path_panda
+           COMMAND sh -c "\"$0\" --scene ${_bookshelf} --seed 1 --smooth 20 --out ${CMAKE_BINARY_DIR}/verify-panda.json >/dev/null && \"$0\" --scene ${_bookshelf} --verify ${CMAKE_BINARY_DIR}/verify-panda.json; echo \"exit=$?\"" $<TARGET_FILE:pcaprm_plan>)
+  set_tests_properties(verify_planned_path_panda PROPERTIES PASS_REGULAR_EXPRESSION
+    "\"certified\":true[^\n]*\"verdict\":\"certified\"[^\n]*\nexit=0\n")
+  add_test(NAME verify_planned_path_t-object
+           COMMAND sh -c "\"$0\" --task t-object --seed 2 --out ${CMAKE_BINARY_DIR}/verify-t-object.json >/dev/null && grep -q '\"certified\": true' ${CMAKE_BINARY_DIR}/verify-t-object.json && \"$0\" --task t-object --verify ${CMAKE_BINARY_DIR}/verify-t-object.json; echo \"exit=$?\"" $<TARGET_FILE:tx90_sah_grasp>)
+  set_tests_properties(verify_planned_path_t-object PROPERTIES PASS_REGULAR_EXPRESSION
+    "\"certified\":true[^\n]*\"verdict\":\"certified\"[^\n]*\nexit=0\n")
+endif()

@@ -132,6 +132,8 @@ public:
         for (const auto& pr : c_.self_)
             add(pr.i, pr.j, true, bound_.pair_row(pr.i, pr.j));
         mu_.assign(pairs_.size(), 0.0);
+        end_d_.assign(pairs_.size(), std::numeric_limits<double>::quiet_NaN());
+        end_exact_.assign(pairs_.size(), 0);
         // Per shape: its chain and ball, for the bounds at a configuration (see moves()).
         const auto& tree = bound_.tree();
         for (std::size_t i = 0; i < c_.robot_.size(); ++i) {
@@ -325,17 +327,32 @@ private:
         }
         // Both ends, every pair, the start first: a pair far enough at one end is proved there.
         buf_.resize(std::max(buf_.size(), 4 * pairs_.size() + 64));
+        // A path's segments share their ends: the bounds computed at the last motion's end are
+        // reused at this one's start when it starts there (a lower bound is one, whatever it was
+        // computed for; one that stopped early at its question is reused only if it answers
+        // this one).
+        const bool reuse = end_valid_ && (a.array() == end_q_.array()).all();
+        end_valid_ = false;
         place(a, 1.0);
         std::size_t n = 0;
         for (std::uint32_t p = 0; p < pairs_.size(); ++p) {
             // The bound with the radii at a, and the configuration-independent one.
             mu_[p] = std::min(moves(p), robots::displacement_bound::bound(row(p), dq_));
-            const double d0 = bound_pair(p, mu_[p]);
+            double d0;
+            if (reuse && !std::isnan(end_d_[p]) && (end_exact_[p] || end_d_[p] > mu_[p]))
+                d0 = end_d_[p];
+            else
+                d0 = bound_pair(p, mu_[p]);
             if (d0 < 0.0) return collided(0.0, p);
             if (d0 > mu_[p]) continue;
             buf_[n++] = {p, d0, 0.0};
         }
-        if (n == 0) return;
+        std::fill(end_d_.begin(), end_d_.end(), std::numeric_limits<double>::quiet_NaN());
+        end_q_ = b;
+        if (n == 0) {
+            end_valid_ = true;
+            return;
+        }
         place(b, 1.0);
         std::size_t m = 0;
         for (std::size_t k = 0; k < n; ++k) {
@@ -343,10 +360,13 @@ private:
             const double mu = std::min(mu_[e.pair], moves(e.pair)); // also with the radii at b
             const double d1 = bound_pair(e.pair, mu - e.d0);
             if (d1 < 0.0) return collided(1.0, e.pair);
+            end_d_[e.pair] = d1;
+            end_exact_[e.pair] = !stopped_early_;
             if (e.d0 + d1 > mu) continue;
             e.d1 = d1;
             buf_[m++] = e;
         }
+        end_valid_ = true;
         if (m > 0) interval(0.0, 1.0, 0, m, m);
     }
 
@@ -413,6 +433,7 @@ private:
         if (pr.self) ensure(pr.j);
         const fcl_detail::placed& A = c_.robot_[pr.i];
         const fcl_detail::placed& B = pr.self ? c_.robot_[pr.j] : c_.scene_[pr.j];
+        stopped_early_ = true;
         double lb = fcl_detail::aabb_gap(A, B);
         if (lb > need) return lb;
         // Containing capsules; a box against the exact box.
@@ -429,9 +450,13 @@ private:
         cap -= 1e-12 * (1.0 + std::abs(cap)); // rounding
         lb = std::max(lb, cap);
         if (lb > need) return lb;
-        const auto g = narrow::clearance_lower_bound(solid(A), solid(B), need);
+        // Within 2 % of the distance is enough: intervals are halved, and a sharper bound saves
+        // fewer halvings than its iterations cost.
+        const auto g = narrow::clearance_lower_bound(solid(A), solid(B), need, 1e-7, 48, 0.02);
         lb = std::max(lb, g.lower);
+        stopped_early_ = lb > need;
         if (lb > 0.0) return lb;
+        stopped_early_ = false;
         // No gap found: FCL's exact verdict, then its distance.
         result_.clear();
         if (fcl::collide(A.geometry.get(), A.tf, B.geometry.get(), B.tf, creq_, result_) > 0)
@@ -463,6 +488,12 @@ private:
     std::vector<double> mu_;
     std::vector<entry> buf_;
     std::vector<std::size_t> pair_queries_;
+    // The bounds at the last motion's end (NaN: not computed), whether each is as sharp as it
+    // gets (not stopped at its question), and that end.
+    std::vector<double> end_d_;
+    std::vector<char> end_exact_;
+    configuration end_q_{};
+    bool end_valid_ = false, stopped_early_ = false;
     // Per shape: its chain (chain_[chain_begin_[i] .. chain_begin_[i + 1])), its ball (link
     // frame), the cumulative bounds at the placed configuration, and when they were computed.
     std::vector<std::uint32_t> chain_begin_;

@@ -237,11 +237,12 @@ struct clearance_result {
     int iterations = 0;
 };
 
-// A lower bound of dist(a, b), exact to `tol` if it is below `need`.
+// A lower bound of dist(a, b): it stops at `need`, or within max(tol, rel_tol x the distance
+// found) of the distance, or after max_iterations.
 [[nodiscard]] inline clearance_result
 clearance_lower_bound(const convex& a, const convex& b,
                       double need = std::numeric_limits<double>::infinity(), double tol = 1e-7,
-                      int max_iterations = 48) noexcept {
+                      int max_iterations = 48, double rel_tol = 0.0) noexcept {
     clearance_result out;
     clearance_detail::simplex s;
     Eigen::Vector3d v = a.tf->translation() - b.tf->translation();
@@ -262,7 +263,7 @@ clearance_lower_bound(const convex& a, const convex& b,
         const double lb = v.dot(w) / vn;
         const double safe = lb - 1e-12 * (std::abs(lb) + w.norm()) - 1e-12;
         lower = std::max(lower, safe);
-        if (lower >= need || out.upper - lower <= tol) break;
+        if (lower >= need || out.upper - lower <= std::max(tol, rel_tol * out.upper)) break;
         // w no nearer than v: converged to rounding.
         if (vv - v.dot(w) <= 1e-14 * vv) break;
         s.w[s.n++] = w;
