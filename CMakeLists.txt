@@ -235,7 +235,7 @@ foreach(t tx90_sah_grasp ompl_pca_sampler bench_table1 bench_fig6 bench_ompl_pee
     pcaprm_use_apps_compiled(${t})
   endif()
 endforeach()
-foreach(t pcaprm_plan bench_mbm bench_micro bench_certify) # + the URDF robot's planning
+foreach(t pcaprm_plan bench_mbm bench_micro bench_certify certify_edges) # + the URDF robot's planning
   if(TARGET ${t})
     pcaprm_use_apps_compiled(${t} URDF)
   endif()

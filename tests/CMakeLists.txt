@@ -36,6 +36,12 @@ if(PCAPRM_WITH_FCL)
   # docs/benchmarks.md): built on demand, `cmake --build build --target narrow_phase_diff`.
   add_executable(narrow_phase_diff EXCLUDE_FROM_ALL tools/narrow_phase_diff.cpp)
   target_link_libraries(narrow_phase_diff PRIVATE pcaprm::pcaprm pcaprm_warnings)
+  # The certified motion check against dense sampling on many random edges (docs/benchmarks.md,
+  # "Certified motions"): built on demand, `cmake --build build --target certify_edges`.
+  if(TARGET pcaprm::apps)
+    add_executable(certify_edges EXCLUDE_FROM_ALL tools/certify_edges.cpp)
+    target_link_libraries(certify_edges PRIVATE pcaprm::apps pcaprm_warnings)
+  endif()
   # Peak memory of reading a scene file or a mesh, as a multiple of its size (issue 19; the
   # CTests input_memory_* in tests/cmake/reliability_tests.cmake, docs/benchmarks.md).
   add_executable(input_memory tools/input_memory.cpp)
