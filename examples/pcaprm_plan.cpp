@@ -161,25 +161,8 @@ int main(int argc, char** argv) {
                                 std::to_string(task.robot->upper()[k]) + "]");
             const double strict = std::min(opt.prm.resolution, 0.01) / 10.0;
             const auto v = check_robot_path(task, path, opt.verification, strict);
-            std::printf("%s: %zu waypoints, %s: %s%s%s\n", verify_file.c_str(), path.size(),
-                        pcaprm::to_string(opt.verification),
-                        v.certified ? "certified free"
-                                    : (v.valid ? "free at the samples" : "not verified"),
-                        v.detail.empty() ? "" : ": ", v.detail.c_str());
-            nlohmann::json j;
-            j["verify"] = verify_file;
+            auto j = verify_report(verify_file, path.size(), opt.verification, v);
             j["scene"] = scene_path;
-            j["waypoints"] = path.size();
-            j["verification"] = pcaprm::to_string(opt.verification);
-            j["certified"] = v.certified;
-            j["verified"] = v.valid;
-            j["verdict"] = v.certified ? "certified"
-                           : v.valid   ? "free at the samples"
-                                       : v.detail.substr(0, v.detail.find(' '));
-            j["detail"] = v.detail;
-            j["checks"] = v.checks;
-            j["queries"] = v.queries;
-            j["configurations"] = v.configurations;
             std::cout << j.dump() << std::endl;
             return v.certified ? 0 : 1;
         }

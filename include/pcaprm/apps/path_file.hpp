@@ -20,6 +20,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstddef>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -27,6 +28,7 @@
 
 #include "pcaprm/error.hpp"
 #include "pcaprm/io/input_file.hpp"
+#include "pcaprm/planner/path_tools.hpp"
 
 namespace pcaprm::apps {
 
@@ -124,6 +126,30 @@ read_path_file(const std::filesystem::path& path, std::size_t n, std::string_vie
     }
     if (out.empty()) fail(file, "the file", "has no configuration");
     return out;
+}
+
+// What a --verify run prints: a summary line on stdout, and the JSON object of its last line
+// (the verdict: "certified", "collision", "undecided", or with verification=sampled "free at the
+// samples"; the detail names the segment, where on it and the bodies).
+[[nodiscard]] inline nlohmann::json verify_report(const std::string& file, std::size_t waypoints,
+                                                  path_check mode, const path_verification& v) {
+    std::printf("%s: %zu waypoints, %s: %s%s%s\n", file.c_str(), waypoints, to_string(mode),
+                v.certified ? "certified free" : (v.valid ? "free at the samples" : "not verified"),
+                v.detail.empty() ? "" : ": ", v.detail.c_str());
+    nlohmann::json j;
+    j["verify"] = file;
+    j["waypoints"] = waypoints;
+    j["verification"] = to_string(mode);
+    j["certified"] = v.certified;
+    j["verified"] = v.valid;
+    j["verdict"] = v.certified ? "certified"
+                   : v.valid   ? "free at the samples"
+                               : v.detail.substr(0, v.detail.find(' '));
+    j["detail"] = v.detail;
+    j["checks"] = v.checks;
+    j["queries"] = v.queries;
+    j["configurations"] = v.configurations;
+    return j;
 }
 
 } // namespace pcaprm::apps
