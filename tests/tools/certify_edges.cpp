@@ -64,7 +64,8 @@ tally run_edges(const Space& space, Checker& checker, Cert& cert, const std::vec
         b = clamp(b);
         ++t.edges;
         const auto c = cert.certify(a, b);
-        const bool dense = pcaprm::verify_path(space, checker, std::vector<Q>{a, b}, resolution).valid;
+        const bool dense =
+            pcaprm::verify_path(space, checker, std::vector<Q>{a, b}, resolution).valid;
         t.dense_colliding += !dense;
         if (c.certified()) {
             ++t.certified;
