@@ -234,4 +234,14 @@ TEST_CASE("values whose squares overflow are refused where they enter (found by 
     singular << -1, -1, -1, -1;
     expect_error([&] { pca_box<2>(Q2(0.36, 0.5), singular, Q2(0.001, 0.001)); },
                  errc::invalid_parameter, "orthonormal");
+    // A box whose two checked corners c +- A h are finite, but whose corner c + A (h, -h) is
+    // not: the draws near it overflowed (fuzz_regions, CI of stop 30).
+    const double s = std::sqrt(0.5);
+    Eigen::Matrix2d turned;
+    turned << s, -s, s, s;
+    const Q2 c(7e307, 0.0), h(8.5e307, 8.5e307);
+    REQUIRE((c + turned * h).allFinite());
+    REQUIRE((c - turned * h).allFinite());
+    REQUIRE_FALSE((c + turned * Q2(h[0], -h[1])).allFinite());
+    expect_error([&] { pca_box<2>(c, turned, h); }, errc::not_finite, "not finite");
 }

@@ -226,7 +226,7 @@ void fuzz_pca_box(fuzz::input& in, Eigen::Index d) {
     if (err) {
         // Allowed: a box whose draws cannot be finite, or axes that are not orthonormal.
         const bool huge =
-            !(2.0 * h).allFinite() || !(c + axes * h).allFinite() || !(c - axes * h).allFinite();
+            !(2.0 * h).allFinite() || !(c.cwiseAbs() + axes.cwiseAbs() * h).allFinite();
         FUZZ_CHECK_MSG((huge && err->code == pcaprm::errc::not_finite) || orth > 1e-9,
                        "pca_box_spurious_error", err->what);
         return;

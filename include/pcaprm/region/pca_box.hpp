@@ -48,9 +48,11 @@ public:
         // contains() projects on the axes with A^T: that inverts A only if A is orthonormal.
         if (!((axes_.transpose() * axes_ - matrix::Identity(d, d)).cwiseAbs().maxCoeff() <= 1e-8))
             throw error(errc::invalid_parameter, "pca_box axes must be orthonormal columns");
-        // u_j ~ U(-h_j, h_j) needs 2 h_j finite; the corners must be finite numbers too.
-        if (!(2.0 * half_widths_).allFinite() || !(centre_ + axes_ * half_widths_).allFinite() ||
-            !(centre_ - axes_ * half_widths_).allFinite())
+        // u_j ~ U(-h_j, h_j) needs 2 h_j finite, and every draw c + A u is bounded, coordinate
+        // by coordinate, by |c| + |A| h: finite bound, finite draws (the corners alone are not
+        // enough: A h can cancel where A u with mixed signs does not).
+        if (!(2.0 * half_widths_).allFinite() ||
+            !(centre_.cwiseAbs() + axes_.cwiseAbs() * half_widths_).allFinite())
             throw error(errc::not_finite, "pca_box half-widths too large (the box is not finite)");
     }
 
