@@ -62,6 +62,8 @@ void BM_PandaCheck(benchmark::State& state) {
     auto checker = pcaprm::apps::make_robot_task_checker(
         c.task, state.range(1) ? pcaprm::collision::narrow_phase::analytic
                                : pcaprm::collision::narrow_phase::fcl);
+    // range(2): the sphere tier (covering spheres before the exact tests) off (0) or on (1).
+    checker.set_sphere_tier(state.range(2) != 0);
     std::size_t k = 0, colliding = 0, n = 0;
     for (auto _ : state) {
         const bool ok = checker.is_valid(c.configurations[k]);
@@ -72,10 +74,12 @@ void BM_PandaCheck(benchmark::State& state) {
     }
     state.counters["colliding"] = static_cast<double>(colliding) / static_cast<double>(n);
     state.counters["fcl_calls"] = static_cast<double>(checker.fcl_calls()) / static_cast<double>(n);
+    // The share of checks that reached an exact test (tier 2).
+    state.counters["tier2"] = static_cast<double>(checker.exact_checks()) / static_cast<double>(n);
     state.SetLabel(std::string(panda_scenes[state.range(0)]) +
-                   (state.range(1) ? " analytic" : " fcl"));
+                   (state.range(1) ? " analytic" : " fcl") + (state.range(2) ? " spheres" : ""));
 }
-BENCHMARK(BM_PandaCheck)->ArgsProduct({{0, 1}, {0, 1}});
+BENCHMARK(BM_PandaCheck)->ArgsProduct({{0, 1}, {0, 1}, {0, 1}});
 
 // The same configurations, FK only (the kinematics' share of a check).
 void BM_PandaFk(benchmark::State& state) {

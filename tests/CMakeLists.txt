@@ -51,7 +51,7 @@ endif()
 
 # Robots from URDF + SRDF (the planar arm of tests/data/urdf, the shipped Panda), checked with FCL.
 if(TARGET pcaprm::urdf AND PCAPRM_WITH_FCL)
-  pcaprm_add_test(test_urdf SOURCES test_urdf.cpp test_certified_urdf.cpp LIBS pcaprm::urdf pcaprm::fcl)
+  pcaprm_add_test(test_urdf SOURCES test_urdf.cpp test_certified_urdf.cpp test_covering_spheres.cpp LIBS pcaprm::urdf pcaprm::fcl)
   target_compile_definitions(test_urdf PRIVATE PCAPRM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 

@@ -430,6 +430,9 @@ TEST_CASE("urdf: the analytic narrow phase gives the Panda FCL's verdicts with f
     auto reference = collision::make_robot_checker(p, scene);
     auto analytic = collision::make_robot_checker(p, scene);
     analytic.set_narrow_phase(collision::narrow_phase::analytic);
+    // The narrow phases alone: without the sphere tier before them (test_covering_spheres.cpp).
+    reference.set_sphere_tier(false);
+    analytic.set_sphere_tier(false);
     std::mt19937_64 rng(23);
     const Eigen::VectorXd ready = p.named_state("ready");
     int disagreements = 0, colliding = 0;

@@ -10,9 +10,11 @@
 //      checker; fcl_detail::static_aabb_tree), which yields only the obstacles whose AABBs
 //      overlap it; then the self pairs;
 //   3. a pair reaches the narrow phase only if its AABBs overlap and its bounding capsules (exact
-//      for capsules, containing for boxes and cylinders) intersect; first collision returns
-//      false. The narrow phase is fcl::collide, or with narrow_phase::analytic the closed-form
-//      tests and GJK of narrow_phase.hpp (FCL for the pairs they leave undecided: meshes).
+//      for capsules, containing for boxes and cylinders) intersect; then, for a pair with a mesh,
+//      the sphere tier (covering_spheres.hpp: trees of spheres that contain each shape; no leaf
+//      touching proves the pair apart); first collision returns false. The narrow phase is
+//      fcl::collide, or with narrow_phase::analytic the closed-form tests and GJK of
+//      narrow_phase.hpp (FCL for the pairs they leave undecided: meshes).
 //
 // The broad phase only skips pairs whose AABBs do not overlap, which step 3 would refuse anyway,
 // so the verdict is the one of testing every pair (is_valid_brute_force, kept for tests and
@@ -35,6 +37,7 @@
 
 #include "../robots/motion_bound.hpp"
 #include "../robots/robot.hpp"
+#include "covering_spheres.hpp"
 #include "geometry_bounds.hpp"
 #include "narrow_phase.hpp"
 #include "shapes.hpp"
@@ -133,6 +136,8 @@ struct placed {
     double half = 0.0;
     // A mesh: its distinct vertices (shape frame), whose hull the clearance bounds use.
     std::shared_ptr<const std::vector<Eigen::Vector3d>> points;
+    // Its covering spheres (covering_spheres.hpp), placed lazily at tf.
+    placed_cover spheres;
 
     void init_bounds() noexcept {
         const auto& s = size;
@@ -513,6 +518,43 @@ public:
     // true = collision-free. Counts one check. A configuration with a NaN or Inf coordinate is
     // not collision-free: its frames are not finite, every bound would be NaN and no pair tested.
     [[nodiscard]] bool is_valid(const configuration& c) {
+        const std::size_t before = exact_calls_;
+        const bool free = is_valid_impl(c);
+        if (exact_calls_ != before) ++exact_checks_;
+        return free;
+    }
+
+    // The same verdict as is_valid, every robot-obstacle pair tested without the broad phase (as
+    // before it existed): the reference of the tests and the "before" of bench_micro. Counts one
+    // check and shares the last-hit memo with is_valid.
+    [[nodiscard]] bool is_valid_brute_force(const configuration& c) {
+        ++checks_;
+        if (!finite(c)) return false;
+        model_.link_frames(c, frames_);
+        if (memo_hit_placing()) return false;
+        place_shapes();
+        for (std::uint32_t i = 0; i < robot_.size(); ++i)
+            for (std::uint32_t k = 0; k < scene_.size(); ++k)
+                if (!(last_.scene && last_.i == i && last_.j == k) && !excluded(i, k) &&
+                    collides_scene(i, k)) {
+                    last_ = {i, k, true, true};
+                    return false;
+                }
+        return self_free();
+    }
+
+    // The sphere tier (default on): pairs with a mesh are first tested by covering spheres.
+    void set_sphere_tier(bool on) noexcept { spheres_ = on; }
+    [[nodiscard]] bool sphere_tier() const noexcept { return spheres_; }
+    // Pair tests that reached the sphere tier, and those it proved apart; pair tests that went on
+    // to the exact tests (analytic or FCL), and is_valid calls with at least one of them.
+    [[nodiscard]] std::size_t sphere_tests() const noexcept { return sphere_tests_; }
+    [[nodiscard]] std::size_t sphere_apart() const noexcept { return sphere_apart_; }
+    [[nodiscard]] std::size_t exact_calls() const noexcept { return exact_calls_; }
+    [[nodiscard]] std::size_t exact_checks() const noexcept { return exact_checks_; }
+
+private:
+    [[nodiscard]] bool is_valid_impl(const configuration& c) {
         ++checks_;
         if (!finite(c)) return false;
         // The pair that collided last time first, with only its shapes placed: most checks of a
@@ -535,25 +577,7 @@ public:
         return self_free();
     }
 
-    // The same verdict as is_valid, every robot-obstacle pair tested without the broad phase (as
-    // before it existed): the reference of the tests and the "before" of bench_micro. Counts one
-    // check and shares the last-hit memo with is_valid.
-    [[nodiscard]] bool is_valid_brute_force(const configuration& c) {
-        ++checks_;
-        if (!finite(c)) return false;
-        model_.link_frames(c, frames_);
-        if (memo_hit_placing()) return false;
-        place_shapes();
-        for (std::uint32_t i = 0; i < robot_.size(); ++i)
-            for (std::uint32_t k = 0; k < scene_.size(); ++k)
-                if (!(last_.scene && last_.i == i && last_.j == k) && !excluded(i, k) &&
-                    collides_scene(i, k)) {
-                    last_ = {i, k, true, true};
-                    return false;
-                }
-        return self_free();
-    }
-
+public:
     // The pair test behind the filters (default: FCL's).
     void set_narrow_phase(narrow_phase n) noexcept { narrow_ = n; }
     [[nodiscard]] narrow_phase narrow_phase_used() const noexcept { return narrow_; }
@@ -663,6 +687,7 @@ private:
             pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
             s.points = std::make_shared<const std::vector<Eigen::Vector3d>>(std::move(pts));
         }
+        s.spheres = placed_cover(shared_cover(p));
         return s;
     }
 
@@ -681,6 +706,7 @@ private:
     void place_shape(std::size_t i) {
         robot_[i].tf = frames_[robot_link_[i]] * robot_offset_[i];
         robot_[i].update_bounds();
+        robot_[i].spheres.moved();
     }
     void place_shapes() {
         for (std::size_t i = 0; i < robot_.size(); ++i)
@@ -693,8 +719,24 @@ private:
         return b != e && std::binary_search(b, e, k);
     }
 
-    [[nodiscard]] bool collides(const fcl_detail::placed& a, const fcl_detail::placed& b) {
+    [[nodiscard]] bool collides(fcl_detail::placed& a, fcl_detail::placed& b) {
         if (!fcl_detail::may_touch(a, b)) return false;
+        // A mesh: its covering spheres first (they contain its triangles: none touching the other
+        // shape, or the other's spheres, proves the pair apart).
+        if (spheres_ && (a.kind == shape_kind::mesh || b.kind == shape_kind::mesh)) {
+            ++sphere_tests_;
+            const bool apart =
+                a.kind != shape_kind::mesh
+                    ? spheres_apart(b.spheres, b.tf, narrow::solid{a.kind, a.size, a.tf})
+                : b.kind != shape_kind::mesh
+                    ? spheres_apart(a.spheres, a.tf, narrow::solid{b.kind, b.size, b.tf})
+                    : spheres_apart(a.spheres, a.tf, b.spheres, b.tf);
+            if (apart) {
+                ++sphere_apart_;
+                return false;
+            }
+        }
+        ++exact_calls_;
         if (narrow_ == narrow_phase::analytic) {
             // A mesh is tested as its bounding box first: apart means apart; else FCL decides.
             const bool ma = a.kind == shape_kind::mesh, mb = b.kind == shape_kind::mesh;
@@ -760,6 +802,8 @@ private:
     fcl::CollisionResultd result_;
     std::size_t checks_ = 0;
     std::size_t fcl_calls_ = 0;
+    std::size_t sphere_tests_ = 0, sphere_apart_ = 0, exact_calls_ = 0, exact_checks_ = 0;
+    bool spheres_ = true;
     narrow_phase narrow_ = narrow_phase::fcl;
     hit last_; // the pair that collided last time
     fcl_detail::fresh_on_copy<motion_certifier<Model>> certifier_;
