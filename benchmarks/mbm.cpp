@@ -27,6 +27,8 @@
 //                         parameters
 //   ompl-rrtconnect-certified  RRTConnect whose edges are certified (pcaprm's
 //                         certified_motion_validator) instead of sampled at --resolution
+//   <strategy>-<regions>-nospheres, ompl-rrtconnect-nospheres  the same planners on the checker
+//                         without its sphere tier (covering_spheres.hpp): the "before" of issue 27
 //   ompl-rrtconnect-pca   RRTConnect drawing half its targets from pcaprm's V_S (seeded near
 //                         the goal: pcaprm::ompl_bridge::pca_state_sampler)
 //
@@ -231,6 +233,7 @@ struct planner_spec {
     bool lean = false;    // verify_factor 1: no internal re-check of the found path
     bool sampled = false; // motion_check sampled: the found path re-sampled at 1/10 (before
                           // certified motions, every pcaprm planner did this)
+    bool spheres = true;  // the checker's sphere tier (collision/covering_spheres.hpp)
 };
 
 const std::vector<std::string> ompl_names = {"ompl-rrtconnect",
@@ -239,22 +242,24 @@ const std::vector<std::string> ompl_names = {"ompl-rrtconnect",
                                              "ompl-bitrrt",
                                              "ompl-kpiece1",
                                              "ompl-rrtconnect-pca",
-                                             "ompl-rrtconnect-certified"};
+                                             "ompl-rrtconnect-certified",
+                                             "ompl-rrtconnect-nospheres"};
 
 std::vector<planner_spec> all_planners() {
     std::vector<planner_spec> out;
-    for (const int variant : {0, 1, 2}) // plain, -lean, -sampled
+    for (const int variant : {0, 1, 2, 3}) // plain, -lean, -sampled, -nospheres
         for (const auto regions :
              {pcaprm::apps::region_space::joint, pcaprm::apps::region_space::tip})
             for (const std::string_view s : pcaprm::apps::sampler_kind_names)
                 out.push_back({std::string(s) + "-" + pcaprm::apps::to_string(regions) +
                                    (variant == 1   ? "-lean"
                                     : variant == 2 ? "-sampled"
+                                    : variant == 3 ? "-nospheres"
                                                    : ""),
                                false, *pcaprm::apps::sampler_kind_from_name(s), regions,
-                               variant == 1, variant == 2});
+                               variant == 1, variant == 2, variant != 3});
     for (const auto& n : ompl_names)
-        out.push_back({n, true});
+        out.push_back({.name = n, .ompl = true, .spheres = n != "ompl-rrtconnect-nospheres"});
     return out;
 }
 
@@ -341,7 +346,9 @@ void run_ompl(const planner_spec& p, const loaded_problem& lp, const bench_setti
     space->setBounds(bounds);
     og::SimpleSetup ss(space);
     const auto si = ss.getSpaceInformation();
-    auto validity = std::make_shared<mbm_validity>(si, *lp.checker);
+    robot_checker checker = *lp.checker;
+    checker.set_sphere_tier(p.spheres);
+    auto validity = std::make_shared<mbm_validity>(si, checker);
     ss.setStateValidityChecker(validity);
     // OMPL's resolution is a fraction of the space's maximum extent: the longest valid segment is
     // then b.resolution rad, pcaprm's step.
@@ -355,9 +362,9 @@ void run_ompl(const planner_spec& p, const loaded_problem& lp, const bench_setti
         si->setMotionValidator(
             std::make_shared<
                 pcaprm::ompl_bridge::certified_motion_validator<pcaprm::robots::urdf_robot>>(
-                si, *lp.checker));
+                si, checker));
     if (p.name == "ompl-rrtconnect" || p.name == "ompl-rrtconnect-pca" ||
-        p.name == "ompl-rrtconnect-certified")
+        p.name == "ompl-rrtconnect-certified" || p.name == "ompl-rrtconnect-nospheres")
         ss.setPlanner(std::make_shared<og::RRTConnect>(si));
     else if (p.name == "ompl-prm")
         ss.setPlanner(std::make_shared<og::PRM>(si));
@@ -405,6 +412,7 @@ void run_pcaprm(const planner_spec& p, const loaded_problem& lp, const bench_set
                 mbm_record& r, path_type& path) {
     const auto o = pcaprm_options(*lp.scene, p, b);
     robot_checker checker = *lp.checker;
+    checker.set_sphere_tier(p.spheres);
     timed_robot_checker timed{&checker};
     std::mt19937_64 rng(r.j.seed);
     const auto res = pcaprm::apps::plan_robot(timed, *lp.task, p.kind, rng, o, nullptr,

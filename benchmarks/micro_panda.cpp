@@ -1,14 +1,16 @@
 // Micro-benchmarks of the whole-robot check of a URDF robot: the Panda (11 collision meshes,
 // 21 checked self pairs) in MotionBenchMaker scenes (data/examples/panda-*.json), with FCL's narrow
 // phase alone (/0) and with the analytic one (/1: a mesh's bounding box first, FCL for what
-// overlaps; the planners' default). Part of bench_micro (its main is in micro.cpp).
+// overlaps; the planners' default); without (/0) and with (/1) the sphere tier before FCL
+// (collision/covering_spheres.hpp, the default). Part of bench_micro (its main is in micro.cpp).
 //
 //   bench_micro --benchmark_filter=Panda --benchmark_repetitions=5
 //
 // Configurations: per scene, 500 evenly spaced on the straight line start -> goal (where a
 // planner's first edge checks go) and 500 uniform in the joint limits (fixed seed), visited in a
 // fixed shuffled order, so every run measures the same inputs. Counters: the share of colliding
-// configurations, FCL's calls per check, and the time per check.
+// configurations, FCL's calls and sphere-tier pair tests per check, the share of checks in which
+// some pair reached FCL (tier2), and the time per check.
 #include <benchmark/benchmark.h>
 
 #include <pcaprm/apps/robot_planning.hpp>
@@ -74,7 +76,9 @@ void BM_PandaCheck(benchmark::State& state) {
     }
     state.counters["colliding"] = static_cast<double>(colliding) / static_cast<double>(n);
     state.counters["fcl_calls"] = static_cast<double>(checker.fcl_calls()) / static_cast<double>(n);
-    // The share of checks that reached an exact test (tier 2).
+    state.counters["sphere_tests"] =
+        static_cast<double>(checker.sphere_tests()) / static_cast<double>(n);
+    // The share of checks in which some pair reached FCL (tier 2).
     state.counters["tier2"] = static_cast<double>(checker.exact_checks()) / static_cast<double>(n);
     state.SetLabel(std::string(panda_scenes[state.range(0)]) +
                    (state.range(1) ? " analytic" : " fcl") + (state.range(2) ? " spheres" : ""));

@@ -41,6 +41,10 @@ if(PCAPRM_WITH_FCL)
   if(TARGET pcaprm::apps)
     add_executable(certify_edges EXCLUDE_FROM_ALL tools/certify_edges.cpp)
     target_link_libraries(certify_edges PRIVATE pcaprm::apps pcaprm_warnings)
+    # The checker with and without its sphere tier on many configurations (docs/benchmarks.md,
+    # "Covering spheres"): `cmake --build build --target sphere_tier_diff`.
+    add_executable(sphere_tier_diff EXCLUDE_FROM_ALL tools/sphere_tier_diff.cpp)
+    target_link_libraries(sphere_tier_diff PRIVATE pcaprm::apps pcaprm_warnings)
   endif()
   # Peak memory of reading a scene file or a mesh, as a multiple of its size (issue 19; the
   # CTests input_memory_* in tests/cmake/reliability_tests.cmake, docs/benchmarks.md).
@@ -131,10 +135,11 @@ endif()
 add_test(NAME package_add_subdirectory
          COMMAND sh -c "'${CMAKE_COMMAND}' -S '${CMAKE_CURRENT_SOURCE_DIR}/package' -B '${_pkg}/sub' -DPCAPRM_SOURCE_DIR='${PROJECT_SOURCE_DIR}' -DCMAKE_BUILD_TYPE=Release >/dev/null && '${CMAKE_COMMAND}' --build '${_pkg}/sub' --target consumer && '${_pkg}/sub/consumer'")
 
-# Layering: pcaprm::core's umbrella header and the hand-arm regions include no FCL and no OMPL
+# Layering: pcaprm::core's umbrella header, the hand-arm regions, the analytic narrow phase and the
+# covering spheres include no FCL and no OMPL
 # header (the checker and the planning setup are in pcaprm::fcl's collision/ and apps/).
 set(_deps_cmd "")
-foreach(h pcaprm.hpp robots/robot.hpp robots/tx90_sah/regions.hpp robots/tx90_sah/model.hpp robots/tx90_sah/geometry.hpp tasks/task.hpp)
+foreach(h pcaprm.hpp robots/robot.hpp robots/tx90_sah/regions.hpp robots/tx90_sah/model.hpp robots/tx90_sah/geometry.hpp tasks/task.hpp collision/narrow_phase.hpp collision/covering_spheres.hpp)
   string(APPEND _deps_cmd "'${CMAKE_CXX_COMPILER}' -std=c++20 -M -I'${PROJECT_SOURCE_DIR}/include' -isystem '${_eigen_inc}' -x c++ '${PROJECT_SOURCE_DIR}/include/pcaprm/${h}' && ")
 endforeach()
 add_test(NAME layering_core_needs_no_fcl_or_ompl

@@ -6,7 +6,8 @@
 //
 // Per scene, edges from random free configurations near the query's goal and start (where
 // clearance is low) with steps of two sizes; every edge is certified and sampled at
-// --resolution (1e-5 by default: controls or rad). A certified edge that sampling finds colliding,
+// --resolution (1e-5 by default: controls or rad) by a checker without the sphere tier (the
+// certifier uses it). A certified edge that sampling finds colliding,
 // or a collision the configuration checker does not confirm, is a violation: printed, exit 1.
 #include <CLI/CLI.hpp>
 
@@ -111,6 +112,7 @@ int main(int argc, char** argv) {
         start = end + 1;
         const auto t = load_task(name);
         auto checker = make_tx90_sah_checker(t);
+        checker.set_sphere_tier(false); // the reference: FCL and the filters only
         pcaprm::collision::motion_certifier cert(make_tx90_sah_checker(t));
         const auto space = pcaprm::box_space<dimension>::unit_cube();
         const auto r = run_edges(
@@ -129,6 +131,7 @@ int main(int argc, char** argv) {
         for (const auto& f : files) {
             const auto task = load_robot_task(load_scene(f.string()));
             auto checker = make_robot_task_checker(task, pcaprm::collision::narrow_phase::fcl);
+            checker.set_sphere_tier(false); // the reference: FCL and the filters only
             pcaprm::collision::motion_certifier cert(
                 make_robot_task_checker(task, pcaprm::collision::narrow_phase::fcl));
             const auto space = robot_space(*task.robot);

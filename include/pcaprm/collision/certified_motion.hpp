@@ -431,8 +431,8 @@ private:
         const auto& pr = pairs_[p];
         ensure(pr.i);
         if (pr.self) ensure(pr.j);
-        const fcl_detail::placed& A = c_.robot_[pr.i];
-        const fcl_detail::placed& B = pr.self ? c_.robot_[pr.j] : c_.scene_[pr.j];
+        fcl_detail::placed& A = c_.robot_[pr.i];
+        fcl_detail::placed& B = pr.self ? c_.robot_[pr.j] : c_.scene_[pr.j];
         stopped_early_ = true;
         double lb = fcl_detail::aabb_gap(A, B);
         if (lb > need) return lb;
@@ -450,6 +450,17 @@ private:
         cap -= 1e-12 * (1.0 + std::abs(cap)); // rounding
         lb = std::max(lb, cap);
         if (lb > need) return lb;
+        // A pair with a mesh: its covering spheres grown by `need` (covering_spheres.hpp); none
+        // touching proves the distance above need, which is all the question asks.
+        const bool ma = A.kind == shape_kind::mesh, mb = B.kind == shape_kind::mesh;
+        if (c_.spheres_ && (ma || mb) && need >= 0.0) {
+            const bool apart =
+                !ma   ? spheres_apart(B.spheres, B.tf, narrow::solid{A.kind, A.size, A.tf}, need)
+                : !mb ? spheres_apart(A.spheres, A.tf, narrow::solid{B.kind, B.size, B.tf}, need)
+                      : spheres_apart(A.spheres, A.tf, B.spheres, B.tf, need);
+            if (apart)
+                return std::max(lb, std::nextafter(need, std::numeric_limits<double>::infinity()));
+        }
         // Within 2 % of the distance is enough: intervals are halved, and a sharper bound saves
         // fewer halvings than its iterations cost.
         const auto g = narrow::clearance_lower_bound(solid(A), solid(B), need, 1e-7, 48, 0.02);

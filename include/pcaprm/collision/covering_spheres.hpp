@@ -429,11 +429,12 @@ private:
 
 namespace cover_detail {
 
-// Whether sphere s (world) certainly misses the solid: its centre farther from the solid than its
-// radius (the exact point distances of narrow_phase.hpp).
-[[nodiscard]] inline bool misses(const Eigen::Vector4d& s, const narrow::solid& b) noexcept {
+// Whether sphere s (world) certainly misses the solid by more than `gap`: its centre farther from
+// the solid than its radius plus gap (the exact point distances of narrow_phase.hpp).
+[[nodiscard]] inline bool misses(const Eigen::Vector4d& s, const narrow::solid& b,
+                                 double gap = 0.0) noexcept {
     const Eigen::Vector3d c = s.head<3>();
-    const double r = s[3];
+    const double r = s[3] + gap;
     const auto local = [&] {
         return Eigen::Vector3d(b.tf.linear().transpose() * (c - b.tf.translation()));
     };
@@ -459,8 +460,9 @@ namespace cover_detail {
     return false;
 }
 
-[[nodiscard]] inline bool misses(const Eigen::Vector4d& a, const Eigen::Vector4d& b) noexcept {
-    const double rr = a[3] + b[3];
+[[nodiscard]] inline bool misses(const Eigen::Vector4d& a, const Eigen::Vector4d& b,
+                                 double gap = 0.0) noexcept {
+    const double rr = a[3] + b[3] + gap;
     return (a.head<3>() - b.head<3>()).squaredNorm() > rr * rr;
 }
 
@@ -472,15 +474,16 @@ inline constexpr std::size_t stack_size = 160;
 
 // The sphere tier of a pair test: true when the covering spheres prove shape A (its cover at pose
 // ta) apart from the solid b (a box, capsule, cylinder or sphere): the tree is descended wherever
-// a sphere touches b, and no leaf does. false: some leaf touches, the exact test decides.
+// a sphere touches b, and no leaf does. false: some leaf touches, the exact test decides. With a
+// gap > 0: true proves the distance is more than gap (the spheres grown by it do not touch).
 [[nodiscard]] inline bool spheres_apart(placed_cover& a, const Eigen::Isometry3d& ta,
-                                        const narrow::solid& b) {
+                                        const narrow::solid& b, double gap = 0.0) {
     std::array<std::uint32_t, cover_detail::stack_size> stack;
     std::size_t top = 0;
     stack[top++] = 0;
     while (top > 0) {
         const std::uint32_t n = stack[--top];
-        if (cover_detail::misses(a.node(ta, n), b)) continue;
+        if (cover_detail::misses(a.node(ta, n), b, gap)) continue;
         const std::uint32_t c = a.child(n);
         if (c == 0 || top + 2 > stack.size()) return false;
         stack[top++] = c + 1;
@@ -489,10 +492,11 @@ inline constexpr std::size_t stack_size = 160;
     return true;
 }
 
-// Two covers (meshes, or a mesh and any shape): true when no pair of leaves touches, descending
-// the larger sphere of each touching pair.
+// Two covers (meshes, or a mesh and any shape): true when no pair of leaves touches (or comes
+// within gap), descending the larger sphere of each touching pair.
 [[nodiscard]] inline bool spheres_apart(placed_cover& a, const Eigen::Isometry3d& ta,
-                                        placed_cover& b, const Eigen::Isometry3d& tb) {
+                                        placed_cover& b, const Eigen::Isometry3d& tb,
+                                        double gap = 0.0) {
     std::array<std::pair<std::uint32_t, std::uint32_t>, cover_detail::stack_size> stack;
     std::size_t top = 0;
     stack[top++] = {0, 0};
@@ -500,7 +504,7 @@ inline constexpr std::size_t stack_size = 160;
         const auto [i, j] = stack[--top];
         const Eigen::Vector4d& x = a.node(ta, i);
         const Eigen::Vector4d& y = b.node(tb, j);
-        if (cover_detail::misses(x, y)) continue;
+        if (cover_detail::misses(x, y, gap)) continue;
         const std::uint32_t ci = a.child(i), cj = b.child(j);
         if ((ci == 0 && cj == 0) || top + 2 > stack.size()) return false;
         if (cj == 0 || (ci != 0 && x[3] >= y[3])) {

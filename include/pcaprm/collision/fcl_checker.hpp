@@ -10,11 +10,11 @@
 //      checker; fcl_detail::static_aabb_tree), which yields only the obstacles whose AABBs
 //      overlap it; then the self pairs;
 //   3. a pair reaches the narrow phase only if its AABBs overlap and its bounding capsules (exact
-//      for capsules, containing for boxes and cylinders) intersect; then, for a pair with a mesh,
-//      the sphere tier (covering_spheres.hpp: trees of spheres that contain each shape; no leaf
-//      touching proves the pair apart); first collision returns false. The narrow phase is
-//      fcl::collide, or with narrow_phase::analytic the closed-form tests and GJK of
-//      narrow_phase.hpp (FCL for the pairs they leave undecided: meshes).
+//      for capsules, containing for boxes and cylinders) intersect; first collision returns
+//      false. The narrow phase is fcl::collide, or with narrow_phase::analytic the closed-form
+//      tests and GJK of narrow_phase.hpp (a mesh as its bounding box). Before FCL, a pair with a
+//      mesh goes through the sphere tier (covering_spheres.hpp: trees of spheres that contain
+//      each shape; no leaf touching proves the pair apart): FCL only where spheres touch.
 //
 // The broad phase only skips pairs whose AABBs do not overlap, which step 3 would refuse anyway,
 // so the verdict is the one of testing every pair (is_valid_brute_force, kept for tests and
@@ -518,9 +518,9 @@ public:
     // true = collision-free. Counts one check. A configuration with a NaN or Inf coordinate is
     // not collision-free: its frames are not finite, every bound would be NaN and no pair tested.
     [[nodiscard]] bool is_valid(const configuration& c) {
-        const std::size_t before = exact_calls_;
+        const std::size_t before = fcl_calls_;
         const bool free = is_valid_impl(c);
-        if (exact_calls_ != before) ++exact_checks_;
+        if (fcl_calls_ != before) ++exact_checks_;
         return free;
     }
 
@@ -546,11 +546,10 @@ public:
     // The sphere tier (default on): pairs with a mesh are first tested by covering spheres.
     void set_sphere_tier(bool on) noexcept { spheres_ = on; }
     [[nodiscard]] bool sphere_tier() const noexcept { return spheres_; }
-    // Pair tests that reached the sphere tier, and those it proved apart; pair tests that went on
-    // to the exact tests (analytic or FCL), and is_valid calls with at least one of them.
+    // Pair tests that reached the sphere tier, and those it proved apart; is_valid calls in which
+    // some pair went on to FCL (tier 2: the pairs no cheaper test decides; fcl_calls counts them).
     [[nodiscard]] std::size_t sphere_tests() const noexcept { return sphere_tests_; }
     [[nodiscard]] std::size_t sphere_apart() const noexcept { return sphere_apart_; }
-    [[nodiscard]] std::size_t exact_calls() const noexcept { return exact_calls_; }
     [[nodiscard]] std::size_t exact_checks() const noexcept { return exact_checks_; }
 
 private:
@@ -721,30 +720,28 @@ private:
 
     [[nodiscard]] bool collides(fcl_detail::placed& a, fcl_detail::placed& b) {
         if (!fcl_detail::may_touch(a, b)) return false;
-        // A mesh: its covering spheres first (they contain its triangles: none touching the other
-        // shape, or the other's spheres, proves the pair apart).
-        if (spheres_ && (a.kind == shape_kind::mesh || b.kind == shape_kind::mesh)) {
-            ++sphere_tests_;
-            const bool apart =
-                a.kind != shape_kind::mesh
-                    ? spheres_apart(b.spheres, b.tf, narrow::solid{a.kind, a.size, a.tf})
-                : b.kind != shape_kind::mesh
-                    ? spheres_apart(a.spheres, a.tf, narrow::solid{b.kind, b.size, b.tf})
-                    : spheres_apart(a.spheres, a.tf, b.spheres, b.tf);
-            if (apart) {
-                ++sphere_apart_;
-                return false;
-            }
-        }
-        ++exact_calls_;
+        const bool ma = a.kind == shape_kind::mesh, mb = b.kind == shape_kind::mesh;
         if (narrow_ == narrow_phase::analytic) {
-            // A mesh is tested as its bounding box first: apart means apart; else FCL decides.
-            const bool ma = a.kind == shape_kind::mesh, mb = b.kind == shape_kind::mesh;
+            // A mesh is tested as its bounding box first: apart means apart; else the spheres,
+            // then FCL decide.
             const auto v =
                 narrow::intersect({ma ? shape_kind::box : a.kind, a.size, ma ? a.box_tf : a.tf},
                                   {mb ? shape_kind::box : b.kind, b.size, mb ? b.box_tf : b.tf});
             if (v == narrow::verdict::apart) return false;
             if (v == narrow::verdict::touching && !ma && !mb) return true;
+        }
+        // A mesh: its covering spheres (covering_spheres.hpp: they contain its triangles; none
+        // touching the other shape, or the other's spheres, proves the pair apart).
+        if (spheres_ && (ma || mb)) {
+            ++sphere_tests_;
+            const bool apart =
+                !ma   ? spheres_apart(b.spheres, b.tf, narrow::solid{a.kind, a.size, a.tf})
+                : !mb ? spheres_apart(a.spheres, a.tf, narrow::solid{b.kind, b.size, b.tf})
+                      : spheres_apart(a.spheres, a.tf, b.spheres, b.tf);
+            if (apart) {
+                ++sphere_apart_;
+                return false;
+            }
         }
         ++fcl_calls_;
         result_.clear();
@@ -802,7 +799,7 @@ private:
     fcl::CollisionResultd result_;
     std::size_t checks_ = 0;
     std::size_t fcl_calls_ = 0;
-    std::size_t sphere_tests_ = 0, sphere_apart_ = 0, exact_calls_ = 0, exact_checks_ = 0;
+    std::size_t sphere_tests_ = 0, sphere_apart_ = 0, exact_checks_ = 0;
     bool spheres_ = true;
     narrow_phase narrow_ = narrow_phase::fcl;
     hit last_; // the pair that collided last time

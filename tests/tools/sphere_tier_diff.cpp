@@ -1,0 +1,143 @@
+// sphere_tier_diff: the checker with its sphere tier (collision/covering_spheres.hpp) against the
+// same checker without it, on many configurations of the shipped scenes (docs/benchmarks.md,
+// "Covering spheres"). Built on demand:
+//
+//   cmake --build build --target sphere_tier_diff
+//   build/tests/sphere_tier_diff --problems data/mbm/panda --scenes
+//   data/examples/t-object-mesh.json
+//       --configurations 40000   (one line)
+//
+// Per scene, half the configurations uniform in the limits, half near the query's start and goal
+// (where clearance is low). A disagreement is printed; exit 1 if there is any. Also printed: the
+// share of checks in which some pair reached FCL (tier 2), with and without the tier.
+#include <CLI/CLI.hpp>
+
+#include <pcaprm/apps/grasp.hpp>
+#include <pcaprm/apps/robot_planning.hpp>
+#include <pcaprm/apps/scene_file.hpp>
+#include <pcaprm/apps/task_files.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace {
+
+struct tally {
+    std::size_t checks = 0, colliding = 0, disagree = 0, tier2_with = 0, tier2_without = 0;
+    void print(const std::string& what) const {
+        std::printf("%-28s %8zu configurations: %6.2f %% colliding; %zu disagreements; tier 2 "
+                    "%.1f %% with spheres, %.1f %% without\n",
+                    what.c_str(), checks, 100.0 * double(colliding) / double(checks), disagree,
+                    100.0 * double(tier2_with) / double(checks),
+                    100.0 * double(tier2_without) / double(checks));
+    }
+    void add(const tally& o) {
+        checks += o.checks;
+        colliding += o.colliding;
+        disagree += o.disagree;
+        tier2_with += o.tier2_with;
+        tier2_without += o.tier2_without;
+    }
+};
+
+template <class Checker, class Q, class Draw>
+tally compare(Checker with, std::size_t n, Draw&& draw, const std::string& name) {
+    Checker without = with;
+    with.set_sphere_tier(true);
+    without.set_sphere_tier(false);
+    tally t;
+    for (std::size_t k = 0; k < n; ++k) {
+        const Q q = draw(k);
+        const bool a = with.is_valid(q), b = without.is_valid(q);
+        ++t.checks;
+        t.colliding += !b;
+        if (a != b) {
+            ++t.disagree;
+            std::printf("DISAGREEMENT %s: configuration %zu: %s with spheres, %s without\n",
+                        name.c_str(), k, a ? "free" : "colliding", b ? "free" : "colliding");
+        }
+    }
+    t.tier2_with = with.exact_checks();
+    t.tier2_without = without.exact_checks();
+    return t;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    using namespace pcaprm::apps;
+    CLI::App app{"sphere_tier_diff: the checker with and without its sphere tier"};
+    std::string problems, scenes;
+    std::size_t n = 40000;
+    std::uint64_t seed = 1;
+    app.add_option("--problems", problems, "A folder of URDF scene files")->capture_default_str();
+    app.add_option("--scenes", scenes, "TX90 + SAH scene files, comma-separated")
+        ->capture_default_str();
+    app.add_option("--configurations", n, "Configurations per scene")->capture_default_str();
+    app.add_option("--seed", seed, "Seed")->capture_default_str();
+    CLI11_PARSE(app, argc, argv);
+    tally all;
+    std::mt19937_64 rng(seed);
+    std::normal_distribution<double> n01;
+    std::size_t start = 0;
+    while (start < scenes.size()) {
+        const auto end = std::min(scenes.find(',', start), scenes.size());
+        const auto file = scenes.substr(start, end - start);
+        start = end + 1;
+        const auto scene = load_scene(file);
+        const auto& t = scene.task;
+        const auto r = compare<decltype(make_tx90_sah_checker(t)), configuration>(
+            make_tx90_sah_checker(t, pcaprm::robots::self_collision::full,
+                                  pcaprm::collision::narrow_phase::analytic),
+            n,
+            [&](std::size_t k) {
+                configuration q;
+                if (k % 2) {
+                    q = configuration::NullaryExpr(
+                        [&] { return std::uniform_real_distribution<double>(0.0, 1.0)(rng); });
+                } else {
+                    q = k % 4 ? t.goal : t.init;
+                    for (Eigen::Index j = 0; j < q.size(); ++j)
+                        q[j] += 0.01 * n01(rng);
+                }
+                return configuration(q.cwiseMax(0.0).cwiseMin(1.0));
+            },
+            file);
+        r.print(std::filesystem::path(file).stem().string());
+        all.add(r);
+    }
+    if (!problems.empty()) {
+        std::vector<std::filesystem::path> files;
+        for (const auto& e : std::filesystem::directory_iterator(problems))
+            if (e.path().extension() == ".json") files.push_back(e.path());
+        std::sort(files.begin(), files.end());
+        for (const auto& f : files) {
+            const auto task = load_robot_task(load_scene(f.string()));
+            const auto& robot = *task.robot;
+            const auto r = compare<decltype(make_robot_task_checker(task)), Eigen::VectorXd>(
+                make_robot_task_checker(task), n,
+                [&](std::size_t k) {
+                    Eigen::VectorXd q(robot.dimension());
+                    if (k % 2) {
+                        for (Eigen::Index j = 0; j < q.size(); ++j)
+                            q[j] = std::uniform_real_distribution<double>(robot.lower()[j],
+                                                                          robot.upper()[j])(rng);
+                    } else {
+                        q = k % 4 ? task.goal : task.init;
+                        for (Eigen::Index j = 0; j < q.size(); ++j)
+                            q[j] += 0.2 * n01(rng);
+                    }
+                    return robot.clamp(q);
+                },
+                f.stem().string());
+            r.print(f.stem().string());
+            all.add(r);
+        }
+    }
+    all.print("all");
+    return all.disagree == 0 ? 0 : 1;
+}
