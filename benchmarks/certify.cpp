@@ -39,6 +39,7 @@ struct row {
     bool solved = false, sampled_ok = false, certified = false;
     std::size_t sampled_checks = 0, queries = 0, configurations = 0;
     double sampled_s = 0.0, certified_s = 0.0, plan_s = 0.0, length = 0.0;
+    double certified_nospheres_s = 0.0; // the certified check without the sphere tier
     std::string verdict;
 };
 
@@ -55,21 +56,26 @@ double median_time(int repeat, F&& f) {
 }
 
 template <class Space, class Checker, class Cert, class Path>
-void compare(row& r, const Space& space, Checker& checker, Cert& cert, const Path& path,
-             double resolution, int repeat) {
+void compare(row& r, const Space& space, Checker& checker, Cert& cert, Cert& cert_off,
+             const Path& path, double resolution, int repeat) {
     pcaprm::path_verification v;
     pcaprm::collision::path_certificate c;
-    std::vector<double> ts, tc;
-    for (int k = 0; k < repeat; ++k) { // alternating, so both see the same machine
+    std::vector<double> ts, tc, to;
+    for (int k = 0; k < repeat; ++k) { // alternating, so all see the same machine
         auto t0 = clock_type::now();
         v = pcaprm::verify_path(space, checker, path, resolution);
         ts.push_back(std::chrono::duration<double>(clock_type::now() - t0).count());
         t0 = clock_type::now();
         c = pcaprm::collision::certify_path(cert, path);
         tc.push_back(std::chrono::duration<double>(clock_type::now() - t0).count());
+        t0 = clock_type::now();
+        (void)pcaprm::collision::certify_path(cert_off, path);
+        to.push_back(std::chrono::duration<double>(clock_type::now() - t0).count());
     }
     std::sort(ts.begin(), ts.end());
     std::sort(tc.begin(), tc.end());
+    std::sort(to.begin(), to.end());
+    r.certified_nospheres_s = to[to.size() / 2];
     r.sampled_ok = v.valid;
     r.sampled_checks = v.checks;
     r.sampled_s = ts[ts.size() / 2];
@@ -105,6 +111,14 @@ void compare(row& r, const Space& space, Checker& checker, Cert& cert, const Pat
     if (!c.certified())
         r.verdict += " segment " + std::to_string(c.index) + " t " + std::to_string(c.t) + " " +
                      c.body + " / " + c.other + (c.reason.empty() ? "" : " (" + c.reason + ")");
+}
+
+void print_row(const row& r, int width) {
+    std::printf("%-*s solved %d sampled %d (%zu checks, %.3f ms) certified %d (%zu queries, %zu "
+                "configurations, %.3f ms; without the sphere tier %.3f ms) %s\n",
+                width, r.name.c_str(), r.solved, r.sampled_ok, r.sampled_checks, 1e3 * r.sampled_s,
+                r.certified, r.queries, r.configurations, 1e3 * r.certified_s,
+                1e3 * r.certified_nospheres_s, r.verdict.c_str());
 }
 
 double med(std::vector<double> v) {
@@ -165,14 +179,14 @@ int main(int argc, char** argv) {
                 auto checker = make_tx90_sah_checker(scene.task, self_collision::full);
                 pcaprm::collision::motion_certifier cert(
                     make_tx90_sah_checker(scene.task, self_collision::full));
+                auto off = make_tx90_sah_checker(scene.task, self_collision::full);
+                off.set_sphere_tier(false);
+                pcaprm::collision::motion_certifier cert_off(off);
                 r.length = path_length(res.path);
-                compare(r, space, checker, cert, res.path, strict_verification_resolution, repeat);
+                compare(r, space, checker, cert, cert_off, res.path, strict_verification_resolution,
+                        repeat);
             }
-            std::printf("%-22s solved %d sampled %d (%zu checks, %.3f ms) certified %d (%zu "
-                        "queries, %zu configurations, %.3f ms) %s\n",
-                        r.name.c_str(), r.solved, r.sampled_ok, r.sampled_checks, 1e3 * r.sampled_s,
-                        r.certified, r.queries, r.configurations, 1e3 * r.certified_s,
-                        r.verdict.c_str());
+            print_row(r, 22);
             std::fflush(stdout);
             rows.push_back(r);
         }
@@ -218,14 +232,13 @@ int main(int argc, char** argv) {
                 auto checker = make_robot_task_checker(task, pcaprm::collision::narrow_phase::fcl);
                 pcaprm::collision::motion_certifier cert(
                     make_robot_task_checker(task, pcaprm::collision::narrow_phase::fcl));
+                auto off = make_robot_task_checker(task, pcaprm::collision::narrow_phase::fcl);
+                off.set_sphere_tier(false);
+                pcaprm::collision::motion_certifier cert_off(off);
                 r.length = pcaprm::path_length(space, path);
-                compare(r, space, checker, cert, path, 0.001, repeat);
+                compare(r, space, checker, cert, cert_off, path, 0.001, repeat);
             }
-            std::printf("%-28s solved %d sampled %d (%zu checks, %.3f ms) certified %d (%zu "
-                        "queries, %zu configurations, %.3f ms) %s\n",
-                        r.name.c_str(), r.solved, r.sampled_ok, r.sampled_checks, 1e3 * r.sampled_s,
-                        r.certified, r.queries, r.configurations, 1e3 * r.certified_s,
-                        r.verdict.c_str());
+            print_row(r, 28);
             std::fflush(stdout);
             rows.push_back(r);
         }
@@ -235,9 +248,10 @@ int main(int argc, char** argv) {
         if (r.solved) groups[r.group].push_back(&r);
     std::printf("\n| group | paths | sampled ok | certified | median sampled checks | median "
                 "queries | median configurations | median sampled ms | median certified ms | "
-                "ratio of medians |\n|---|---|---|---|---|---|---|---|---|---|\n");
+                "ratio of medians | certified ms without the sphere tier |\n"
+                "|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const auto& [g, rs] : groups) {
-        std::vector<double> sc, q, cf, st, ct;
+        std::vector<double> sc, q, cf, st, ct, co;
         std::size_t ok = 0, cert = 0;
         for (const row* r : rs) {
             ok += r->sampled_ok;
@@ -247,10 +261,11 @@ int main(int argc, char** argv) {
             cf.push_back(static_cast<double>(r->configurations));
             st.push_back(1e3 * r->sampled_s);
             ct.push_back(1e3 * r->certified_s);
+            co.push_back(1e3 * r->certified_nospheres_s);
         }
-        std::printf("| %s | %zu | %zu | %zu | %.0f | %.0f | %.0f | %.3f | %.3f | %.3f |\n",
+        std::printf("| %s | %zu | %zu | %zu | %.0f | %.0f | %.0f | %.3f | %.3f | %.3f | %.3f |\n",
                     g.c_str(), rs.size(), ok, cert, med(sc), med(q), med(cf), med(st), med(ct),
-                    med(st) > 0 ? med(ct) / med(st) : 0.0);
+                    med(st) > 0 ? med(ct) / med(st) : 0.0, med(co));
     }
     return 0;
 }

@@ -115,7 +115,9 @@ void check_bodies(const std::string& robot, const std::vector<collision::link_sh
     for (const auto& ls : bodies) {
         const auto c = collision::cover(ls.shape);
         CHECK(!c.nodes.empty());
-        CHECK(c.leaves().size() <= collision::cover_options{}.leaves);
+        CHECK(c.leaves().size() <= (ls.shape.kind == shape_kind::mesh
+                                        ? collision::cover_options{}.leaves
+                                        : collision::cover_options{}.primitive_leaves));
         for (const auto& nd : c.nodes) // children come after their parent, in range
             CHECK((nd.child == 0 || nd.child + 1 < c.nodes.size()));
         std::size_t outside = 0;

@@ -27,12 +27,15 @@
 namespace {
 
 struct tally {
-    std::size_t checks = 0, colliding = 0, disagree = 0, tier2_with = 0, tier2_without = 0;
+    std::size_t checks = 0, colliding = 0, disagree = 0, tier2_with = 0, tier2_without = 0,
+                tier2_free = 0; // free configurations that reached FCL with the tier
     void print(const std::string& what) const {
-        std::printf("%-28s %8zu configurations: %6.2f %% colliding; %zu disagreements; tier 2 "
-                    "%.1f %% with spheres, %.1f %% without\n",
+        std::printf("%-24s %8zu configurations: %6.2f %% colliding; %zu disagreements; tier 2 "
+                    "%.1f %% with spheres (of the free ones %.1f %%), %.1f %% without\n",
                     what.c_str(), checks, 100.0 * double(colliding) / double(checks), disagree,
                     100.0 * double(tier2_with) / double(checks),
+                    100.0 * double(tier2_free) /
+                        double(std::max<std::size_t>(1, checks - colliding)),
                     100.0 * double(tier2_without) / double(checks));
     }
     void add(const tally& o) {
@@ -41,6 +44,7 @@ struct tally {
         disagree += o.disagree;
         tier2_with += o.tier2_with;
         tier2_without += o.tier2_without;
+        tier2_free += o.tier2_free;
     }
 };
 
@@ -52,7 +56,9 @@ tally compare(Checker with, std::size_t n, Draw&& draw, const std::string& name)
     tally t;
     for (std::size_t k = 0; k < n; ++k) {
         const Q q = draw(k);
+        const std::size_t before = with.exact_checks();
         const bool a = with.is_valid(q), b = without.is_valid(q);
+        if (b && with.exact_checks() != before) ++t.tier2_free;
         ++t.checks;
         t.colliding += !b;
         if (a != b) {

@@ -450,23 +450,27 @@ private:
         cap -= 1e-12 * (1.0 + std::abs(cap)); // rounding
         lb = std::max(lb, cap);
         if (lb > need) return lb;
-        // A pair with a mesh: its covering spheres grown by `need` (covering_spheres.hpp); none
-        // touching proves the distance above need, which is all the question asks.
-        const bool ma = A.kind == shape_kind::mesh, mb = B.kind == shape_kind::mesh;
-        if (c_.spheres_ && (ma || mb) && need >= 0.0) {
-            const bool apart =
-                !ma   ? spheres_apart(B.spheres, B.tf, narrow::solid{A.kind, A.size, A.tf}, need)
-                : !mb ? spheres_apart(A.spheres, A.tf, narrow::solid{B.kind, B.size, B.tf}, need)
-                      : spheres_apart(A.spheres, A.tf, B.spheres, B.tf, need);
-            if (apart)
-                return std::max(lb, std::nextafter(need, std::numeric_limits<double>::infinity()));
-        }
         // Within 2 % of the distance is enough: intervals are halved, and a sharper bound saves
         // fewer halvings than its iterations cost.
         const auto g = narrow::clearance_lower_bound(solid(A), solid(B), need, 1e-7, 48, 0.02);
         lb = std::max(lb, g.lower);
         stopped_early_ = lb > need;
         if (lb > 0.0) return lb;
+        // No gap between the hulls. A pair with a mesh: its covering spheres grown by `need`,
+        // then by a quarter and a sixteenth of it (covering_spheres.hpp); none touching proves
+        // the distance above that gap, and spares FCL's two calls.
+        const bool ma = A.kind == shape_kind::mesh, mb = B.kind == shape_kind::mesh;
+        if (c_.spheres_ && (ma || mb) && need > 0.0)
+            for (const double gap : {need, 0.25 * need, 0.0625 * need}) {
+                const bool apart =
+                    !ma   ? spheres_apart(B.spheres, B.tf, narrow::solid{A.kind, A.size, A.tf}, gap)
+                    : !mb ? spheres_apart(A.spheres, A.tf, narrow::solid{B.kind, B.size, B.tf}, gap)
+                          : spheres_apart(A.spheres, A.tf, B.spheres, B.tf, gap);
+                if (apart) {
+                    stopped_early_ = true; // a bound, not the distance
+                    return std::nextafter(gap, std::numeric_limits<double>::infinity());
+                }
+            }
         stopped_early_ = false;
         // No gap found: FCL's exact verdict, then its distance.
         result_.clear();

@@ -2,7 +2,7 @@
 // Covering spheres: for any collision shape (shapes.hpp), a binary tree of spheres in its own
 // frame, fitted once at load time. The root holds the whole shape; each node holds a part of it
 // and its two children the two halves of that part; the leaves (cover_options::leaves, default
-// 512) are the finest level. Every level's union contains the shape.
+// 512 for a mesh, 64 for a primitive) are the finest level. Every level's union contains the shape.
 //
 // The guarantee holds by construction, not by sampling:
 //   mesh      every triangle lies in a sphere of each level. A sphere holds a triangle when it
@@ -54,8 +54,10 @@ struct sphere {
 };
 
 struct cover_options {
-    std::size_t leaves = 512; // spheres at the finest level (at most; a power of two is best)
-    double margin = 1e-9;     // added to every radius [m]
+    std::size_t leaves = 512; // a mesh's spheres at the finest level (at most; a power of two)
+    std::size_t primitive_leaves = 64; // a box's, capsule's or cylinder's (their pair tests are
+                                       // exact anyway: the spheres only meet meshes)
+    double margin = 1e-9;              // added to every radius [m]
 };
 
 // A binary tree of spheres, nodes[0] the root (the bound). A node holds a part of the shape (for
@@ -289,7 +291,7 @@ inline void axial_node(double r, double z, double h, bool capsule, std::size_t l
 // or with a NaN vertex, no leaves or a negative margin.
 [[nodiscard]] inline sphere_cover cover(const primitive& p, const cover_options& opt = {}) {
     const std::string name = "collision shape '" + p.name + "'";
-    if (opt.leaves == 0)
+    if (opt.leaves == 0 || opt.primitive_leaves == 0)
         throw error(errc::invalid_parameter, name + ": covering sphere leaves must be >= 1");
     if (!(opt.margin >= 0.0) || !std::isfinite(opt.margin))
         throw error(errc::invalid_parameter, name + ": covering sphere margin must be >= 0");
@@ -303,13 +305,13 @@ inline void axial_node(double r, double z, double h, bool capsule, std::size_t l
         out.nodes[0].s = {Eigen::Vector3d::Zero(), cover_detail::round_up(p.size.x(), opt.margin)};
         return out;
     case shape_kind::box:
-        cover_detail::box_node(Eigen::Vector3d::Zero(), 0.5 * p.size, opt.leaves, 0, out.nodes,
-                               opt.margin);
+        cover_detail::box_node(Eigen::Vector3d::Zero(), 0.5 * p.size, opt.primitive_leaves, 0,
+                               out.nodes, opt.margin);
         return out;
     case shape_kind::capsule:
     case shape_kind::cylinder:
         cover_detail::axial_node(p.size.x(), 0.0, 0.5 * p.size.y(), p.kind == shape_kind::capsule,
-                                 opt.leaves, 0, out.nodes, opt.margin);
+                                 opt.primitive_leaves, 0, out.nodes, opt.margin);
         return out;
     case shape_kind::mesh:
         if (!p.mesh || p.mesh->triangles.empty())
