@@ -462,11 +462,7 @@ private:
         const bool ma = A.kind == shape_kind::mesh, mb = B.kind == shape_kind::mesh;
         if (c_.spheres_ && (ma || mb) && need > 0.0)
             for (const double gap : {need, 0.25 * need, 0.0625 * need}) {
-                const bool apart =
-                    !ma   ? spheres_apart(B.spheres, B.tf, narrow::solid{A.kind, A.size, A.tf}, gap)
-                    : !mb ? spheres_apart(A.spheres, A.tf, narrow::solid{B.kind, B.size, B.tf}, gap)
-                          : spheres_apart(A.spheres, A.tf, B.spheres, B.tf, gap);
-                if (apart) {
+                if (fcl_detail::spheres_apart(A, B, gap)) {
                     stopped_early_ = true; // a bound, not the distance
                     return std::nextafter(gap, std::numeric_limits<double>::infinity());
                 }

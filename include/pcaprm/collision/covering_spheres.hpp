@@ -2,7 +2,8 @@
 // Covering spheres: for any collision shape (shapes.hpp), a binary tree of spheres in its own
 // frame, fitted once at load time. The root holds the whole shape; each node holds a part of it
 // and its two children the two halves of that part; the leaves (cover_options::leaves, default
-// 512 for a mesh, 64 for a primitive) are the finest level. Every level's union contains the shape.
+// 512 for a mesh, 64 for a primitive) are the finest level. Every level's union contains the
+// shape.
 //
 // The guarantee holds by construction, not by sampling:
 //   mesh      every triangle lies in a sphere of each level. A sphere holds a triangle when it

@@ -250,6 +250,16 @@ struct placed {
 // Squared distance between segments (narrow_phase.hpp).
 using narrow::segment_distance2;
 
+// The sphere tier of a pair with a mesh (covering_spheres.hpp): true when the covering spheres,
+// grown by gap, prove a and b more than gap apart (a primitive other side as its exact solid).
+[[nodiscard]] inline bool spheres_apart(placed& a, placed& b, double gap = 0.0) {
+    if (a.kind != shape_kind::mesh)
+        return collision::spheres_apart(b.spheres, b.tf, narrow::solid{a.kind, a.size, a.tf}, gap);
+    if (b.kind != shape_kind::mesh)
+        return collision::spheres_apart(a.spheres, a.tf, narrow::solid{b.kind, b.size, b.tf}, gap);
+    return collision::spheres_apart(a.spheres, a.tf, b.spheres, b.tf, gap);
+}
+
 // The cheap, conservative part of a pair test: false means "certainly apart".
 [[nodiscard]] inline bool may_touch(const placed& a, const placed& b) noexcept {
     if (!aabb_overlap(a, b)) return false;
@@ -734,11 +744,7 @@ private:
         // touching the other shape, or the other's spheres, proves the pair apart).
         if (spheres_ && (ma || mb)) {
             ++sphere_tests_;
-            const bool apart =
-                !ma   ? spheres_apart(b.spheres, b.tf, narrow::solid{a.kind, a.size, a.tf})
-                : !mb ? spheres_apart(a.spheres, a.tf, narrow::solid{b.kind, b.size, b.tf})
-                      : spheres_apart(a.spheres, a.tf, b.spheres, b.tf);
-            if (apart) {
+            if (fcl_detail::spheres_apart(a, b)) {
                 ++sphere_apart_;
                 return false;
             }
