@@ -203,6 +203,17 @@ TEST_CASE("covering spheres: degenerate meshes and extreme sizes stay covered; b
     CHECK_THROWS_WITH_AS(
         (void)collision::cover(primitive::sphere(1.0, Eigen::Vector3d::Zero(), "s"), zero),
         doctest::Contains("leaves must be >= 1"), error);
+    collision::cover_options no_primitive_leaves;
+    no_primitive_leaves.primitive_leaves = 0;
+    CHECK_THROWS_WITH_AS((void)collision::cover(primitive::box(Eigen::Vector3d::Ones(),
+                                                               Eigen::Isometry3d::Identity(), "b"),
+                                                no_primitive_leaves),
+                         doctest::Contains("'b': covering sphere leaves must be >= 1"), error);
+    collision::cover_options nan_margin;
+    nan_margin.margin = NAN;
+    CHECK_THROWS_WITH_AS(
+        (void)collision::cover(primitive::sphere(1.0, Eigen::Vector3d::Zero(), "s"), nan_margin),
+        doctest::Contains("margin must be >= 0"), error);
 }
 
 namespace {
