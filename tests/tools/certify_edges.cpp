@@ -11,6 +11,8 @@
 // or a collision the configuration checker does not confirm, is a violation: printed, exit 1.
 #include <CLI/CLI.hpp>
 
+#include "json_files.hpp"
+
 #include <pcaprm/apps/grasp.hpp>
 #include <pcaprm/apps/robot_planning.hpp>
 #include <pcaprm/apps/task_files.hpp>
@@ -124,11 +126,7 @@ int main(int argc, char** argv) {
         all.add(r);
     }
     if (!problems.empty()) {
-        std::vector<std::filesystem::path> files;
-        for (const auto& e : std::filesystem::directory_iterator(problems))
-            if (e.path().extension() == ".json") files.push_back(e.path());
-        std::sort(files.begin(), files.end());
-        for (const auto& f : files) {
+        for (const auto& f : pcaprm_tools::json_files(problems)) {
             const auto task = load_robot_task(load_scene(f.string()));
             auto checker = make_robot_task_checker(task, pcaprm::collision::narrow_phase::fcl);
             checker.set_sphere_tier(false); // the reference: FCL and the filters only

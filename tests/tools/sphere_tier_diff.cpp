@@ -12,6 +12,8 @@
 // share of checks in which some pair reached FCL (tier 2), with and without the tier.
 #include <CLI/CLI.hpp>
 
+#include "json_files.hpp"
+
 #include <pcaprm/apps/grasp.hpp>
 #include <pcaprm/apps/robot_planning.hpp>
 #include <pcaprm/apps/scene_file.hpp>
@@ -117,11 +119,7 @@ int main(int argc, char** argv) {
         all.add(r);
     }
     if (!problems.empty()) {
-        std::vector<std::filesystem::path> files;
-        for (const auto& e : std::filesystem::directory_iterator(problems))
-            if (e.path().extension() == ".json") files.push_back(e.path());
-        std::sort(files.begin(), files.end());
-        for (const auto& f : files) {
+        for (const auto& f : pcaprm_tools::json_files(problems)) {
             const auto task = load_robot_task(load_scene(f.string()));
             const auto& robot = *task.robot;
             const auto r = compare<decltype(make_robot_task_checker(task)), Eigen::VectorXd>(
