@@ -28,7 +28,14 @@
 //   ompl-rrtconnect-certified  RRTConnect whose edges are certified (pcaprm's
 //                         certified_motion_validator) instead of sampled at --resolution
 //   <strategy>-<regions>-nospheres, ompl-rrtconnect-nospheres  the same planners on the checker
-//                         without its sphere tier (covering_spheres.hpp): the "before" of issue 27
+//                         without its sphere tier (covering_spheres.hpp) nor its lanes tier: the
+//                         "before" of issue 27
+//   <strategy>-<regions>-nolanes, ompl-rrtconnect-nolanes  the same planners with the sphere tier
+//                         but motions checked one configuration at a time (is_valid; for OMPL
+//                         its DiscreteMotionValidator) instead of in batches of 4 through the
+//                         lanes tier (sphere_batch.hpp; for OMPL pcaprm's
+//                         batched_motion_validator, the default of every OMPL planner here but
+//                         -certified)
 //   ompl-rrtconnect-pca   RRTConnect drawing half its targets from pcaprm's V_S (seeded near
 //                         the goal: pcaprm::ompl_bridge::pca_state_sampler)
 //
@@ -58,6 +65,7 @@
 #include <pcaprm/apps/robot_planning.hpp>
 #include <pcaprm/apps/scene_file.hpp>
 #include <pcaprm/apps/settings.hpp>
+#include <pcaprm/ompl/batched_motion_validator.hpp>
 #include <pcaprm/ompl/certified_motion_validator.hpp>
 #include <pcaprm/ompl/pca_sampler.hpp>
 
@@ -234,6 +242,7 @@ struct planner_spec {
     bool sampled = false; // motion_check sampled: the found path re-sampled at 1/10 (before
                           // certified motions, every pcaprm planner did this)
     bool spheres = true;  // the checker's sphere tier (collision/covering_spheres.hpp)
+    bool lanes = true;    // motions in batches through the lanes tier (sphere_batch.hpp)
 };
 
 const std::vector<std::string> ompl_names = {"ompl-rrtconnect",
@@ -243,11 +252,12 @@ const std::vector<std::string> ompl_names = {"ompl-rrtconnect",
                                              "ompl-kpiece1",
                                              "ompl-rrtconnect-pca",
                                              "ompl-rrtconnect-certified",
-                                             "ompl-rrtconnect-nospheres"};
+                                             "ompl-rrtconnect-nospheres",
+                                             "ompl-rrtconnect-nolanes"};
 
 std::vector<planner_spec> all_planners() {
     std::vector<planner_spec> out;
-    for (const int variant : {0, 1, 2, 3}) // plain, -lean, -sampled, -nospheres
+    for (const int variant : {0, 1, 2, 3, 4}) // plain, -lean, -sampled, -nospheres, -nolanes
         for (const auto regions :
              {pcaprm::apps::region_space::joint, pcaprm::apps::region_space::tip})
             for (const std::string_view s : pcaprm::apps::sampler_kind_names)
@@ -255,11 +265,17 @@ std::vector<planner_spec> all_planners() {
                                    (variant == 1   ? "-lean"
                                     : variant == 2 ? "-sampled"
                                     : variant == 3 ? "-nospheres"
+                                    : variant == 4 ? "-nolanes"
                                                    : ""),
                                false, *pcaprm::apps::sampler_kind_from_name(s), regions,
-                               variant == 1, variant == 2, variant != 3});
+                               variant == 1, variant == 2, variant != 3, variant < 3});
     for (const auto& n : ompl_names)
-        out.push_back({.name = n, .ompl = true, .spheres = n != "ompl-rrtconnect-nospheres"});
+        out.push_back({.name = n,
+                       .ompl = true,
+                       .spheres = n != "ompl-rrtconnect-nospheres",
+                       .lanes = n != "ompl-rrtconnect-nospheres" &&
+                                n != "ompl-rrtconnect-nolanes" &&
+                                n != "ompl-rrtconnect-certified"});
     return out;
 }
 
@@ -348,6 +364,7 @@ void run_ompl(const planner_spec& p, const loaded_problem& lp, const bench_setti
     const auto si = ss.getSpaceInformation();
     robot_checker checker = *lp.checker;
     checker.set_sphere_tier(p.spheres);
+    checker.set_lanes_tier(checker.lanes_tier() && p.lanes);
     auto validity = std::make_shared<mbm_validity>(si, checker);
     ss.setStateValidityChecker(validity);
     // OMPL's resolution is a fraction of the space's maximum extent: the longest valid segment is
@@ -363,8 +380,18 @@ void run_ompl(const planner_spec& p, const loaded_problem& lp, const bench_setti
             std::make_shared<
                 pcaprm::ompl_bridge::certified_motion_validator<pcaprm::robots::urdf_robot>>(
                 si, checker));
+    // Motions in batches through the lanes tier, timed with the validity checker's checks.
+    robot_checker motion_checker = checker;
+    std::shared_ptr<pcaprm::ompl_bridge::batched_motion_validator<timed_robot_checker>> batched;
+    if (p.lanes) {
+        batched =
+            std::make_shared<pcaprm::ompl_bridge::batched_motion_validator<timed_robot_checker>>(
+                si, timed_robot_checker{&motion_checker});
+        si->setMotionValidator(batched);
+    }
     if (p.name == "ompl-rrtconnect" || p.name == "ompl-rrtconnect-pca" ||
-        p.name == "ompl-rrtconnect-certified" || p.name == "ompl-rrtconnect-nospheres")
+        p.name == "ompl-rrtconnect-certified" || p.name == "ompl-rrtconnect-nospheres" ||
+        p.name == "ompl-rrtconnect-nolanes")
         ss.setPlanner(std::make_shared<og::RRTConnect>(si));
     else if (p.name == "ompl-prm")
         ss.setPlanner(std::make_shared<og::PRM>(si));
@@ -400,6 +427,10 @@ void run_ompl(const planner_spec& p, const loaded_problem& lp, const bench_setti
     r.edges = pd.numEdges();
     r.collision_checks = validity->timed().calls;
     r.collision_time_s = validity->timed().seconds;
+    if (batched) {
+        r.collision_checks += batched->checker().calls;
+        r.collision_time_s += batched->checker().seconds;
+    }
     if (!exact) {
         r.reason = st == ob::PlannerStatus::TIMEOUT ? "time budget" : r.status;
         return;
@@ -413,6 +444,7 @@ void run_pcaprm(const planner_spec& p, const loaded_problem& lp, const bench_set
     const auto o = pcaprm_options(*lp.scene, p, b);
     robot_checker checker = *lp.checker;
     checker.set_sphere_tier(p.spheres);
+    checker.set_lanes_tier(checker.lanes_tier() && p.lanes);
     timed_robot_checker timed{&checker};
     std::mt19937_64 rng(r.j.seed);
     const auto res = pcaprm::apps::plan_robot(timed, *lp.task, p.kind, rng, o, nullptr,

@@ -347,11 +347,13 @@ std::vector<std::pair<vec, vec>> path_edges(const pcaprm::tasks::task& t) {
 
 // One motion check at the planner's resolution 0.005. range(1) = 0: the edges of a solved path
 // (valid, every interior point checked); 1: goal -> a configuration near it (goal + U(-0.03,
-// 0.03) per control, free), mostly invalid (early exit). Counters: checks per motion, fraction
-// valid.
+// 0.03) per control, free), mostly invalid (early exit). range(2) = 1: the lanes tier forced on
+// (batches of 4 through collision/sphere_batch.hpp; off by default for this robot of primitives).
+// Counters: checks per motion, fraction valid, time per checked configuration (per_check).
 void BM_MotionCheck(benchmark::State& state) {
     const auto t = task_of(static_cast<int>(state.range(0)));
     auto checker = pcaprm::apps::make_tx90_sah_checker(t);
+    checker.set_lanes_tier(state.range(2) != 0);
     std::vector<std::pair<vec, vec>> segs;
     if (state.range(1) == 0) {
         segs = path_edges(t);
@@ -376,9 +378,13 @@ void BM_MotionCheck(benchmark::State& state) {
                                                              static_cast<double>(motion.motions()));
     state.counters["valid"] =
         benchmark::Counter(static_cast<double>(valid), benchmark::Counter::kAvgIterations);
-    state.SetLabel(std::string(t.name) + (state.range(1) == 0 ? " path edge" : " near goal"));
+    state.counters["per_check"] =
+        benchmark::Counter(static_cast<double>(motion.checks()),
+                           benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+    state.SetLabel(std::string(t.name) + (state.range(1) == 0 ? " path edge" : " near goal") +
+                   (state.range(2) ? " lanes" : ""));
 }
-BENCHMARK(BM_MotionCheck)->ArgsProduct({{0, 1}, {0, 1}});
+BENCHMARK(BM_MotionCheck)->ArgsProduct({{0, 1}, {0, 1}, {0, 1}});
 
 // One round of Algorithm 1: draw from V_S (rebuilt from the running covariance of S when S has
 // changed: an 11 x 11 eigen-decomposition), collision-check it, add it to S if free. S starts as

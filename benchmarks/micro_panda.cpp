@@ -16,8 +16,10 @@
 #include <pcaprm/apps/robot_planning.hpp>
 #include <pcaprm/apps/scene_file.hpp>
 #include <pcaprm/apps/task_files.hpp>
+#include <pcaprm/validity/motion_validator.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <random>
 #include <string>
@@ -97,5 +99,72 @@ void BM_PandaFk(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_PandaFk);
+
+// FK of 4 configurations at once (robots/frame_lanes.hpp, the lanes tier's FK); time per batch.
+void BM_PandaFkLanes(benchmark::State& state) {
+    const auto& c = panda_scene(0);
+    std::vector<pcaprm::robots::frame_lanes<4>> lanes;
+    std::size_t k = 0;
+    for (auto _ : state) {
+        std::array<const Eigen::VectorXd*, 4> q{};
+        for (std::size_t l = 0; l < 4; ++l)
+            q[l] = &c.configurations[(k + l) % c.configurations.size()];
+        c.task.robot->link_frames_lanes<4>(q.data(), lanes);
+        benchmark::DoNotOptimize(lanes.data());
+        k = (k + 4) % c.configurations.size();
+    }
+    state.counters["per_configuration"] =
+        benchmark::Counter(4.0 * static_cast<double>(state.iterations()),
+                           benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_PandaFkLanes);
+
+// Motion checks at the planners' 0.01 rad: 300 edges between free configurations (a uniform one
+// and one within U(-0.5, 0.5) rad per joint of it, fixed seed), as the planners' edges are.
+// range(1) = 1: the lanes tier (batches of 4 in bisection order, collision/sphere_batch.hpp; the
+// default), 0: one configuration at a time through is_valid. Counters: the time per checked
+// configuration (per_check), checks per motion, the share of configurations the lanes alone proved
+// free, FCL calls per check.
+void BM_PandaMotion(benchmark::State& state) {
+    const auto& c = panda_scene(static_cast<std::size_t>(state.range(0)));
+    auto checker = pcaprm::apps::make_robot_task_checker(c.task);
+    const auto& r = *c.task.robot;
+    std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> edges;
+    std::mt19937_64 rng(17);
+    while (edges.size() < 300) {
+        Eigen::VectorXd a(r.dimension()), b(r.dimension());
+        for (Eigen::Index j = 0; j < a.size(); ++j) {
+            a[j] = std::uniform_real_distribution<double>(r.lower()[j], r.upper()[j])(rng);
+            b[j] = a[j] + std::uniform_real_distribution<double>(-0.5, 0.5)(rng);
+        }
+        b = r.clamp(b);
+        if (checker.is_valid(a) && checker.is_valid(b)) edges.emplace_back(a, b);
+    }
+    checker.set_lanes_tier(state.range(1) != 0);
+    const std::size_t fcl0 = checker.fcl_calls(), free0 = checker.lanes_free();
+    const auto space = pcaprm::apps::robot_space(r);
+    pcaprm::discrete_motion_validator motion(space, checker, 0.01);
+    std::size_t i = 0, valid = 0;
+    for (auto _ : state) {
+        const auto& [a, b] = edges[i++ % edges.size()];
+        const bool ok = motion.is_valid(a, b);
+        valid += ok ? 1 : 0;
+        benchmark::DoNotOptimize(ok);
+    }
+    const auto checks = static_cast<double>(motion.checks());
+    state.counters["per_check"] =
+        benchmark::Counter(checks, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+    state.counters["checks_per_motion"] =
+        benchmark::Counter(checks / static_cast<double>(motion.motions()));
+    state.counters["valid"] =
+        benchmark::Counter(static_cast<double>(valid), benchmark::Counter::kAvgIterations);
+    state.counters["lanes_free"] =
+        benchmark::Counter(static_cast<double>(checker.lanes_free() - free0) / checks);
+    state.counters["fcl_calls"] =
+        benchmark::Counter(static_cast<double>(checker.fcl_calls() - fcl0) / checks);
+    state.SetLabel(std::string(panda_scenes[state.range(0)]) +
+                   (state.range(1) ? " lanes" : " one at a time"));
+}
+BENCHMARK(BM_PandaMotion)->ArgsProduct({{0, 1}, {0, 1}});
 
 } // namespace

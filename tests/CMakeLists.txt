@@ -55,7 +55,7 @@ endif()
 
 # Robots from URDF + SRDF (the planar arm of tests/data/urdf, the shipped Panda), checked with FCL.
 if(TARGET pcaprm::urdf AND PCAPRM_WITH_FCL)
-  pcaprm_add_test(test_urdf SOURCES test_urdf.cpp test_certified_urdf.cpp test_covering_spheres.cpp LIBS pcaprm::urdf pcaprm::fcl)
+  pcaprm_add_test(test_urdf SOURCES test_urdf.cpp test_certified_urdf.cpp test_covering_spheres.cpp test_sphere_batch.cpp LIBS pcaprm::urdf pcaprm::fcl)
   target_compile_definitions(test_urdf PRIVATE PCAPRM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
@@ -139,7 +139,7 @@ add_test(NAME package_add_subdirectory
 # covering spheres include no FCL and no OMPL
 # header (the checker and the planning setup are in pcaprm::fcl's collision/ and apps/).
 set(_deps_cmd "")
-foreach(h pcaprm.hpp robots/robot.hpp robots/tx90_sah/regions.hpp robots/tx90_sah/model.hpp robots/tx90_sah/geometry.hpp tasks/task.hpp collision/narrow_phase.hpp collision/covering_spheres.hpp)
+foreach(h pcaprm.hpp robots/robot.hpp robots/tx90_sah/regions.hpp robots/tx90_sah/model.hpp robots/tx90_sah/geometry.hpp tasks/task.hpp collision/narrow_phase.hpp collision/covering_spheres.hpp collision/sphere_batch.hpp robots/frame_lanes.hpp)
   string(APPEND _deps_cmd "'${CMAKE_CXX_COMPILER}' -std=c++20 -M -I'${PROJECT_SOURCE_DIR}/include' -isystem '${_eigen_inc}' -x c++ '${PROJECT_SOURCE_DIR}/include/pcaprm/${h}' && ")
 endforeach()
 add_test(NAME layering_core_needs_no_fcl_or_ompl

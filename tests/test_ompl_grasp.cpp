@@ -14,8 +14,10 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
 
+#include <ompl/base/DiscreteMotionValidator.h>
 #include <pcaprm/apps/grasp_profiles.hpp>
 #include <pcaprm/apps/task_files.hpp>
+#include <pcaprm/ompl/batched_motion_validator.hpp>
 #include <pcaprm/ompl/certified_motion_validator.hpp>
 #include <pcaprm/ompl/region_prm_planner.hpp>
 #include <pcaprm/planner/path_tools.hpp>
@@ -158,4 +160,61 @@ TEST_CASE("certified_motion_validator: OMPL's checkMotion certifies, and reports
     planner.setup();
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     CHECK(planner.solve(ob::timedPlannerTerminationCondition(5.0)) == ob::PlannerStatus::ABORT);
+}
+
+TEST_CASE("batched_motion_validator: OMPL's DiscreteMotionValidator's verdicts and lastValid, "
+          "batches of 4 through the lanes tier") {
+    // Motions near the t-object goal (low clearance, many invalid), the TX90 + SAH checker with
+    // its lanes tier forced on (off by default for a robot of primitives): checkMotion and
+    // checkMotion with lastValid agree with OMPL's validator on the same scalar checker.
+    using namespace pcaprm::apps;
+    const auto t = load_task("t-object");
+    auto space = std::make_shared<ob::RealVectorStateSpace>(dimension);
+    space->setBounds(0.0, 1.0);
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    auto checker = std::make_shared<tx90_sah_checker>(make_tx90_sah_checker(t));
+    si->setStateValidityChecker([checker](const ob::State* s) {
+        return checker->is_valid(pcaprm::ompl_bridge::to_vector<dimension>(s));
+    });
+    si->setStateValidityCheckingResolution(0.002);
+    si->setup();
+    auto lanes_checker = make_tx90_sah_checker(t);
+    lanes_checker.set_lanes_tier(true);
+    pcaprm::ompl_bridge::batched_motion_validator<tx90_sah_checker, configuration> batched(
+        si, lanes_checker);
+    ob::DiscreteMotionValidator reference(si);
+    std::mt19937_64 rng(8);
+    std::normal_distribution<double> n01;
+    ob::ScopedState<> a(space), b(space), l1(space), l2(space);
+    int valid = 0, invalid = 0, disagree = 0;
+    for (int it = 0; it < 20000 && (valid < 40 || invalid < 40); ++it) {
+        configuration qa = t.goal, qb;
+        for (auto& x : qa)
+            x += 0.004 * n01(rng);
+        qa = qa.cwiseMax(0.0).cwiseMin(1.0);
+        qb = qa;
+        for (auto& x : qb)
+            x += (it % 2 ? 0.001 : 0.02) * n01(rng);
+        qb = qb.cwiseMax(0.0).cwiseMin(1.0);
+        if (!checker->is_valid(qa)) continue;
+        pcaprm::ompl_bridge::to_state(qa, a.get());
+        pcaprm::ompl_bridge::to_state(qb, b.get());
+        const bool x = batched.checkMotion(a.get(), b.get());
+        const bool y = reference.checkMotion(a.get(), b.get());
+        disagree += x != y;
+        (y ? valid : invalid) += 1;
+        std::pair<ob::State*, double> v1{l1.get(), -1.0}, v2{l2.get(), -1.0};
+        const bool x2 = batched.checkMotion(a.get(), b.get(), v1);
+        const bool y2 = reference.checkMotion(a.get(), b.get(), v2);
+        disagree += x2 != y2 || x2 != y;
+        if (!y2) {
+            CHECK(v1.second == doctest::Approx(v2.second).epsilon(1e-12));
+            CHECK(space->distance(l1.get(), l2.get()) < 1e-12);
+        }
+    }
+    MESSAGE(valid << " valid and " << invalid << " invalid motions; " << batched.checks()
+                  << " configurations checked in batches");
+    CHECK(disagree == 0);
+    CHECK(valid >= 20);
+    CHECK(invalid >= 20);
 }

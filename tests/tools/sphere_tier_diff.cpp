@@ -9,7 +9,8 @@
 //
 // Per scene, half the configurations uniform in the limits, half near the query's start and goal
 // (where clearance is low). A disagreement is printed; exit 1 if there is any. Also printed: the
-// share of checks in which some pair reached FCL (tier 2), with and without the tier.
+// share of checks in which some pair reached FCL (tier 2), with and without the tier. With
+// --lanes, the checker with the tiers takes its configurations in batches of 4 (valid_lanes).
 #include <CLI/CLI.hpp>
 
 #include "json_files.hpp"
@@ -20,6 +21,7 @@
 #include <pcaprm/apps/task_files.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <random>
@@ -50,16 +52,37 @@ struct tally {
     }
 };
 
+bool lanes = false; // --lanes: the checker with its tiers checks batches of 4 (valid_lanes)
+
 template <class Checker, class Q, class Draw>
 tally compare(Checker with, std::size_t n, Draw&& draw, const std::string& name) {
     Checker without = with;
     with.set_sphere_tier(true);
+    with.set_lanes_tier(lanes);
     without.set_sphere_tier(false);
+    without.set_lanes_tier(false);
     tally t;
+    std::array<Q, 4> batch;
+    unsigned verdicts = 0;
     for (std::size_t k = 0; k < n; ++k) {
-        const Q q = draw(k);
+        const Q q = (!lanes || k % 4 == 0) ? draw(k) : batch[k % 4];
         const std::size_t before = with.exact_checks();
-        const bool a = with.is_valid(q), b = without.is_valid(q);
+        bool a = false;
+        if (lanes) {
+            // Batches of 4 consecutive draws: draw ahead, check them at once, then read lane k % 4.
+            if (k % 4 == 0) {
+                batch[0] = q;
+                for (std::size_t l = 1; l < 4; ++l)
+                    batch[l] = draw(k + l);
+                const std::array<const Q*, 4> p{&batch[0], &batch[1], &batch[2], &batch[3]};
+                verdicts = with.valid_lanes(p.data(), 4);
+            }
+            a = (verdicts >> (k % 4) & 1u) != 0;
+        } else {
+            a = with.is_valid(q);
+        }
+        const Q& ref = lanes ? batch[k % 4] : q;
+        const bool b = without.is_valid(ref);
         if (b && with.exact_checks() != before) ++t.tier2_free;
         ++t.checks;
         t.colliding += !b;
@@ -87,6 +110,9 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     app.add_option("--configurations", n, "Configurations per scene")->capture_default_str();
     app.add_option("--seed", seed, "Seed")->capture_default_str();
+    app.add_flag("--lanes", lanes,
+                 "Check batches of 4 through the lanes tier (valid_lanes; forced on for the "
+                 "TX90 + SAH too) against the checker without spheres one at a time");
     CLI11_PARSE(app, argc, argv);
     tally all;
     std::mt19937_64 rng(seed);

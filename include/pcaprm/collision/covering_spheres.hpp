@@ -409,6 +409,7 @@ public:
 
     [[nodiscard]] explicit operator bool() const noexcept { return c_ != nullptr; }
     [[nodiscard]] const sphere_cover& cover() const noexcept { return *c_; }
+    [[nodiscard]] const std::shared_ptr<const sphere_cover>& shared() const noexcept { return c_; }
     void moved() noexcept { ++epoch_; }
 
     // Node n's sphere at pose tf (placed at the first call since moved()).

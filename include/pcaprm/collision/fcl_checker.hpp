@@ -41,12 +41,14 @@
 #include "geometry_bounds.hpp"
 #include "narrow_phase.hpp"
 #include "shapes.hpp"
+#include "sphere_batch.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <concepts>
 #include <cstddef>
@@ -469,7 +471,11 @@ public:
                 const std::vector<primitive>& scene, const std::vector<link_pair>& self_pairs,
                 const std::vector<obstacle_exclusion>& exclusions = {})
         : model_(std::move(model)), link_count_(link_count_of(model_)) {
-        if constexpr (requires { frames_.resize(link_count_); }) frames_.resize(link_count_);
+        if constexpr (requires { frames_.resize(link_count_); }) {
+            frames_.resize(link_count_);
+            for (auto& f : lane_scalar_)
+                f.resize(link_count_);
+        }
         // Robot shapes, most distal link first: the order of the obstacle tests.
         std::vector<link_shape> sorted = robot;
         std::stable_sort(sorted.begin(), sorted.end(),
@@ -523,7 +529,120 @@ public:
         }
         request_.num_max_contacts = 1;
         request_.enable_contact = false;
+        // The lanes tier's view of the same pairs (sphere_batch.hpp).
+        std::vector<sphere_batch_model::body> bodies;
+        for (std::uint32_t i = 0; i < robot_.size(); ++i) {
+            sphere_batch_model::body b;
+            b.link = robot_link_[i];
+            b.offset = robot_offset_[i];
+            b.cover = robot_[i].spheres.shared();
+            b.mesh = robot_[i].kind == shape_kind::mesh;
+            lanes_on_ = lanes_on_ || b.mesh;
+            for (std::uint32_t k = 0; k < scene_.size(); ++k)
+                if (!excluded(i, k)) b.obstacles.push_back(k);
+            bodies.push_back(std::move(b));
+        }
+        std::vector<sphere_batch_model::obstacle> obstacles;
+        for (const auto& o : scene_)
+            obstacles.push_back({o.kind, o.size, o.tf, o.spheres.shared()});
+        std::vector<std::pair<std::uint32_t, std::uint32_t>> self;
+        for (const auto& pr : self_)
+            self.emplace_back(pr.i, pr.j);
+        batch_ = sphere_batch<batch_lanes>(
+            std::make_shared<const sphere_batch_model>(bodies, obstacles, self));
     }
+
+    // Configurations per batch of valid_lanes (the SIMD width of the lanes tier).
+    static constexpr std::size_t batch_lanes = collision::batch_lanes;
+
+    // The verdicts of is_valid for n <= batch_lanes configurations *qs[0 .. n-1] at once: bit l
+    // set when *qs[l] is collision-free. Counts n checks. With the lanes tier on (the default):
+    // batched FK, every pair's covering spheres in SIMD over the lanes (sphere_batch.hpp), and
+    // only the pairs they leave open go, lane by lane, through is_valid's tests (the analytic
+    // narrow phase, the sphere tree, FCL). A lane with a NaN or Inf coordinate is not free.
+    // Throws invalid_parameter for n == 0 or n > batch_lanes.
+    [[nodiscard]] unsigned valid_lanes(const configuration* const* qs, std::size_t n) {
+        return lanes(qs, n, false);
+    }
+    // Whether all n configurations are collision-free: valid_lanes, stopping at the first
+    // collision found (a motion check needs no more). Counts n checks.
+    [[nodiscard]] bool all_valid(const configuration* const* qs, std::size_t n) {
+        const unsigned got = lanes(qs, n, true); // throws for a bad n
+        return got == (1u << n) - 1u;
+    }
+    // The batch's FCL-free half (sphere_batch.hpp): pairs left open to the exact tests so far.
+    [[nodiscard]] std::size_t lanes_opened() const noexcept { return batch_.opened(); }
+
+private:
+    [[nodiscard]] unsigned lanes(const configuration* const* qs, std::size_t n, bool stop) {
+        if (n == 0 || n > batch_lanes)
+            throw error(errc::invalid_parameter, "valid_lanes: a batch of " + std::to_string(n) +
+                                                     " configurations (1 .. " +
+                                                     std::to_string(batch_lanes) + ")");
+        unsigned active = 0;
+        std::size_t first = n;
+        for (std::size_t l = 0; l < n; ++l)
+            if (finite(*qs[l])) {
+                active |= 1u << l;
+                if (first == n) first = l;
+            }
+        if (!lanes_on_) {
+            unsigned free = 0;
+            for (std::size_t l = 0; l < n; ++l) {
+                if (is_valid(*qs[l]))
+                    free |= 1u << l;
+                else if (stop)
+                    return 0;
+            }
+            return free;
+        }
+        if (stop && active != (1u << n) - 1u) {
+            checks_ += n;
+            return 0;
+        }
+        checks_ += n;
+        if (active == 0) return 0;
+        std::array<const configuration*, batch_lanes> q{};
+        for (std::size_t l = 0; l < batch_lanes; ++l)
+            q[l] = (active >> l & 1u) ? qs[l] : qs[first];
+        robots::link_frames_lanes<batch_lanes>(model_, q.data(), lane_frames_, frames_);
+        // An open pair of lane l: the lane's frames (scalar FK, once per lane), the pair's shapes
+        // placed, then is_valid's test of that pair.
+        unsigned framed = 0, exact_lanes = 0;
+        const auto exact = [&](std::size_t l, const open_pair& p) {
+            if (!(framed >> l & 1u)) {
+                model_.link_frames(*q[l], lane_scalar_[l]);
+                framed |= 1u << l;
+            }
+            const auto& fr = lane_scalar_[l];
+            const std::size_t before = fcl_calls_;
+            bool hit = false;
+            if (p.self) {
+                const auto& pr = self_[p.b];
+                place_shape(pr.i, fr);
+                place_shape(pr.j, fr);
+                hit = collides(robot_[pr.i], robot_[pr.j], false);
+            } else {
+                place_shape(p.a, fr);
+                hit = collides(robot_[p.a], scene_[p.b], false);
+            }
+            if (fcl_calls_ != before) exact_lanes |= 1u << l;
+            return hit;
+        };
+        const unsigned free = batch_.run(lane_frames_, active, exact, stop);
+        exact_checks_ += static_cast<std::size_t>(std::popcount(exact_lanes));
+        lanes_free_ += static_cast<std::size_t>(std::popcount(free & ~exact_lanes));
+        return free;
+    }
+
+public:
+    // The lanes tier of valid_lanes and all_valid: on by default when some robot body is a mesh
+    // (a robot of primitives only, the TX90 + SAH, is checked faster by is_valid's analytic
+    // narrow phase: docs/benchmarks.md); off, they are is_valid lane by lane.
+    void set_lanes_tier(bool on) noexcept { lanes_on_ = on; }
+    [[nodiscard]] bool lanes_tier() const noexcept { return lanes_on_; }
+    // Configurations the lanes tier proved free with no further test.
+    [[nodiscard]] std::size_t lanes_free() const noexcept { return lanes_free_; }
 
     // true = collision-free. Counts one check. A configuration with a NaN or Inf coordinate is
     // not collision-free: its frames are not finite, every bound would be NaN and no pair tested.
@@ -712,8 +831,9 @@ private:
         place_shapes();
     }
     // Robot shape i in the world, from the frames of the last link_frames call.
-    void place_shape(std::size_t i) {
-        robot_[i].tf = frames_[robot_link_[i]] * robot_offset_[i];
+    void place_shape(std::size_t i) { place_shape(i, frames_); }
+    void place_shape(std::size_t i, const frames_type& frames) {
+        robot_[i].tf = frames[robot_link_[i]] * robot_offset_[i];
         robot_[i].update_bounds();
         robot_[i].spheres.moved();
     }
@@ -728,7 +848,8 @@ private:
         return b != e && std::binary_search(b, e, k);
     }
 
-    [[nodiscard]] bool collides(fcl_detail::placed& a, fcl_detail::placed& b) {
+    // spheres: whether the sphere tier may decide (the lanes tier has descended the same trees).
+    [[nodiscard]] bool collides(fcl_detail::placed& a, fcl_detail::placed& b, bool spheres = true) {
         if (!fcl_detail::may_touch(a, b)) return false;
         const bool ma = a.kind == shape_kind::mesh, mb = b.kind == shape_kind::mesh;
         if (narrow_ == narrow_phase::analytic) {
@@ -742,7 +863,7 @@ private:
         }
         // A mesh: its covering spheres (covering_spheres.hpp: they contain its triangles; none
         // touching the other shape, or the other's spheres, proves the pair apart).
-        if (spheres_ && (ma || mb)) {
+        if (spheres && spheres_ && (ma || mb)) {
             ++sphere_tests_;
             if (fcl_detail::spheres_apart(a, b)) {
                 ++sphere_apart_;
@@ -809,6 +930,11 @@ private:
     bool spheres_ = true;
     narrow_phase narrow_ = narrow_phase::fcl;
     hit last_; // the pair that collided last time
+    sphere_batch<batch_lanes> batch_;
+    std::vector<robots::frame_lanes<batch_lanes>> lane_frames_;
+    std::array<frames_type, batch_lanes> lane_scalar_{}; // link_frames of the lanes with open pairs
+    bool lanes_on_ = false; // on when some robot body is a mesh (set_lanes_tier)
+    std::size_t lanes_free_ = 0;
     fcl_detail::fresh_on_copy<motion_certifier<Model>> certifier_;
 };
 

@@ -67,6 +67,7 @@
 #include "../collision/shapes.hpp"
 #include "../collision/triangle_mesh.hpp"
 #include "../error.hpp"
+#include "../robots/frame_lanes.hpp"
 #include "../robots/motion_bound.hpp"
 #include "../robots/robot.hpp"
 #include "srdf.hpp"
@@ -123,6 +124,72 @@ public:
         frames[0] = base_;
         for (std::size_t i = 1; i < link_names_.size(); ++i)
             frames[i] = frames[parent_[i]] * local(i, c);
+    }
+
+    // The same frames for K configurations at once (robots/frame_lanes.hpp), in SIMD over the
+    // configurations: out[i] holds link i in the K lanes. Eigen's angle-axis formula, so within
+    // rounding of link_frames (tests/test_sphere_batch.cpp). No allocation once `out` is sized.
+    template <std::size_t K>
+    void link_frames_lanes(const configuration* const* qs,
+                           std::vector<robots::frame_lanes<K>>& out) const {
+        for (std::size_t l = 0; l < K; ++l)
+            check(*qs[l]);
+        if (out.size() != link_names_.size()) out.resize(link_names_.size());
+        for (std::size_t l = 0; l < K; ++l)
+            out[0].set(l, base_);
+        alignas(32) double m[9][K];
+        alignas(32) double u[3][K];
+        for (std::size_t i = 1; i < link_names_.size(); ++i) {
+            const Eigen::Matrix3d& o = origin_[i].linear();
+            const Eigen::Vector3d& ot = origin_[i].translation();
+            for (int a = 0; a < 3; ++a)
+                for (std::size_t l = 0; l < K; ++l)
+                    u[a][l] = ot(a);
+            if (kind_[i] == joint_kind::revolute) {
+                const Eigen::Vector3d& x = axis_[i];
+                alignas(32) double s[K], c[K];
+                for (std::size_t l = 0; l < K; ++l) {
+                    const double v = multiplier_[i] * (*qs[l])[source_[i]] + offset_[i];
+                    s[l] = std::sin(v);
+                    c[l] = std::cos(v);
+                }
+                // Eigen::AngleAxis::toRotationMatrix, then origin * that.
+                alignas(32) double j[9][K];
+                for (std::size_t l = 0; l < K; ++l) {
+                    const double sx = s[l] * x.x(), sy = s[l] * x.y(), sz = s[l] * x.z();
+                    const double cx = (1.0 - c[l]) * x.x(), cy = (1.0 - c[l]) * x.y(),
+                                 cz = (1.0 - c[l]) * x.z();
+                    j[0][l] = cx * x.x() + c[l];
+                    j[4][l] = cy * x.y() + c[l];
+                    j[8][l] = cz * x.z() + c[l];
+                    j[1][l] = cx * x.y() - sz;
+                    j[3][l] = cx * x.y() + sz;
+                    j[2][l] = cx * x.z() + sy;
+                    j[6][l] = cx * x.z() - sy;
+                    j[5][l] = cy * x.z() - sx;
+                    j[7][l] = cy * x.z() + sx;
+                }
+                for (int a = 0; a < 3; ++a)
+                    for (int b = 0; b < 3; ++b)
+                        for (std::size_t l = 0; l < K; ++l)
+                            m[3 * a + b][l] =
+                                o(a, 0) * j[b][l] + o(a, 1) * j[3 + b][l] + o(a, 2) * j[6 + b][l];
+            } else {
+                for (int a = 0; a < 3; ++a)
+                    for (int b = 0; b < 3; ++b)
+                        for (std::size_t l = 0; l < K; ++l)
+                            m[3 * a + b][l] = o(a, b);
+                if (kind_[i] == joint_kind::prismatic) {
+                    const Eigen::Vector3d w = o * axis_[i];
+                    for (std::size_t l = 0; l < K; ++l) {
+                        const double v = multiplier_[i] * (*qs[l])[source_[i]] + offset_[i];
+                        for (int a = 0; a < 3; ++a)
+                            u[a][l] += v * w(a);
+                    }
+                }
+            }
+            out[parent_[i]].compose(m, u, out[i]);
+        }
     }
 
     // --- the configuration ---------------------------------------------------------------------

@@ -5,6 +5,7 @@
 // Bisection order (as MPT and OMPL do) checks the midpoint first, then the quarter points, ...:
 // a collision anywhere along the segment is found after few checks on average, which is where
 // PRM spends most of its time. The order is generated from the index grid with no allocation.
+#include <array>
 #include <bit>
 #include <cmath>
 #include <concepts>
@@ -12,6 +13,8 @@
 #include <cstdint>
 #include <cstdio>
 #include <string>
+#include <tuple>
+#include <type_traits>
 #include <utility>
 
 #include "../error.hpp"
@@ -30,6 +33,16 @@ concept motion_validator = requires(M& m, const Q& a, const Q& b) {
 template <class C, class Q>
 concept motion_certifying = requires(C& c, const Q& a, const Q& b) {
     { c.motion_certified(a, b) } -> std::convertible_to<bool>;
+};
+
+// A checker that checks several configurations at once (collision::fcl_checker): all_valid(qs, n)
+// is true when the n <= C::batch_lanes configurations *qs[0 .. n-1] are all valid; lanes_tier()
+// says whether batches pay (else the validator checks one configuration at a time).
+template <class C, class Q>
+concept batch_checking = requires(C& c, const Q* const* qs, std::size_t n) {
+    { c.all_valid(qs, n) } -> std::convertible_to<bool>;
+    { c.lanes_tier() } -> std::convertible_to<bool>;
+    requires std::remove_cvref_t<C>::batch_lanes >= 1 && std::remove_cvref_t<C>::batch_lanes <= 32;
 };
 
 // Calls f(i) for i = 1 .. n-1 in bisection order of the grid i/n (midpoint first, then the
@@ -123,11 +136,36 @@ public:
         const auto n = motion_parts(metric_(*space_, a, b), resolution_, mode_, max_checks_);
         const double inv = n > 0 ? 1.0 / static_cast<double>(n) : 0.0;
         const std::size_t before = checks_;
-        const bool free = for_each_bisection_index(n, [&](std::uint64_t i) {
-            ++checks_;
-            scratch_ = space_->interpolate(a, b, static_cast<double>(i) * inv);
-            return static_cast<bool>(checker_->is_valid(scratch_));
-        });
+        bool free = true;
+        if constexpr (batch_checking<Checker, configuration>) batched_ = checker_->lanes_tier();
+        if (batched_) {
+            // K at a time in bisection order (the whole edge first, then in between: VAMP's
+            // order), stopping after the first batch with a collision.
+            constexpr std::size_t K = std::tuple_size_v<decltype(lanes_)>;
+            std::size_t m = 0;
+            const auto flush = [&] {
+                std::array<const configuration*, K> qs{};
+                for (std::size_t l = 0; l < m; ++l)
+                    qs[l] = &lanes_[l];
+                checks_ += m;
+                bool ok = false;
+                if constexpr (batch_checking<Checker, configuration>)
+                    ok = checker_->all_valid(qs.data(), m);
+                m = 0;
+                return ok;
+            };
+            free = for_each_bisection_index(n, [&](std::uint64_t i) {
+                lanes_[m++] = space_->interpolate(a, b, static_cast<double>(i) * inv);
+                return m < K || flush();
+            });
+            if (free && m > 0) free = flush();
+        } else {
+            free = for_each_bisection_index(n, [&](std::uint64_t i) {
+                ++checks_;
+                scratch_ = space_->interpolate(a, b, static_cast<double>(i) * inv);
+                return static_cast<bool>(checker_->is_valid(scratch_));
+            });
+        }
         if (!free) {
             ++failed_motions_;
             failed_checks_ += checks_ - before;
@@ -153,6 +191,15 @@ private:
     std::uint64_t max_checks_;
     std::size_t motions_ = 0, checks_ = 0, failed_motions_ = 0, failed_checks_ = 0;
     configuration scratch_;
+    bool batched_ = false;
+    std::array<configuration,
+               [] {
+                   if constexpr (batch_checking<Checker, configuration>)
+                       return Checker::batch_lanes;
+                   else
+                       return std::size_t{1};
+               }()>
+        lanes_{};
 };
 
 } // namespace pcaprm

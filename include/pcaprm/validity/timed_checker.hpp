@@ -24,6 +24,35 @@ struct timed_checker {
         ++calls;
         return ok;
     }
+    // The batched check (collision::fcl_checker::valid_lanes), when the checker has it: timed
+    // as one call per configuration.
+    static constexpr std::size_t batch_lanes = [] {
+        if constexpr (requires { Checker::batch_lanes; })
+            return std::size_t{Checker::batch_lanes};
+        else
+            return std::size_t{0};
+    }();
+    template <class Configuration>
+    requires requires(Checker& c, const Configuration* const* q) { c.valid_lanes(q, 1); }
+    [[nodiscard]] unsigned valid_lanes(const Configuration* const* qs, std::size_t n) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const unsigned ok = inner->valid_lanes(qs, n);
+        seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        calls += n;
+        return ok;
+    }
+    template <class Configuration>
+    requires requires(Checker& c, const Configuration* const* q) { c.all_valid(q, 1); }
+    [[nodiscard]] bool all_valid(const Configuration* const* qs, std::size_t n) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const bool ok = inner->all_valid(qs, n);
+        seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        calls += n;
+        return ok;
+    }
+    template <class C = Checker>
+    requires requires(const C& c) { c.lanes_tier(); }
+    [[nodiscard]] bool lanes_tier() const { return inner->lanes_tier(); }
     // The certified motion check, when the checker has it (timed as checking time too).
     template <class Configuration>
     requires requires(Checker& c, const Configuration& q) { c.motion_certified(q, q); }
