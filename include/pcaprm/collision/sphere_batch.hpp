@@ -298,7 +298,9 @@ public:
 
 private:
     using obstacle_data = sphere_batch_model::obstacle_data;
-    static constexpr std::size_t stack_size = 96; // depth <= 16: at most 2 * 2 * 16 + 1 pending
+    // Trees of depth <= 16: a pair descends at most 32 times, one pending sibling each, so 33
+    // entries suffice; a full stack would leave the lanes open (the exact test decides).
+    static constexpr std::size_t stack_size = 96;
 
     // Node n placed in the K frames f (the first time this batch asks for it).
     [[nodiscard]] const points& at(const lanes& f, std::uint32_t n) {
@@ -328,7 +330,7 @@ private:
             const unsigned t = touches(at(f, n), m_->nodes_[n].s[3], o) & m & ~open;
             if (t == 0) continue;
             const std::uint32_t c = m_->nodes_[n].child;
-            if (c == 0) {
+            if (c == 0 || top + 2 > stack.size()) { // a leaf (or a full stack: not apart)
                 open |= t;
                 if (open == mask) break;
                 continue;
@@ -357,7 +359,7 @@ private:
             const unsigned t = meet(at(fa, e.a), at(fb, e.b), rr * rr) & e.m & ~open;
             if (t == 0) continue;
             const std::uint32_t ca = N[e.a].child, cb = N[e.b].child;
-            if (ca == 0 && cb == 0) {
+            if ((ca == 0 && cb == 0) || top + 2 > stack.size()) {
                 open |= t;
                 if (open == mask) break;
                 continue;
