@@ -11,6 +11,8 @@
 #include "pcaprm/robots/tx90_sah/model.hpp"
 #include "pcaprm/urdf/urdf_robot.hpp"
 
+#include "cluttered_scenes.hpp"
+
 #include <Eigen/Core>
 
 #include <algorithm>
@@ -141,13 +143,7 @@ void check_bodies(const std::string& robot, const std::vector<collision::link_sh
     }
 }
 
-robots::urdf_robot panda() {
-    robots::urdf_robot_options o;
-    o.urdf = source_root / "data" / "robots" / "panda" / "panda.urdf";
-    o.srdf = source_root / "data" / "robots" / "panda" / "panda.srdf";
-    o.group = "panda_arm";
-    return robots::load_urdf_robot(o);
-}
+using pcaprm_test::panda;
 
 } // namespace
 
@@ -222,31 +218,8 @@ namespace {
 // cluttered random scene of boxes, cylinders, capsules and spheres around it (`reach` metres).
 template <class Robot>
 void differential(const Robot& robot, double reach, double size, int n, const char* name) {
-    std::vector<primitive> scene;
+    const std::vector<primitive> scene = pcaprm_test::clutter(reach, size, 21);
     std::mt19937_64 rng(21);
-    std::uniform_real_distribution<double> u(-1.0, 1.0), s(0.1 * size, size);
-    for (int k = 0; k < 12; ++k) {
-        Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-        // In a shell around the base (0.5 to 1.2 reach from it), clear of the base itself.
-        const Eigen::Vector3d dir =
-            Eigen::Vector3d(u(rng), u(rng), 0.3 + 0.7 * u(rng)).normalized();
-        t.translation() = reach * (0.85 + 0.35 * u(rng)) * dir;
-        t.linear() = Eigen::AngleAxisd(3 * u(rng), Eigen::Vector3d(u(rng), u(rng), 1).normalized())
-                         .toRotationMatrix();
-        switch (k % 4) {
-        case 0:
-            scene.push_back(primitive::box(Eigen::Vector3d(s(rng), s(rng), s(rng)), t, "box"));
-            break;
-        case 1:
-            scene.push_back(primitive::cylinder(0.5 * s(rng), s(rng), t, "cyl"));
-            break;
-        case 2:
-            scene.push_back(primitive::capsule(0.3 * s(rng), s(rng), t, "cap"));
-            break;
-        default:
-            scene.push_back(primitive::sphere(0.5 * s(rng), t.translation(), "ball"));
-        }
-    }
     auto with = collision::make_robot_checker(robot, scene);
     auto without = collision::make_robot_checker(robot, scene);
     without.set_sphere_tier(false);
@@ -280,8 +253,5 @@ void differential(const Robot& robot, double reach, double size, int n, const ch
 TEST_CASE("the sphere tier gives the exact checker's verdicts (random configurations, cluttered "
           "scenes: the Panda and the mixed-joints arm's meshes)") {
     differential(panda(), 0.8, 0.3, 4000, "panda");
-    robots::urdf_robot_options mixed;
-    mixed.urdf = source_root / "tests" / "data" / "urdf" / "mixed_joints.urdf";
-    mixed.package_path = {source_root / "tests" / "data" / "urdf" / "pkgroot"};
-    differential(robots::load_urdf_robot(mixed), 0.9, 0.3, 4000, "mixed_joints");
+    differential(pcaprm_test::mixed_arm(), 0.9, 0.3, 4000, "mixed_joints");
 }

@@ -26,6 +26,25 @@
 
 namespace ob = ompl::base;
 
+namespace {
+
+// A motion near a goal: its start within N(0, 0.004) of the goal per control, its end within
+// N(0, step) of the start, both clamped to the unit cube.
+std::pair<pcaprm::apps::configuration, pcaprm::apps::configuration>
+motion_near(const pcaprm::apps::configuration& goal, std::mt19937_64& rng, double step) {
+    std::normal_distribution<double> n01;
+    pcaprm::apps::configuration qa = goal;
+    for (auto& x : qa)
+        x += 0.004 * n01(rng);
+    qa = qa.cwiseMax(0.0).cwiseMin(1.0);
+    pcaprm::apps::configuration qb = qa;
+    for (auto& x : qb)
+        x += step * n01(rng);
+    return {qa, qb.cwiseMax(0.0).cwiseMin(1.0)};
+}
+
+} // namespace
+
 TEST_CASE("RegionPRM with the wrist regions solves t-object and yellow-can through OMPL") {
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
     using namespace pcaprm::apps;
@@ -108,18 +127,10 @@ TEST_CASE("certified_motion_validator: OMPL's checkMotion certifies, and reports
     si->setup();
     const auto box = pcaprm::box_space<dimension>::unit_cube();
     std::mt19937_64 rng(5);
-    std::normal_distribution<double> n01;
     ob::ScopedState<> a(space), b(space), last(space);
     int certified = 0, refused = 0;
     for (int it = 0; it < 4000 && (certified < 20 || refused < 10); ++it) {
-        configuration qa = t.goal, qb;
-        for (auto& x : qa)
-            x += 0.004 * n01(rng);
-        qa = qa.cwiseMax(0.0).cwiseMin(1.0);
-        qb = qa;
-        for (auto& x : qb)
-            x += (it % 4 ? 0.001 : 0.02) * n01(rng);
-        qb = qb.cwiseMax(0.0).cwiseMin(1.0);
+        const auto [qa, qb] = motion_near(t.goal, rng, it % 4 ? 0.001 : 0.02);
         if (!checker->is_valid(qa)) continue;
         pcaprm::ompl_bridge::to_state(qa, a.get());
         pcaprm::ompl_bridge::to_state(qb, b.get());
@@ -184,18 +195,10 @@ TEST_CASE("batched_motion_validator: OMPL's DiscreteMotionValidator's verdicts a
         si, lanes_checker);
     ob::DiscreteMotionValidator reference(si);
     std::mt19937_64 rng(8);
-    std::normal_distribution<double> n01;
     ob::ScopedState<> a(space), b(space), l1(space), l2(space);
     int valid = 0, invalid = 0, disagree = 0;
     for (int it = 0; it < 20000 && (valid < 40 || invalid < 40); ++it) {
-        configuration qa = t.goal, qb;
-        for (auto& x : qa)
-            x += 0.004 * n01(rng);
-        qa = qa.cwiseMax(0.0).cwiseMin(1.0);
-        qb = qa;
-        for (auto& x : qb)
-            x += (it % 2 ? 0.001 : 0.02) * n01(rng);
-        qb = qb.cwiseMax(0.0).cwiseMin(1.0);
+        const auto [qa, qb] = motion_near(t.goal, rng, it % 2 ? 0.001 : 0.02);
         if (!checker->is_valid(qa)) continue;
         pcaprm::ompl_bridge::to_state(qa, a.get());
         pcaprm::ompl_bridge::to_state(qb, b.get());

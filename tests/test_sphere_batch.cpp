@@ -15,6 +15,8 @@
 #include "pcaprm/urdf/urdf_robot.hpp"
 #include "pcaprm/validity/motion_validator.hpp"
 
+#include "cluttered_scenes.hpp"
+
 #include <Eigen/Core>
 
 #include <algorithm>
@@ -31,22 +33,9 @@ using collision::primitive;
 
 namespace {
 
-const std::filesystem::path source_root = PCAPRM_SOURCE_DIR;
-
-robots::urdf_robot panda() {
-    robots::urdf_robot_options o;
-    o.urdf = source_root / "data" / "robots" / "panda" / "panda.urdf";
-    o.srdf = source_root / "data" / "robots" / "panda" / "panda.srdf";
-    o.group = "panda_arm";
-    return robots::load_urdf_robot(o);
-}
-
-robots::urdf_robot mixed_arm() {
-    robots::urdf_robot_options o;
-    o.urdf = source_root / "tests" / "data" / "urdf" / "mixed_joints.urdf";
-    o.package_path = {source_root / "tests" / "data" / "urdf" / "pkgroot"};
-    return robots::load_urdf_robot(o);
-}
+using pcaprm_test::clutter;
+using pcaprm_test::mixed_arm;
+using pcaprm_test::panda;
 
 template <class Robot>
 typename Robot::configuration random_configuration(const Robot& r, std::mt19937_64& rng) {
@@ -84,35 +73,6 @@ double fk_difference(const Robot& r, int n) {
         }
     }
     return worst;
-}
-
-// A cluttered random scene of boxes, cylinders, capsules and spheres around the base.
-std::vector<primitive> clutter(double reach, double size, std::uint64_t seed) {
-    std::vector<primitive> scene;
-    std::mt19937_64 rng(seed);
-    std::uniform_real_distribution<double> u(-1.0, 1.0), s(0.1 * size, size);
-    for (int k = 0; k < 12; ++k) {
-        Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-        const Eigen::Vector3d dir =
-            Eigen::Vector3d(u(rng), u(rng), 0.3 + 0.7 * u(rng)).normalized();
-        t.translation() = reach * (0.85 + 0.35 * u(rng)) * dir;
-        t.linear() = Eigen::AngleAxisd(3 * u(rng), Eigen::Vector3d(u(rng), u(rng), 1).normalized())
-                         .toRotationMatrix();
-        switch (k % 4) {
-        case 0:
-            scene.push_back(primitive::box(Eigen::Vector3d(s(rng), s(rng), s(rng)), t, "box"));
-            break;
-        case 1:
-            scene.push_back(primitive::cylinder(0.5 * s(rng), s(rng), t, "cyl"));
-            break;
-        case 2:
-            scene.push_back(primitive::capsule(0.3 * s(rng), s(rng), t, "cap"));
-            break;
-        default:
-            scene.push_back(primitive::sphere(0.5 * s(rng), t.translation(), "ball"));
-        }
-    }
-    return scene;
 }
 
 struct lanes_report {
