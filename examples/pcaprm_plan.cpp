@@ -130,6 +130,8 @@ int main(int argc, char** argv) {
                   << task.robot->self_collision_pairs().size() << " self pairs\n";
         if (!task.robot->self_collision_notes().empty())
             std::cout << task.robot->self_collision_notes() << "\n";
+        for (const auto& w : task.warnings) // MoveIt's conventions (apps/robot_scene.hpp)
+            std::cerr << "pcaprm: warning: " << w << "\n";
         // The scene's settings, then the command line's; the region space first, since the
         // defaults depend on it (robot_plan_options::default_prm).
         std::vector<std::string> all = scene.settings;

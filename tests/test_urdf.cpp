@@ -721,11 +721,52 @@ TEST_CASE("urdf error u11: the group option: not in the SRDF, no SRDF, with a jo
 }
 
 TEST_CASE("urdf error u12: disable_collisions and group_state names and values") {
-    CHECK(has(load_error("planar_arm.urdf", "bad/bad_disable.srdf", "arm"),
-              "bad_disable.srdf:6: <disable_collisions>: unknown link 'link9'"));
     CHECK(has(load_error("planar_arm.urdf", "bad/bad_state.srdf", "arm"),
               "bad_state.srdf:8: <group_state name=\"wild\">: joint 'joint2' = 4 is outside its "
               "limits [-3.141592654, 3.141592654]"));
+}
+
+TEST_CASE("urdf u12, MoveIt's conventions: unknown links in disable_collisions skipped with one "
+          "warning; a group_state value within joint_limit_tolerance clamped onto its limit") {
+    urdf_robot_options o;
+    o.urdf = data_dir / "planar_arm.urdf";
+    o.srdf = data_dir / "bad" / "bad_disable.srdf";
+    o.group = "arm";
+    const auto one = load_urdf_robot(o);
+    REQUIRE(one.warnings().size() == 1);
+    CHECK(has(one.warnings()[0], "bad_disable.srdf:6: <disable_collisions>: skipped 1 entry "
+                                 "naming links the URDF lacks: 'link9'"));
+    o.srdf = data_dir / "near_limit.srdf";
+    const auto near = load_urdf_robot(o);
+    REQUIRE(near.warnings().size() == 2);
+    CHECK(has(near.warnings()[1], "near_limit.srdf:10: <group_state name=\"near\">: joint "
+                                  "'joint1' = 3.14165 is outside its limits [-3.141592654, "
+                                  "3.141592654] by at most 0.0001: clamped onto 3.141592654"));
+    CHECK(has(near.warnings()[0], "near_limit.srdf:14: <disable_collisions>: skipped 2 entries "
+                                  "naming links the URDF lacks: 'gripper', 'camera'"));
+    CHECK(near.named_state("near")[0] == near.upper()[0]);
+    // The known entry still disables its pair: link1-link3 is not checked.
+    for (const auto& p : near.self_collision_pairs())
+        CHECK_FALSE((near.link_names()[p.a] == "link1" && near.link_names()[p.b] == "link3"));
+    // 2.07e-4 rad beyond (more than joint_limit_tolerance, 1e-4): refused.
+    CHECK(has(load_error("planar_arm.urdf", "bad/beyond_limit.srdf", "arm"),
+              "beyond_limit.srdf:7: <group_state name=\"beyond\">: joint 'joint1' = 3.1418 is "
+              "outside its limits [-3.141592654, 3.141592654]"));
+}
+
+TEST_CASE("self-collision notes name 8 pairs per reason and count the rest (30 links, one "
+          "revolute joint, a fixed chain)") {
+    urdf_robot_options o;
+    o.urdf = data_dir / "fixed_chain.urdf";
+    const auto r = load_urdf_robot(o);
+    const std::string& n = r.self_collision_notes();
+    MESSAGE(n);
+    CHECK(r.self_collision_pairs().empty());
+    CHECK(has(n, "skipped 406 rigidly connected (no active joint between them): l1-l2, l1-l3"));
+    CHECK(has(n, " and 398 more"));
+    CHECK(has(n, "no SRDF: skipped 29 adjacent (one active joint apart): l0-l1, l0-l2"));
+    CHECK(has(n, " and 21 more"));
+    CHECK(n.size() < 600);
 }
 
 namespace {

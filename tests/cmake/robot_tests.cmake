@@ -25,6 +25,14 @@ add_test(NAME urdf_planar_arm_tip_regions_plan
                  "-DARGS=--scene;${_src}/tests/data/scenes/planar-arm-slot.json;--regions;tip"
                  -DSEEDS=3 -DMIN=2 -P ${_src}/tests/cmake/success_count.cmake)
 
+# MoveIt's conventions: a start joint value 6.7e-5 rad above its limit (within
+# robots::joint_limit_tolerance, 1e-4) is clamped onto the limit, said in one warning line, and
+# the problem is planned.
+add_test(NAME urdf_joint_near_limit_clamped
+         COMMAND pcaprm_plan --scene ${_src}/tests/data/scenes/planar-arm-near-limit.json --seed 1)
+set_tests_properties(urdf_joint_near_limit_clamped PROPERTIES
+  PASS_REGULAR_EXPRESSION "pcaprm: warning: [^ ]*planar-arm-near-limit.json: /query/init/positions/0: 3.14165 is outside the limits of joint1 \\[-3.14159, 3.14159\\] by at most 0.0001: clamped onto 3.14159.*\"solved\":true")
+
 # The Panda (data/robots/panda) in two MotionBenchMaker problems: planned, verified, written.
 # The viewer files go to viewer-data/ for the browser test (viewer_browser, cli_tests.cmake).
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/viewer-data)
@@ -50,6 +58,7 @@ foreach(case
     "urdf_joint_unknown|/query/init/joints/joint9: unknown joint 'joint9'"
     "urdf_joint_missing|/query/init/joints: missing joint 'joint3'"
     "urdf_joint_out_of_limits|/query/goal/joints/joint2: 4 is outside the limits of joint2 \\[-3.14159, 3.14159\\]"
+    "urdf_joint_beyond_tolerance|/query/init/positions/0: 3.1418 is outside the limits of joint1 \\[-3.14159, 3.14159\\]"
     "urdf_positions_count|/query/init/positions: expected an array of 3 joint values \\(joint1 ... joint3\\), got 2"
     "urdf_query_form_unknown|/query/goal/pose: unknown form 'pose'"
     "urdf_tip_unreachable|/query/goal/tip: no IK solution for the tip 'link3' within the joint limits"

@@ -7,6 +7,11 @@
 //   pcaprm: invalid parameter: shelf.json: /query/goal/joints/panda_joint4: -3.2 is outside the
 //   limits [-3.0718, -0.0698]
 //
+// A value at most robots::joint_limit_tolerance (1e-4 rad or m) outside a limit is clamped onto
+// it with a warning line in robot_task::warnings (MoveIt writes limits rounded: a MotionBenchMaker
+// value -3.14159265 against a limit written -3.14159; MoveIt itself fixes a start state up to
+// 0.05 rad out of bounds, FixStartStateBounds' start_state_max_bounds_error).
+//
 // The query's forms, init and goal alike:
 //   {"positions": [x1, ..., xn]}        the group's coordinates in order (rad, m)
 //   {"joints": {"name": x, ...}}        every coordinate by joint name
@@ -44,6 +49,9 @@ struct robot_task {
     std::shared_ptr<const robots::urdf_robot> robot;
     std::vector<tasks::obstacle> obstacles;
     Eigen::VectorXd init, goal;
+    // One line each, for the program to print: the robot's (robots::urdf_robot::warnings) and
+    // the query's (a joint value within robots::joint_limit_tolerance outside a limit, clamped).
+    std::vector<std::string> warnings;
 };
 
 // The robot options of a scene file whose robot is a URDF robot.

@@ -86,6 +86,11 @@ struct urdf_robot_options {
     std::vector<std::filesystem::path> package_path;        // extra roots for mesh files
 };
 
+// How far outside a joint limit a given value may lie and still be accepted, clamped onto the
+// limit with a warning (rad or m): an SRDF <group_state>, a scene's query (apps/robot_scene.hpp).
+// MoveIt writes values that round the limit the other way (-3.14159265 against -3.14159).
+inline constexpr double joint_limit_tolerance = 1e-4;
+
 class urdf_robot;
 [[nodiscard]] inline urdf_robot load_urdf_robot(const urdf_robot_options& options);
 
@@ -235,8 +240,13 @@ public:
         return self_pairs_;
     }
     [[nodiscard]] std::vector<fixed_body> fixed_bodies() const { return {}; }
-    // One line for a program to print: which pairs are checked, which skipped and why.
+    // One line for a program to print: which pairs are checked, which skipped and why (at most 8
+    // pairs named per reason, the rest counted).
     [[nodiscard]] const std::string& self_collision_notes() const noexcept { return notes_; }
+    // One line each for a program to print as warnings: SRDF <disable_collisions> entries naming
+    // links the URDF lacks (skipped, as MoveIt skips them), <group_state> values clamped onto a
+    // limit they missed by at most joint_limit_tolerance.
+    [[nodiscard]] const std::vector<std::string>& warnings() const noexcept { return warnings_; }
 
     // --- the tip -------------------------------------------------------------------------------
     [[nodiscard]] std::size_t tip_link() const noexcept { return tip_; }
@@ -348,6 +358,7 @@ private:
     std::vector<collision::link_shape> bodies_;
     std::vector<collision::link_pair> self_pairs_;
     std::string notes_;
+    std::vector<std::string> warnings_;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -966,14 +977,29 @@ inline void check_link_geometry(const std::string& file, tinyxml2::XMLElement* l
     for (std::size_t i = 1; i < n; ++i)
         rep[i] = r.kind_[i] == urdf_robot::joint_kind::fixed ? rep[r.parent_[i]] : i;
     std::set<std::pair<std::size_t, std::size_t>> disabled;
-    if (srdf)
+    if (srdf) {
+        // An entry naming a link the URDF lacks is skipped (MoveIt does the same): one warning
+        // line names the links and the first entry's line.
+        std::vector<std::string> unknown;
+        std::size_t skipped = 0, first_line = 0;
         for (const auto& dp : srdf->disabled) {
             const auto a = r.find_link(dp.link1), b = r.find_link(dp.link2);
-            if (!a || !b)
-                fail(where(S, dp.line) + ": <disable_collisions>: unknown link '" +
-                     (a ? dp.link2 : dp.link1) + "'");
+            if (!a || !b) {
+                if (skipped++ == 0) first_line = dp.line;
+                for (const auto* l : {&dp.link1, &dp.link2})
+                    if (!r.find_link(*l) &&
+                        std::find(unknown.begin(), unknown.end(), *l) == unknown.end())
+                        unknown.push_back(*l);
+                continue;
+            }
             disabled.insert(std::minmax(*a, *b));
         }
+        if (skipped > 0)
+            r.warnings_.push_back(
+                where(S, first_line) + ": <disable_collisions>: skipped " +
+                std::to_string(skipped) + (skipped == 1 ? " entry" : " entries") +
+                " naming links the URDF lacks: " + urdf_detail::quoted_list(unknown));
+    }
     std::vector<std::string> rigid_names, adjacent_names;
     std::size_t bodies_links = 0, all_pairs = 0, by_srdf = 0;
     for (std::size_t a = 0; a < n; ++a) {
@@ -1005,8 +1031,9 @@ inline void check_link_geometry(const std::string& file, tinyxml2::XMLElement* l
     }
     const auto join = [](const std::vector<std::string>& v) {
         std::string s;
-        for (const auto& x : v)
-            s += (s.empty() ? "" : ", ") + x;
+        for (std::size_t k = 0; k < v.size() && k < 8; ++k)
+            s += (s.empty() ? "" : ", ") + v[k];
+        if (v.size() > 8) s += " and " + std::to_string(v.size() - 8) + " more";
         return s;
     };
     r.notes_ = "self-collision: " + std::to_string(r.self_pairs_.size()) + " of " +
@@ -1027,17 +1054,25 @@ inline void check_link_geometry(const std::string& file, tinyxml2::XMLElement* l
         for (const auto& st : srdf->states) {
             const std::string sw = "<group_state name=\"" + st.name + "\">";
             Eigen::VectorXd q = Eigen::VectorXd::Constant(d, std::nan(""));
-            for (const auto& [jn, value] : st.values) {
+            for (const auto& [jn, given] : st.values) {
+                double value = given;
                 const auto it = joint_link.find(jn.name);
                 if (it == joint_link.end())
                     fail(where(S, jn.line) + ": " + sw + ": unknown joint '" + jn.name + "'");
                 const Eigen::Index k = r.source_[it->second];
                 if (k < 0 || r.coordinate_link_[static_cast<std::size_t>(k)] != it->second)
                     continue; // not a coordinate (held, fixed or mimic)
-                if (!(value >= lo[it->second] && value <= hi[it->second]))
-                    fail(where(S, jn.line) + ": " + sw + ": joint '" + jn.name +
-                         "' = " + number(value) + " is outside its limits [" +
-                         number(lo[it->second]) + ", " + number(hi[it->second]) + "]");
+                if (!(value >= lo[it->second] && value <= hi[it->second])) {
+                    const double limit = value < lo[it->second] ? lo[it->second] : hi[it->second];
+                    const std::string said = where(S, jn.line) + ": " + sw + ": joint '" + jn.name +
+                                             "' = " + number(value) + " is outside its limits [" +
+                                             number(lo[it->second]) + ", " +
+                                             number(hi[it->second]) + "]";
+                    if (!(std::abs(value - limit) <= joint_limit_tolerance)) fail(said);
+                    r.warnings_.push_back(said + " by at most " + number(joint_limit_tolerance) +
+                                          ": clamped onto " + number(limit));
+                    value = limit;
+                }
                 q[k] = value;
             }
             const bool complete = !q.hasNaN();

@@ -17,21 +17,35 @@ using scene_detail::reader;
     return what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what;
 }
 
-inline void check_limits(const reader& r, const robots::urdf_robot& robot, const Eigen::VectorXd& q,
-                         const std::string& at, bool by_name) {
+// A value up to robots::joint_limit_tolerance outside a limit is clamped onto it, with a
+// warning line; farther is refused.
+inline void check_limits(const reader& r, const robots::urdf_robot& robot, Eigen::VectorXd& q,
+                         const std::string& at, bool by_name, std::vector<std::string>& warnings) {
     for (Eigen::Index k = 0; k < q.size(); ++k) {
         const double lo = robot.lower()[k], hi = robot.upper()[k];
         if (q[k] >= lo && q[k] <= hi) continue;
         const auto& name = robot.coordinate_names()[static_cast<std::size_t>(k)];
-        r.fail(at + (by_name ? "/joints/" + name : "/positions/" + std::to_string(k)),
-               scene_detail::num(q[k]) + " is outside the limits of " + name + " [" +
-                   scene_detail::num(lo) + ", " + scene_detail::num(hi) + "]");
+        const std::string where =
+            at + (by_name ? "/joints/" + name : "/positions/" + std::to_string(k));
+        const double limit = q[k] < lo ? lo : hi;
+        if (std::abs(q[k] - limit) <= robots::joint_limit_tolerance) {
+            warnings.push_back(r.file() + ": " + where + ": " + scene_detail::num(q[k]) +
+                               " is outside the limits of " + name + " [" + scene_detail::num(lo) +
+                               ", " + scene_detail::num(hi) + "] by at most " +
+                               scene_detail::num(robots::joint_limit_tolerance) +
+                               ": clamped onto " + scene_detail::num(limit));
+            q[k] = limit;
+            continue;
+        }
+        r.fail(where, scene_detail::num(q[k]) + " is outside the limits of " + name + " [" +
+                          scene_detail::num(lo) + ", " + scene_detail::num(hi) + "]");
     }
 }
 
 [[nodiscard]] inline Eigen::VectorXd query_value(const reader& r, const robots::urdf_robot& robot,
                                                  const json& v, const std::string& at,
-                                                 const Eigen::VectorXd* init) {
+                                                 const Eigen::VectorXd* init,
+                                                 std::vector<std::string>& warnings) {
     const auto n = static_cast<Eigen::Index>(robot.dimension());
     const auto& names = robot.coordinate_names();
     if (!v.is_object() || v.size() != 1)
@@ -48,7 +62,7 @@ inline void check_limits(const reader& r, const robots::urdf_robot& robot, const
                        (p.is_array() ? ", got " + std::to_string(p.size()) : ""));
         for (Eigen::Index k = 0; k < n; ++k)
             q[k] = r.number(p[static_cast<std::size_t>(k)], at + "/positions/" + std::to_string(k));
-        check_limits(r, robot, q, at, false);
+        check_limits(r, robot, q, at, false, warnings);
         return q;
     }
     if (v.contains("joints")) {
@@ -67,7 +81,7 @@ inline void check_limits(const reader& r, const robots::urdf_robot& robot, const
         }
         for (std::size_t i = 0; i < names.size(); ++i)
             if (!given[i]) r.fail(at + "/joints", "missing joint '" + names[i] + "'");
-        check_limits(r, robot, q, at, true);
+        check_limits(r, robot, q, at, true, warnings);
         return q;
     }
     if (v.contains("state")) {
@@ -145,8 +159,10 @@ load_robot_task(const scene_file& s, std::shared_ptr<const robots::urdf_robot> r
     } catch (const error& e) {
         throw error(e.code(), s.file + ": /robot: " + bare(e));
     }
-    t.init = query_value(r, *t.robot, d.init, "/query/init", nullptr);
-    t.goal = query_value(r, *t.robot, d.goal, "/query/goal", &t.init);
+    for (const auto& w : t.robot->warnings())
+        t.warnings.push_back(s.file + ": /robot: " + w);
+    t.init = query_value(r, *t.robot, d.init, "/query/init", nullptr, t.warnings);
+    t.goal = query_value(r, *t.robot, d.goal, "/query/goal", &t.init, t.warnings);
     return t;
 }
 
