@@ -754,6 +754,31 @@ TEST_CASE("urdf u12, MoveIt's conventions: unknown links in disable_collisions s
               "outside its limits [-3.141592654, 3.141592654]"));
 }
 
+TEST_CASE("urdf error u25: more than max_self_pairs self-collision pairs (a chain of 2,101 "
+          "links, no SRDF)") {
+    const auto file = std::filesystem::temp_directory_path() / "pcaprm_test_chain2101.urdf";
+    {
+        std::ofstream out(file);
+        out << "<?xml version=\"1.0\"?>\n<robot name=\"chain\">\n";
+        for (int i = 0; i <= 2100; ++i)
+            out << "<link name=\"l" << i
+                << "\"><collision><geometry><sphere radius=\"0.01\"/></geometry></collision>"
+                   "</link>\n";
+        for (int i = 1; i <= 2100; ++i)
+            out << "<joint name=\"j" << i << "\" type=\"revolute\"><parent link=\"l" << i - 1
+                << "\"/><child link=\"l" << i
+                << "\"/><origin xyz=\"0 0 0.01\"/><axis xyz=\"0 0 1\"/><limit lower=\"-1\" "
+                   "upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>\n";
+        out << "</robot>\n";
+    }
+    urdf_robot_options o;
+    o.urdf = file;
+    CHECK(has(error_of([&] { (void)load_urdf_robot(o); }),
+              "pcaprm_test_chain2101.urdf: more than 2000000 self-collision pairs to check: give "
+              "an SRDF that disables the pairs that cannot collide"));
+    std::filesystem::remove(file);
+}
+
 TEST_CASE("self-collision notes name 8 pairs per reason and count the rest (30 links, one "
           "revolute joint, a fixed chain)") {
     urdf_robot_options o;

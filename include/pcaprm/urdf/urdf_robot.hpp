@@ -91,6 +91,10 @@ struct urdf_robot_options {
 // MoveIt writes values that round the limit the other way (-3.14159265 against -3.14159).
 inline constexpr double joint_limit_tolerance = 1e-4;
 
+// The most self-collision pairs a robot may check (16 bytes each: 32 MB); a URDF whose links
+// give more (a chain of 2,101 links with bodies and no SRDF: 2.2 million) is refused by name.
+inline constexpr std::size_t max_self_pairs = 2'000'000;
+
 class urdf_robot;
 [[nodiscard]] inline urdf_robot load_urdf_robot(const urdf_robot_options& options);
 
@@ -1000,7 +1004,23 @@ inline void check_link_geometry(const std::string& file, tinyxml2::XMLElement* l
                 std::to_string(skipped) + (skipped == 1 ? " entry" : " entries") +
                 " naming links the URDF lacks: " + urdf_detail::quoted_list(unknown));
     }
-    std::vector<std::string> rigid_names, adjacent_names;
+    // Skipped pairs: counted, the first 8 per reason named (a pair's name is built only then:
+    // a robot of many links has millions of pairs).
+    struct skipped_pairs {
+        std::size_t count = 0;
+        std::vector<std::string> first;
+        void add(const std::string& a, const std::string& b) {
+            if (count++ < 8) first.push_back(a + "-" + b);
+        }
+        [[nodiscard]] std::string named() const {
+            std::string s;
+            for (const auto& x : first)
+                s += (s.empty() ? "" : ", ") + x;
+            if (count > first.size()) s += " and " + std::to_string(count - first.size()) + " more";
+            return s.empty() ? s : ": " + s;
+        }
+    };
+    skipped_pairs rigid, adjacent;
     std::size_t bodies_links = 0, all_pairs = 0, by_srdf = 0;
     for (std::size_t a = 0; a < n; ++a) {
         if (!has_body[a]) continue;
@@ -1008,9 +1028,8 @@ inline void check_link_geometry(const std::string& file, tinyxml2::XMLElement* l
         for (std::size_t b = a + 1; b < n; ++b) {
             if (!has_body[b]) continue;
             ++all_pairs;
-            const std::string pair_name = r.link_names_[a] + "-" + r.link_names_[b];
             if (rep[a] == rep[b]) {
-                rigid_names.push_back(pair_name);
+                rigid.add(r.link_names_[a], r.link_names_[b]);
                 continue;
             }
             if (srdf) {
@@ -1022,32 +1041,29 @@ inline void check_link_geometry(const std::string& file, tinyxml2::XMLElement* l
                 const std::size_t ra = rep[a], rb = rep[b];
                 if ((ra != 0 && rep[r.parent_[ra]] == rb) ||
                     (rb != 0 && rep[r.parent_[rb]] == ra)) {
-                    adjacent_names.push_back(pair_name);
+                    adjacent.add(r.link_names_[a], r.link_names_[b]);
                     continue;
                 }
             }
+            if (r.self_pairs_.size() == max_self_pairs)
+                fail(S.empty() ? F + ": more than " + std::to_string(max_self_pairs) +
+                                     " self-collision pairs to check: give an SRDF that "
+                                     "disables the pairs that cannot collide"
+                               : S + ": more than " + std::to_string(max_self_pairs) +
+                                     " self-collision pairs left to check after "
+                                     "<disable_collisions>");
             r.self_pairs_.push_back({a, b});
         }
     }
-    const auto join = [](const std::vector<std::string>& v) {
-        std::string s;
-        for (std::size_t k = 0; k < v.size() && k < 8; ++k)
-            s += (s.empty() ? "" : ", ") + v[k];
-        if (v.size() > 8) s += " and " + std::to_string(v.size() - 8) + " more";
-        return s;
-    };
     r.notes_ = "self-collision: " + std::to_string(r.self_pairs_.size()) + " of " +
                std::to_string(all_pairs) + " pairs of the " + std::to_string(bodies_links) +
-               " links with collision bodies checked; skipped " +
-               std::to_string(rigid_names.size()) +
-               " rigidly connected (no active joint between them)" +
-               (rigid_names.empty() ? "" : ": " + join(rigid_names));
+               " links with collision bodies checked; skipped " + std::to_string(rigid.count) +
+               " rigidly connected (no active joint between them)" + rigid.named();
     if (srdf)
         r.notes_ += "; skipped " + std::to_string(by_srdf) + " more disabled in " + S;
     else
-        r.notes_ += "; no SRDF: skipped " + std::to_string(adjacent_names.size()) +
-                    " adjacent (one active joint apart)" +
-                    (adjacent_names.empty() ? "" : ": " + join(adjacent_names));
+        r.notes_ += "; no SRDF: skipped " + std::to_string(adjacent.count) +
+                    " adjacent (one active joint apart)" + adjacent.named();
 
     // --- 9. named states -----------------------------------------------------------------------
     if (srdf)
