@@ -6,6 +6,7 @@
 // Every error names the file and, for text formats, the line:
 //   pcaprm: invalid parameter: bowl.obj:12: face index 40 out of range (8 vertices)
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <array>
 #include <cctype>
