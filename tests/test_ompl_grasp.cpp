@@ -43,6 +43,24 @@ motion_near(const pcaprm::apps::configuration& goal, std::mt19937_64& rng, doubl
     return {qa, qb.cwiseMax(0.0).cwiseMin(1.0)};
 }
 
+// The t-object task's control space for OMPL, with the task's checker as its validity checker.
+struct ompl_task_space {
+    std::shared_ptr<ob::RealVectorStateSpace> space;
+    std::shared_ptr<ob::SpaceInformation> si;
+    std::shared_ptr<pcaprm::apps::tx90_sah_checker> checker;
+};
+ompl_task_space t_object_space(const pcaprm::tasks::task& t) {
+    using namespace pcaprm::apps;
+    auto space = std::make_shared<ob::RealVectorStateSpace>(dimension);
+    space->setBounds(0.0, 1.0);
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    auto checker = std::make_shared<tx90_sah_checker>(make_tx90_sah_checker(t));
+    si->setStateValidityChecker([checker](const ob::State* s) {
+        return checker->is_valid(pcaprm::ompl_bridge::to_vector<dimension>(s));
+    });
+    return {space, si, checker};
+}
+
 } // namespace
 
 TEST_CASE("RegionPRM with the wrist regions solves t-object and yellow-can through OMPL") {
@@ -113,13 +131,7 @@ TEST_CASE("certified_motion_validator: OMPL's checkMotion certifies, and reports
     // its state valid; RegionPRM with motion_check certified refuses a plain validator.
     using namespace pcaprm::apps;
     const auto t = load_task("t-object");
-    auto space = std::make_shared<ob::RealVectorStateSpace>(dimension);
-    space->setBounds(0.0, 1.0);
-    auto si = std::make_shared<ob::SpaceInformation>(space);
-    auto checker = std::make_shared<tx90_sah_checker>(make_tx90_sah_checker(t));
-    si->setStateValidityChecker([checker](const ob::State* s) {
-        return checker->is_valid(pcaprm::ompl_bridge::to_vector<dimension>(s));
-    });
+    const auto [space, si, checker] = t_object_space(t);
     auto mv =
         std::make_shared<pcaprm::ompl_bridge::certified_motion_validator<pcaprm::robots::tx90_sah>>(
             si, make_tx90_sah_checker(t));
@@ -180,13 +192,7 @@ TEST_CASE("batched_motion_validator: OMPL's DiscreteMotionValidator's verdicts a
     // checkMotion with lastValid agree with OMPL's validator on the same scalar checker.
     using namespace pcaprm::apps;
     const auto t = load_task("t-object");
-    auto space = std::make_shared<ob::RealVectorStateSpace>(dimension);
-    space->setBounds(0.0, 1.0);
-    auto si = std::make_shared<ob::SpaceInformation>(space);
-    auto checker = std::make_shared<tx90_sah_checker>(make_tx90_sah_checker(t));
-    si->setStateValidityChecker([checker](const ob::State* s) {
-        return checker->is_valid(pcaprm::ompl_bridge::to_vector<dimension>(s));
-    });
+    const auto [space, si, checker] = t_object_space(t);
     si->setStateValidityCheckingResolution(0.002);
     si->setup();
     auto lanes_checker = make_tx90_sah_checker(t);

@@ -608,7 +608,7 @@ private:
         robots::link_frames_lanes<batch_lanes>(model_, q.data(), lane_frames_, frames_);
         // An open pair of lane l: the lane's frames (scalar FK, once per lane), the pair's shapes
         // placed, then is_valid's test of that pair.
-        unsigned framed = 0, exact_lanes = 0;
+        unsigned framed = 0, exact_lanes = 0; // lanes with an open pair; of them, with FCL
         const auto exact = [&](std::size_t l, const open_pair& p) {
             if (!(framed >> l & 1u)) {
                 model_.link_frames(*q[l], lane_scalar_[l]);
@@ -631,7 +631,7 @@ private:
         };
         const unsigned free = batch_.run(lane_frames_, active, exact, stop);
         exact_checks_ += static_cast<std::size_t>(std::popcount(exact_lanes));
-        lanes_free_ += static_cast<std::size_t>(std::popcount(free & ~exact_lanes));
+        lanes_free_ += static_cast<std::size_t>(std::popcount(free & ~framed));
         return free;
     }
 

@@ -137,8 +137,9 @@ public:
         const double inv = n > 0 ? 1.0 / static_cast<double>(n) : 0.0;
         const std::size_t before = checks_;
         bool free = true;
-        if constexpr (batch_checking<Checker, configuration>) batched_ = checker_->lanes_tier();
-        if (batched_) {
+        bool batched = false;
+        if constexpr (batch_checking<Checker, configuration>) batched = checker_->lanes_tier();
+        if (batched) {
             // K at a time in bisection order (the whole edge first, then in between: VAMP's
             // order), stopping after the first batch with a collision.
             constexpr std::size_t K = std::tuple_size_v<decltype(lanes_)>;
@@ -191,7 +192,6 @@ private:
     std::uint64_t max_checks_;
     std::size_t motions_ = 0, checks_ = 0, failed_motions_ = 0, failed_checks_ = 0;
     configuration scratch_;
-    bool batched_ = false;
     std::array<configuration,
                [] {
                    if constexpr (batch_checking<Checker, configuration>)
