@@ -1,16 +1,22 @@
 #!/usr/bin/env python3
-"""Convert MotionBenchMaker Panda problems into pcaprm-scene/1 files (one per problem).
+"""Convert MotionBenchMaker problems into pcaprm-scene/1 files (one per problem), for any robot
+given by its URDF and SRDF (default: the Panda of data/robots/panda).
 
 Usage:
   mbm_to_scene.py --out DIR [INPUT ...] [--problems problems.tar.bz2]
-                  [--classes a,b] [--first N] [--robot-dir DIR] [--source TEXT]
+                  [--classes a,b] [--first N] [--robot-dir DIR | --urdf FILE --srdf FILE]
+                  [--source TEXT]
 
-INPUT is a problem's scene and request files (<class>_panda/sceneNNNN.yaml and
-requestNNNN.yaml), a class folder (<class>_panda/, its sceneNNNN.yaml + requestNNNN.yaml), or a
-folder of class folders (the tarball's problems/). --problems reads VAMP's problems.tar.bz2 as it
-is (tarfile, nothing extracted to disk). Each problem becomes DIR/<class>-NNNN.json, the class
-being the folder's name without "_panda" (cage_panda/scene0001.yaml -> cage-0001.json).
---classes keeps the named classes, --first N the N lowest-numbered problems of each class.
+INPUT is a problem's scene and request files (<class>_<robot>/sceneNNNN.yaml and
+requestNNNN.yaml), a class folder (<class>_<robot>/, its sceneNNNN.yaml + requestNNNN.yaml), or
+a folder of class folders (the tarball's problems/). --problems reads VAMP's problems.tar.bz2 as
+it is (tarfile, nothing extracted to disk). Each problem becomes DIR/<class>-NNNN.json, the class
+being the folder's name up to its last "_" (cage_panda/scene0001.yaml -> cage-0001.json,
+table_pick_ur5/... -> table_pick-NNNN.json). --classes keeps the named classes, --first N the N
+lowest-numbered problems of each class.
+
+The robot: --urdf FILE --srdf FILE (both), or --robot-dir DIR, a folder with exactly one .urdf
+and one .srdf file; neither: this repository's data/robots/panda (panda.urdf, panda.srdf).
 
 The formats (MoveIt messages as YAML, ../shared/reference/mbm-panda/README.md; keys read by
 name, in any order):
@@ -20,35 +26,54 @@ name, in any order):
   ("size"); cylinder = [height, radius], axis along the local z, centred; sphere = [radius].
   Quaternions are normalised; a zero or non-finite one is refused. An object with several
   primitives gives the obstacles id, id#1, id#2, ... Meshes and planes are refused (none occur).
-  A header.frame_id must be "", "world" or panda_link0 (the robot base, at the world origin).
-- request (moveit_msgs/MotionPlanRequest): start_state.joint_state {name, position}, the goal
-  goal_constraints[0].joint_constraints [{joint_name, position}] (tolerances are not used: the
-  goal is the position). Joints are matched by name against the URDF's chain panda_link0 ->
-  panda_link8 (the SRDF group panda_arm) and must lie within its hard limits
-  (<limit lower upper>, not the safety controller's). The start's finger joints
-  (panda_finger_joint1/2 at 0.065) are fixed joints of the shipped URDF (fingers at +-0.065 m):
-  they are not planned and are left out of the scene, after checking that the value is the one
-  the URDF fixes them at (the offset of the joint's origin along its axis); any other value
-  would describe another hand and is refused. Position, orientation and other constraint kinds
-  in the goal are refused.
+  A header.frame_id must be "", "world" or the URDF's root link (the robot base, at the world
+  origin: panda_link0 for the Panda). robot_model_name, when given and not empty, must be the
+  URDF's <robot name>.
+- allowed_collision_matrix (optional): entry_names, entry_values[i] (a list of booleans, or
+  {enabled: [...]}; symmetric), default_entry_names/default_entry_values, with MoveIt's meaning
+  (true: the collision is allowed; the matrix decides a pair of its names, else the defaults).
+  The allowed pairs that matter go to the scene's robot object as "allowed_collisions"
+  [[a, b], ...]: a URDF link with an obstacle (each obstacle of the object: id, id#1, ...), and
+  two URDF links the SRDF does not already disable; obstacle pairs are dropped. Names that are
+  neither a URDF link nor an obstacle of the scene are skipped with one warning line on stderr
+  naming the scene file (MoveIt skips unknown names too). The 700 Panda problems' matrices allow
+  exactly the SRDF's 34 disabled pairs: they add nothing.
+- request (moveit_msgs/MotionPlanRequest): group_name, an SRDF group (<chain>, <joint>, <link>,
+  nested <group>, resolved as the C++ loader does; absent: the SRDF's first group);
+  start_state.joint_state {name, position}, the goal goal_constraints[0].joint_constraints
+  [{joint_name, position}] (tolerances are not used: the goal is the position). The group's
+  joints (movable, not mimic; for a chain the parent joints of the links from tip_link up to
+  base_link, in chain order) are matched by name and must lie within the URDF's hard limits
+  (<limit lower upper>, not the safety controller's; continuous joints [-pi, pi]). The start's
+  other movable joints (revolute, continuous, prismatic) are held at their values: the scene's
+  robot "fixed" {joint: value}, within the limits; a movable joint outside the group and absent
+  from the start is held at MoveIt's default, 0 when within its limits, else the middle of
+  them (written in "fixed" too); a mimic joint follows its joint (its start value is not used).
+  A fixed joint of the URDF in the start (the Panda's finger joints panda_finger_joint1/2 at
+  0.065: fixed in the shipped URDF, fingers at +-0.065 m) is left out of the scene, after checking
+  that the value is the one the URDF fixes it at (the offset of the joint's origin along its
+  axis); any other value would describe another hand and is refused. Position, orientation and
+  other constraint kinds in the goal are refused.
 
-Output: "robot" names the URDF and SRDF of --robot-dir (default: this repository's
-data/robots/panda) relative to the output folder, group panda_arm; obstacles in the file's order;
-query init and goal as {"joints": {...}} in the group's order; "reference.source" says where the
-problem comes from (--source, with {class} and {number} replaced). Numbers are written as Python
-reads them (repr: the shortest text that reads back to the same double), sizes and positions as
-in the YAML.
+Output: "robot" names the URDF and SRDF relative to the output folder, the group, then "fixed"
+and "allowed_collisions" when there are any (never for the Panda's problems); obstacles in the
+file's order; query init and goal as {"joints": {...}} in the group's order; "reference.source"
+says where the problem comes from (--source, with {class} and {number} replaced). Numbers are
+written as Python reads them (repr: the shortest text that reads back to the same double), sizes
+and positions as in the YAML.
 
 Bad input stops it before anything is written, with exit code 2 and one line on stderr,
 "FILE: FIELD: problem" (FIELD a path like /world/collision_objects/3/primitives/0/type; FILE:LINE
 for YAML syntax errors): not YAML, a missing or wrong field, a scene without its request or a
-request without its scene, an unknown joint or primitive type, a value outside the joint limits,
-a frame other than the world, a non-regular file (FIFO, folder, device: refused without being
-opened), a file above 16 MB, an empty problem folder. All problems are read and checked first;
-then every output is written to a temporary file in DIR and renamed over its target. A start or
-goal in collision is not checked here: pcaprm_plan checks it on the exact geometry and names the
-bodies. docs/mbm.md has the conventions and the measurements; docs/errors.md lists the messages.
-Python 3 standard library plus PyYAML (Debian: python3-yaml).
+request without its scene, an unknown joint, group or primitive type, a value outside the joint
+limits, a frame other than the world, a robot_model_name other than the URDF's, an asymmetric
+allowed collision matrix, a non-regular file (FIFO, folder, device: refused without being
+opened), a file above 16 MB, an empty problem folder, --urdf without --srdf. All problems are
+read and checked first; then every output is written to a temporary file in DIR and renamed over
+its target (warnings are printed only then). A start or goal in collision is not checked here:
+pcaprm_plan checks it on the exact geometry and names the bodies. docs/mbm.md has the
+conventions and the measurements; docs/errors.md lists the messages. Python 3 standard library
+plus PyYAML (Debian: python3-yaml).
 """
 import argparse
 import json
@@ -64,16 +89,14 @@ import xml.etree.ElementTree as ET
 MAX_BYTES = 16 * 1024 * 1024          # one YAML file
 MAX_DEPTH = 100                       # nesting levels of a YAML file (MoveIt messages: < 10)
 MAX_TOTAL_BYTES = 256 * 1024 * 1024   # the problems selected from an archive, read into memory
-WORLD_FRAMES = ("", "world", "panda_link0")
-GROUP = "panda_arm"
-BASE_LINK, TIP_LINK = "panda_link0", "panda_link8"
+WORLD_FRAMES = ("", "world")         # and the URDF's root link
 FIXED_TOL = 1e-9
 HERE = os.path.dirname(os.path.abspath(__file__))
 DEFAULT_ROBOT_DIR = os.path.normpath(os.path.join(HERE, "..", "robots", "panda"))
 DEFAULT_SOURCE = ("MotionBenchMaker (Chamzas et al., RA-L 2022), {class} problem {number}, "
                   "as distributed with VAMP (resources/panda/problems.tar.bz2, commit f6de6a72)")
 PROBLEM_FILE = re.compile(r"^(scene|request)(\d{4})\.yaml$")
-CLASS_FOLDER = re.compile(r"^(.+)_panda$")
+CLASS_FOLDER = re.compile(r"^(.+)_[^_]+$")  # <class>_<robot>: cage_panda -> cage
 
 
 class Refused(Exception):
@@ -194,29 +217,97 @@ def read_file(path):
 
 
 # ---------------------------------------------------------------------------------------------
-# The robot: the group's joints (the chain panda_link0 -> panda_link8) and their hard limits, the
-# fixed joints' values, from the URDF.
-def read_robot(urdf):
-    data = read_file(urdf)
+# The robot, from the URDF and the SRDF: its name and root link, the joints (kind, limits, the
+# value a fixed joint is fixed at), the links in the loader's order, the SRDF's groups and its
+# disabled link pairs. A group's joints are resolved when a request names the group.
+MOVABLE = ("revolute", "continuous", "prismatic")
+
+
+class Robot:
+    def __init__(self, urdf, srdf):
+        self.urdf, self.srdf = urdf, srdf
+        self.name, self.root = "", ""
+        self.joints = {}        # name -> {"type", "parent", "child", "limits", "fixed", "mimic"}
+        self.parent_joint = {}  # child link -> joint name
+        self.links = []         # the loader's order: depth-first from the root, document order
+        self.groups = {}        # SRDF group name -> its <group> element (the first of that name)
+        self.group_order = []   # the SRDF's group names, in the file's order
+        self.disabled = set()   # SRDF <disable_collisions>: frozenset({link1, link2})
+        self._resolved = {}
+
+    def movable(self, j):
+        return self.joints[j]["type"] in MOVABLE
+
+    def group_joints(self, group):
+        """The group's joints (movable, not mimic) in the loader's order: name -> (lower, upper).
+        As the loader (robots::load_urdf_robot): a <chain> gives the parent joints of the links
+        from tip_link up to, not including, base_link; a <joint> that joint; a <link> its parent
+        joint; a nested <group> its own."""
+        if group not in self._resolved:
+            members, visiting = set(), []
+
+            def collect(g):
+                if g in visiting:
+                    refuse(self.srdf, None, f"<group name=\"{g}\"> contains itself (through "
+                           + ", ".join(visiting) + ")")
+                visiting.append(g)
+                for e in self.groups[g]:
+                    if e.tag == "chain":
+                        base, tip = e.get("base_link"), e.get("tip_link")
+                        link, seen = tip, set()
+                        while link != base:
+                            if link not in self.parent_joint or link in seen:
+                                refuse(self.urdf, None, f"no chain of joints from {base} to "
+                                       f"{tip} (the group {group})")
+                            seen.add(link)
+                            members.add(link)
+                            link = self.joints[self.parent_joint[link]]["parent"]
+                    elif e.tag == "joint":
+                        if e.get("name") not in self.joints:
+                            refuse(self.srdf, f"<group name=\"{g}\">",
+                                   f"unknown joint '{e.get('name')}'")
+                        members.add(self.joints[e.get("name")]["child"])
+                    elif e.tag == "link":
+                        if e.get("name") not in self.links:
+                            refuse(self.srdf, f"<group name=\"{g}\">",
+                                   f"unknown link '{e.get('name')}'")
+                        members.add(e.get("name"))
+                    elif e.tag == "group":
+                        if e.get("name") not in self.groups:
+                            refuse(self.srdf, f"<group name=\"{g}\">",
+                                   f"unknown group '{e.get('name')}'")
+                        collect(e.get("name"))
+                visiting.pop()
+
+            collect(group)
+            joints = {}
+            for link in self.links:
+                j = self.parent_joint.get(link)
+                if link in members and j is not None and self.movable(j) \
+                        and not self.joints[j]["mimic"]:
+                    joints[j] = self.joints[j]["limits"]
+            self._resolved[group] = joints
+        return self._resolved[group]
+
+    def held_default(self, j):
+        """MoveIt's default value of a joint (RobotState::setToDefaultValues): 0 when it lies
+        within the limits, else the middle of the limits."""
+        lo, hi = self.joints[j]["limits"]
+        return 0.0 if lo <= 0.0 <= hi else (lo + hi) / 2
+
+
+def parse_xml(path):
+    data = read_file(path)
     try:
-        root = ET.fromstring(data)
+        return ET.fromstring(data)
     except ET.ParseError as e:
-        raise Refused(f"{urdf}:{e.position[0]}: malformed XML") from None
-    parent_joint = {}
-    for j in root.iter("joint"):
-        parent, child = j.find("parent"), j.find("child")
-        if parent is None or child is None:
-            continue
-        parent_joint[child.get("link")] = (j, parent.get("link"))
-    chain, link, seen = [], TIP_LINK, set()
-    while link != BASE_LINK:
-        if link not in parent_joint or link in seen:
-            refuse(urdf, None, f"no chain of joints from {BASE_LINK} to {TIP_LINK} "
-                   f"(the group {GROUP})")
-        seen.add(link)
-        j, link = parent_joint[link]
-        chain.append(j)
-    chain.reverse()
+        raise Refused(f"{path}:{e.position[0]}: malformed XML") from None
+
+
+def read_robot(urdf, srdf):
+    root = parse_xml(urdf)
+    robot = Robot(urdf, srdf)
+    robot.name = root.get("name") or ""
 
     def floats(j, element, attribute, n):
         e = j.find(element)
@@ -230,22 +321,54 @@ def read_robot(urdf):
                    f"expected {n} finite number{'s' if n > 1 else ''}, got '{text_}'")
         return v
 
-    joints = {}  # the group's movable joints, in chain order: name -> (lower, upper)
-    fixed = {}   # fixed joints: name -> the value they are fixed at
-    for j in root.iter("joint"):
-        if j.get("type") == "fixed":
+    links = [e.get("name") for e in root.findall("link")]
+    children = {}  # parent link -> its child joints, in document order
+    for j in root.findall("joint"):
+        name, kind_ = j.get("name"), j.get("type")
+        parent, child = j.find("parent"), j.find("child")
+        info = {"type": kind_, "parent": None, "child": None, "limits": None, "fixed": None,
+                "mimic": j.find("mimic") is not None}
+        if parent is not None and child is not None:
+            info["parent"], info["child"] = parent.get("link"), child.get("link")
+            robot.parent_joint[info["child"]] = name
+            children.setdefault(info["parent"], []).append(name)
+        if kind_ == "fixed":
+            # The value a fixed joint stands at: the offset of its origin along its axis.
             xyz, axis = floats(j, "origin", "xyz", 3), floats(j, "axis", "xyz", 3)
-            fixed[j.get("name")] = sum(p * q for p, q in zip(xyz, axis))
-    for j in chain:
-        if j.get("type") == "fixed":
-            continue
-        limit = j.find("limit")
-        if limit is None or limit.get("lower") is None or limit.get("upper") is None:
-            refuse(urdf, f"<joint name=\"{j.get('name')}\">", "no <limit lower upper>")
-        lower, upper = floats(j, "limit", "lower", 1)[0], floats(j, "limit", "upper", 1)[0]
-        joints[j.get("name")] = (lower, upper)
-    all_joints = {j.get("name") for j in root.iter("joint")}
-    return joints, fixed, all_joints
+            info["fixed"] = sum(p * q for p, q in zip(xyz, axis))
+        elif kind_ == "continuous":
+            info["limits"] = (-math.pi, math.pi)  # as the loader: continuous joints in [-pi, pi]
+        elif kind_ in MOVABLE:
+            limit = j.find("limit")
+            if limit is None or limit.get("lower") is None or limit.get("upper") is None:
+                refuse(urdf, f"<joint name=\"{name}\">", "no <limit lower upper>")
+            info["limits"] = (floats(j, "limit", "lower", 1)[0], floats(j, "limit", "upper", 1)[0])
+        robot.joints[name] = info
+    roots = [link for link in links if link not in robot.parent_joint]
+    if len(roots) != 1:
+        refuse(urdf, None, ("no root link (every link is the child of a joint)" if not roots else
+                            f"{len(roots)} root links ({', '.join(roots[:8])}"
+                            + (", ..." if len(roots) > 8 else "") + "): a URDF is one tree"))
+    robot.root = roots[0]
+    order, stack, seen = [], [robot.root], set()
+    while stack:
+        link = stack.pop()
+        if link in seen:
+            refuse(urdf, None, f"link '{link}' is reached twice from the root (a URDF is a tree)")
+        seen.add(link)
+        order.append(link)
+        stack.extend(reversed([robot.joints[j]["child"] for j in children.get(link, [])]))
+    robot.links = order
+
+    s = parse_xml(srdf)
+    for g in s.findall("group"):
+        name = g.get("name")
+        if name and name not in robot.groups:
+            robot.groups[name] = list(g)
+            robot.group_order.append(name)
+    for d in s.findall("disable_collisions"):
+        robot.disabled.add(frozenset((d.get("link1"), d.get("link2"))))
+    return robot
 
 
 # ---------------------------------------------------------------------------------------------
@@ -330,33 +453,35 @@ def pose(name, v, at):
     return p, q
 
 
-def check_frame(name, v, at):
+def check_frame(name, v, at, robot):
     if isinstance(v, dict) and "header" in v:
         h = v["header"]
         frame = text(name, field(name, h, at + "/header", "frame_id"), at + "/header/frame_id") \
             if isinstance(h, dict) and "frame_id" in h else ""
-        if frame.lstrip("/") not in WORLD_FRAMES:
+        if frame.lstrip("/") not in WORLD_FRAMES + (robot.root,):
             refuse(name, at + "/header/frame_id",
                    f"frame '{frame}' is not the world ('', 'world' or the robot base "
-                   f"'{BASE_LINK}', at the world origin)")
+                   f"'{robot.root}', at the world origin)")
 
 
 DIMENSIONS = {"box": 3, "cylinder": 2, "sphere": 1}
 
 
-def obstacles(name, scene):
-    if "robot_model_name" in scene and scene["robot_model_name"] not in ("panda", ""):
-        refuse(name, "/robot_model_name", f"robot '{scene['robot_model_name']}' is not the panda")
+def obstacles(name, scene, robot):
+    """The scene's obstacles, and the obstacle names of each collision object's id."""
+    if "robot_model_name" in scene and scene["robot_model_name"] not in (robot.name, ""):
+        refuse(name, "/robot_model_name", f"robot '{scene['robot_model_name']}' is not the "
+               f"{robot.name} (the URDF's <robot name>)")
     world = field(name, scene, "", "world")
     objects = seq(name, field(name, world, "/world", "collision_objects"),
                   "/world/collision_objects")
-    out, names = [], set()
+    out, names, ids = [], set(), {}
     for i, o in enumerate(objects):
         at = f"/world/collision_objects/{i}"
         oid = text(name, field(name, o, at, "id"), at + "/id")
         if not oid:
             refuse(name, at + "/id", "must not be empty")
-        check_frame(name, o, at)
+        check_frame(name, o, at, robot)
         for k in ("meshes", "planes"):
             if o.get(k):
                 refuse(name, f"{at}/{k}", f"{k} are not converted (boxes, cylinders, spheres)")
@@ -391,6 +516,7 @@ def obstacles(name, scene):
             if obstacle_name in names:
                 refuse(name, at + "/id", f"duplicate obstacle name '{obstacle_name}'")
             names.add(obstacle_name)
+            ids.setdefault(oid, []).append(obstacle_name)
             ob = {"name": obstacle_name, "shape": shape}
             if shape == "box":
                 ob["size"] = dims
@@ -400,48 +526,184 @@ def obstacles(name, scene):
                 ob["radius"] = dims[0]
             ob["pose"] = {"position": p, "rotation": {"quaternion_xyzw": q}}
             out.append(ob)
-    return out
+    return out, ids
 
 
-def check_limits(name, at, joint, x, robot):
-    lo, hi = robot[0][joint]
+def boolean(name, v, at):
+    if not isinstance(v, bool):
+        refuse(name, at, f"expected true or false, got {kind(v)}")
+    return v
+
+
+def allowed_collisions(name, scene, robot, ids):
+    """The scene's allowed_collision_matrix (moveit_msgs/AllowedCollisionMatrix) as the pairs the
+    scene file needs: [link, obstacle] and [link, link] pairs whose collision is allowed, the
+    link pairs the SRDF disables left out (the loader skips those already). entry_values[i] is
+    a list of booleans, or {enabled: [...]} as MoveIt writes it; the matrix must be symmetric.
+    A default entry (default_entry_names[k], default_entry_values[k] true) allows that name's
+    collisions with everything the matrix does not decide (both names in entry_names), as in
+    MoveIt. Returns the pairs and the names that are neither a URDF link nor an obstacle of the
+    scene (skipped, as MoveIt skips unknown names: the caller warns)."""
+    if "allowed_collision_matrix" not in scene:
+        return [], []
+    at = "/allowed_collision_matrix"
+    acm = scene["allowed_collision_matrix"]
+    if not isinstance(acm, dict):
+        refuse(name, at, f"expected a mapping, got {kind(acm)}")
+    links = set(robot.links)
+
+    def names_of(key):
+        v = seq(name, acm.get(key, []), f"{at}/{key}")
+        out = []
+        for i, x in enumerate(v):
+            x = text(name, x, f"{at}/{key}/{i}")
+            if x in out:
+                refuse(name, f"{at}/{key}/{i}", f"name '{x}' given twice")
+            out.append(x)
+        return out
+
+    entries = names_of("entry_names")
+    rows = seq(name, acm.get("entry_values", []), f"{at}/entry_values")
+    if len(rows) != len(entries):
+        refuse(name, f"{at}/entry_values", f"{len(rows)} rows for {len(entries)} entry names")
+    matrix, where = [], []
+    for i, row in enumerate(rows):
+        rat = f"{at}/entry_values/{i}"
+        if isinstance(row, dict):
+            rat += "/enabled"
+            row = field(name, row, f"{at}/entry_values/{i}", "enabled")
+        row = seq(name, row, rat)
+        if len(row) != len(entries):
+            refuse(name, rat, f"{len(row)} values for {len(entries)} entry names")
+        matrix.append([boolean(name, x, f"{rat}/{j}") for j, x in enumerate(row)])
+        where.append(rat)
+    for i in range(len(entries)):
+        for j in range(i):
+            if matrix[i][j] != matrix[j][i]:
+                refuse(name, f"{where[i]}/{j}",
+                       f"({entries[i]}, {entries[j]}) is {str(matrix[i][j]).lower()}, but "
+                       f"({entries[j]}, {entries[i]}) at {where[j]}/{i} is "
+                       f"{str(matrix[j][i]).lower()} (the matrix must be symmetric)")
+    defaults = names_of("default_entry_names")
+    dvalues = seq(name, acm.get("default_entry_values", []), f"{at}/default_entry_values")
+    if len(dvalues) != len(defaults):
+        refuse(name, f"{at}/default_entry_values",
+               f"{len(dvalues)} values for {len(defaults)} default entry names")
+    dvalues = [boolean(name, x, f"{at}/default_entry_values/{k}") for k, x in enumerate(dvalues)]
+
+    unknown = []
+    for x in entries + defaults:
+        if x not in links and x not in ids and x not in unknown:
+            unknown.append(x)
+    index = {x: i for i, x in enumerate(entries)}
+    default = dict(zip(defaults, dvalues))
+
+    def allowed(a, b):
+        # MoveIt's AllowedCollisionMatrix::getAllowedCollision: the matrix decides a pair of
+        # its names; else the default entries (both given: allowed only if both allow).
+        if a in index and b in index:
+            return matrix[index[a]][index[b]]
+        if a in default and b in default:
+            return default[a] and default[b]
+        return default.get(a, default.get(b, False))
+
+    pairs, done = [], set()
+
+    def add(a, b):
+        # [link, obstacle] or [link, link]; obstacle with obstacle never matters.
+        if a not in links:
+            a, b = b, a
+        if a not in links or (b in links and frozenset((a, b)) in robot.disabled):
+            return
+        for bb in ([b] if b in links else ids[b]):
+            key = frozenset((a, bb))
+            if key not in done:
+                done.add(key)
+                pairs.append([a, bb])
+
+    known = [x for x in entries if x not in unknown]
+    for i, a in enumerate(known):
+        for b in known[i + 1:]:
+            if allowed(a, b):
+                add(a, b)
+    everything = robot.links + list(ids)
+    for a in defaults:
+        if a in unknown or not default[a]:
+            continue
+        for b in everything:
+            if b != a and not (a in index and b in index) and allowed(a, b):
+                add(a, b)
+    return pairs, unknown
+
+
+def check_limits(name, at, joint, x, limits):
+    lo, hi = limits
     if not lo <= x <= hi:
         refuse(name, at, f"{joint} = {x!r} is outside the URDF's limits [{lo!r}, {hi!r}]")
 
 
 def query(name, request, robot):
-    joints, fixed, all_joints = robot
-    if "group_name" in request and request["group_name"] != GROUP:
-        refuse(name, "/group_name", f"group '{request['group_name']}' is not {GROUP}")
+    """The group, its start and goal, and the values the other movable joints are held at."""
+    if "group_name" in request:
+        group = text(name, request["group_name"], "/group_name")
+        if group not in robot.groups:
+            refuse(name, "/group_name", f"group '{group}' is not a group of the robot (the "
+                   "SRDF's groups: " + (", ".join(robot.group_order) or "none") + ")")
+    elif robot.group_order:
+        group = robot.group_order[0]  # no group_name: the SRDF's first group
+    else:
+        refuse(name, "/", "missing field 'group_name' (and the SRDF has no group)")
+    joints = robot.group_joints(group)
+    if not joints:
+        refuse(name, "/group_name", f"group '{group}' has no movable joint (the URDF's joints of "
+               "the SRDF group are fixed or mimic joints)")
     at = "/start_state/joint_state"
     js = field(name, field(name, request, "", "start_state"), "/start_state", "joint_state")
     names = seq(name, field(name, js, at, "name"), at + "/name")
     values = seq(name, field(name, js, at, "position"), at + "/position")
     if len(names) != len(values):
         refuse(name, at + "/position", f"{len(values)} positions for {len(names)} joint names")
-    start = {}
+    start, held, seen = {}, {}, set()
     for i, (j, v) in enumerate(zip(names, values)):
         j = text(name, j, f"{at}/name/{i}")
         x = number(name, v, f"{at}/position/{i}")
-        if j in start or (j in fixed and j in names[:i]):
+        if j in seen:
             refuse(name, f"{at}/name/{i}", f"joint '{j}' given twice")
+        if j in robot.joints:
+            seen.add(j)
+        info = robot.joints.get(j)
         if j in joints:
-            check_limits(name, f"{at}/position/{i}", j, x, robot)
+            check_limits(name, f"{at}/position/{i}", j, x, joints[j])
             start[j] = x
-        elif j in fixed:
-            # A fixed joint of the URDF (the fingers): not planned, left out of the scene, but the
-            # value must be the one the URDF fixes it at.
-            if abs(x - fixed[j]) > FIXED_TOL:
+        elif info is not None and info["type"] == "fixed":
+            # A fixed joint of the URDF (the Panda's fingers): not planned, left out of the
+            # scene, but the value must be the one the URDF fixes it at.
+            if abs(x - info["fixed"]) > FIXED_TOL:
                 refuse(name, f"{at}/position/{i}",
-                       f"{j} = {x!r}, but the URDF fixes this joint at {fixed[j]!r}")
-        elif j in all_joints:
-            refuse(name, f"{at}/name/{i}", f"joint '{j}' is not in the group {GROUP}")
+                       f"{j} = {x!r}, but the URDF fixes this joint at {info['fixed']!r}")
+        elif info is not None and robot.movable(j):
+            # A movable joint outside the group: held at the start's value (a mimic joint
+            # follows its joint, as in MoveIt: its value here is not used).
+            if not info["mimic"]:
+                check_limits(name, f"{at}/position/{i}", j, x, info["limits"])
+                held[j] = x
+        elif info is not None:
+            refuse(name, f"{at}/name/{i}", f"joint '{j}' is not in the group {group} and is a "
+                   f"{info['type']} joint (only revolute, continuous and prismatic joints are "
+                   "held at a value)")
         else:
-            refuse(name, f"{at}/name/{i}", f"unknown joint '{j}' (the URDF's {GROUP} joints: "
+            refuse(name, f"{at}/name/{i}", f"unknown joint '{j}' (the URDF's {group} joints: "
                    + ", ".join(joints) + ")")
     for j in joints:
         if j not in start:
             refuse(name, at + "/name", f"missing joint '{j}'")
+    # Every movable joint outside the group, in the loader's order: the start's value, else
+    # MoveIt's default (0 within the limits, else the middle of the limits).
+    fixed = {}
+    for link in robot.links:
+        j = robot.parent_joint.get(link)
+        if j is not None and j not in joints and robot.movable(j) and not robot.joints[j]["mimic"]:
+            fixed[j] = held[j] if j in held else robot.held_default(j)
     goals = seq(name, field(name, request, "", "goal_constraints"), "/goal_constraints")
     if not goals:
         refuse(name, "/goal_constraints", "no goal")
@@ -460,16 +722,16 @@ def query(name, request, robot):
         j = text(name, field(name, c, cat, "joint_name"), cat + "/joint_name")
         x = number(name, field(name, c, cat, "position"), cat + "/position")
         if j not in joints:
-            refuse(name, cat + "/joint_name", f"unknown joint '{j}' (the URDF's {GROUP} joints: "
+            refuse(name, cat + "/joint_name", f"unknown joint '{j}' (the URDF's {group} joints: "
                    + ", ".join(joints) + ")")
         if j in goal:
             refuse(name, cat + "/joint_name", f"joint '{j}' given twice")
-        check_limits(name, cat + "/position", j, x, robot)
+        check_limits(name, cat + "/position", j, x, joints[j])
         goal[j] = x
     for j in joints:
         if j not in goal:
             refuse(name, gat + "/joint_constraints", f"missing joint '{j}'")
-    return ({j: start[j] for j in joints}, {j: goal[j] for j in joints})
+    return group, {j: start[j] for j in joints}, {j: goal[j] for j in joints}, fixed
 
 
 # ---------------------------------------------------------------------------------------------
@@ -491,7 +753,7 @@ def class_of(path):
     m = CLASS_FOLDER.match(folder)
     if not m:
         refuse(path, None, "cannot tell the problem's class: the folder must be named "
-               "<class>_panda (as in problems.tar.bz2)")
+               "<class>_<robot> (as cage_panda in problems.tar.bz2)")
     return m.group(1)
 
 
@@ -519,7 +781,7 @@ def add_folder(problems, path, nested=True):
             if CLASS_FOLDER.match(e) and os.path.isdir(sub):
                 found = add_folder(problems, sub, nested=False) or found
     if not found:
-        refuse(path, None, "no problem files (<class>_panda/sceneNNNN.yaml + requestNNNN.yaml)")
+        refuse(path, None, "no problem files (<class>_<robot>/sceneNNNN.yaml + requestNNNN.yaml)")
     return found
 
 
@@ -551,7 +813,7 @@ def add_tarball(problems, path):
         problems.add(cm.group(1), mm.group(2), mm.group(1), name, TarMember(tar, m, name))
         found = True
     if not found:
-        refuse(path, None, "no problem files (<class>_panda/sceneNNNN.yaml + requestNNNN.yaml)")
+        refuse(path, None, "no problem files (<class>_<robot>/sceneNNNN.yaml + requestNNNN.yaml)")
 
 
 class TarMember:
@@ -618,15 +880,9 @@ def convert(args):
     if not args.inputs and not args.problems:
         raise Refused("mbm_to_scene.py: nothing to convert (give problem files, folders or "
                       "--problems problems.tar.bz2)")
-    urdf = os.path.join(args.robot_dir, "panda.urdf")
-    srdf = os.path.join(args.robot_dir, "panda.srdf")
-    for f in (urdf, srdf):
-        if not os.path.exists(f):
-            refuse(f, None, "missing (--robot-dir names the folder of panda.urdf and panda.srdf)")
-    robot = read_robot(urdf)
-    stat_file(srdf)
+    urdf, srdf = robot_files(args)
+    robot = read_robot(urdf, srdf)
     rel = lambda p: os.path.relpath(os.path.abspath(p), os.path.abspath(out)).replace(os.sep, "/")
-    robot_json = {"urdf": rel(urdf), "srdf": rel(srdf), "group": GROUP}
 
     problems = Problems()
     for path in args.inputs:
@@ -660,7 +916,7 @@ def convert(args):
 
     # Read and check everything, then write.
     prefetch([loader for k in keys for _, loader in problems.items[k].values()])
-    texts = []
+    texts, warnings = [], []
     for cls, num in keys:
         entry = problems.items[(cls, num)]
         for what, other in (("scene", "request"), ("request", "scene")):
@@ -669,14 +925,63 @@ def convert(args):
                        f"({what}{num}.yaml missing)")
         sname, sload = entry["scene"]
         rname, rload = entry["request"]
-        obs = obstacles(sname, parse_yaml(sname, size_checked(sname, sload())))
-        init, goal = query(rname, parse_yaml(rname, size_checked(rname, rload())), robot)
+        scene = parse_yaml(sname, size_checked(sname, sload()))
+        obs, ids = obstacles(sname, scene, robot)
+        allowed, unknown = allowed_collisions(sname, scene, robot, ids)
+        group, init, goal, fixed = query(rname, parse_yaml(rname, size_checked(rname, rload())),
+                                         robot)
+        if unknown:
+            warnings.append(f"{sname}: warning: /allowed_collision_matrix: {len(unknown)} "
+                            f"name{'s' if len(unknown) > 1 else ''} neither a link of the URDF "
+                            "nor an obstacle of the scene, skipped: " + ", ".join(unknown[:8])
+                            + (f" and {len(unknown) - 8} more" if len(unknown) > 8 else ""))
+        robot_json = {"urdf": rel(urdf), "srdf": rel(srdf), "group": group}
+        if fixed:
+            robot_json["fixed"] = fixed
+        if allowed:
+            robot_json["allowed_collisions"] = allowed
         source = args.source.replace("{class}", cls).replace("{number}", num)
         name = f"{cls}-{num}"
         texts.append((os.path.join(out, name + ".json"),
                       scene_text(name, robot_json, obs, init, goal, source)))
     write_all(texts)
+    for w in warnings:
+        print(w, file=sys.stderr)
     return texts
+
+
+def robot_files(args):
+    """The URDF and SRDF: --urdf and --srdf, or the one .urdf and one .srdf of --robot-dir."""
+    if args.urdf is not None or args.srdf is not None:
+        if args.robot_dir is not None:
+            raise Refused("mbm_to_scene.py: --robot-dir with --urdf/--srdf (give one or the "
+                          "other)")
+        if args.srdf is None:
+            raise Refused("mbm_to_scene.py: --urdf without --srdf (give both, or --robot-dir DIR)")
+        if args.urdf is None:
+            raise Refused("mbm_to_scene.py: --srdf without --urdf (give both, or --robot-dir DIR)")
+        return args.urdf, args.srdf
+    folder = DEFAULT_ROBOT_DIR if args.robot_dir is None else args.robot_dir
+    try:
+        st = os.stat(folder)
+    except OSError:
+        refuse(folder, None, "--robot-dir: the folder does not exist")
+    if not stat.S_ISDIR(st.st_mode):
+        refuse(folder, None, "--robot-dir: not a folder")
+    try:
+        entries = sorted(os.listdir(folder))
+    except OSError as e:
+        refuse(folder, None, f"--robot-dir: cannot read the folder ({e.strerror})")
+    found = []
+    for ext in (".urdf", ".srdf"):
+        files = [e for e in entries if e.endswith(ext)]
+        if len(files) != 1:
+            refuse(folder, None, f"--robot-dir: {len(files) or 'no'} {ext} file"
+                   + ("s (" + ", ".join(files[:8]) + (", ..." if len(files) > 8 else "") + ")"
+                      if len(files) > 1 else "")
+                   + " (the folder must hold one .urdf and one .srdf; or give --urdf and --srdf)")
+        found.append(os.path.join(folder, files[0]))
+    return found[0], found[1]
 
 
 def size_checked(name, data):
@@ -712,15 +1017,18 @@ class Parser(argparse.ArgumentParser):
 
 
 def main(argv=None):
-    p = Parser(description="Convert MotionBenchMaker Panda problems into pcaprm-scene/1 files.")
+    p = Parser(description="Convert MotionBenchMaker problems into pcaprm-scene/1 files.")
     p.add_argument("inputs", nargs="*", metavar="INPUT",
-                   help="sceneNNNN.yaml and requestNNNN.yaml files, or <class>_panda folders")
+                   help="sceneNNNN.yaml and requestNNNN.yaml files, or <class>_<robot> folders")
     p.add_argument("--problems", metavar="TARBALL", help="VAMP's problems.tar.bz2")
     p.add_argument("--out", required=True, metavar="DIR", help="the output folder (must exist)")
     p.add_argument("--classes", help="comma-separated classes to keep (e.g. cage,box)")
     p.add_argument("--first", type=int, metavar="N", help="the first N problems of each class")
-    p.add_argument("--robot-dir", default=DEFAULT_ROBOT_DIR, metavar="DIR",
-                   help="the folder of panda.urdf and panda.srdf (default: data/robots/panda)")
+    p.add_argument("--robot-dir", metavar="DIR",
+                   help="the robot's folder: one .urdf and one .srdf file (default: "
+                        "data/robots/panda)")
+    p.add_argument("--urdf", metavar="FILE", help="the robot's URDF (with --srdf)")
+    p.add_argument("--srdf", metavar="FILE", help="the robot's SRDF (with --urdf)")
     p.add_argument("--source", default=DEFAULT_SOURCE,
                    help="reference.source text; {class} and {number} are replaced")
     try:

@@ -4,19 +4,25 @@
 #       -DPROBLEM=<a problem folder: what SETUP copies into WORK>
 #   -DROBOT=<data/robots/panda>: links it as WORK/robots/panda and passes --robot-dir, so that
 #       the robot paths written (relative to WORK/mbm/panda) are those of data/mbm/panda
+#       (-DROBOT_LINK=<name>: links it as WORK/robots/<name> instead)
 # Then either
 #   -DEXPECT_ERROR=<regex>: exit code 2, exactly one line on stderr matching it (no traceback,
 #       no "internal error"), nothing written in the output folder, not even a temporary file;
 # or
 #   -DCOMPARE=<folder>: exit code 0, and the output folder holds exactly COMPARE's files for the
-#       problems converted, byte for byte (-DCOUNT=<how many files>).
+#       problems converted, byte for byte (-DCOUNT=<how many files>); stderr is the one line
+#       "N scene files written to DIR", or, with -DEXPECT_WARNING=<regex>, one warning line
+#       matching it before that line.
 cmake_minimum_required(VERSION 3.16)
 file(REMOVE_RECURSE "${WORK}")
 set(out "${WORK}/mbm/panda")
 file(MAKE_DIRECTORY "${out}" "${WORK}/robots")
 if(ROBOT)
-  file(CREATE_LINK "${ROBOT}" "${WORK}/robots/panda" SYMBOLIC)
-  list(APPEND ARGS --robot-dir "${WORK}/robots/panda")
+  if(NOT ROBOT_LINK)
+    set(ROBOT_LINK panda)
+  endif()
+  file(CREATE_LINK "${ROBOT}" "${WORK}/robots/${ROBOT_LINK}" SYMBOLIC)
+  list(APPEND ARGS --robot-dir "${WORK}/robots/${ROBOT_LINK}")
 endif()
 if(NOT SETUP)
   set(SETUP none)
@@ -104,6 +110,16 @@ if(DEFINED EXPECT_ERROR)
 elseif(DEFINED COMPARE)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "exit code ${rc}: ${stderr}")
+  endif()
+  if(DEFINED EXPECT_WARNING)
+    if(NOT stderr MATCHES "^([^\n]+)\n${COUNT} scene files written to [^\n]+\n$")
+      message(FATAL_ERROR "expected one warning line, then the summary; got:\n${stderr}")
+    endif()
+    if(NOT CMAKE_MATCH_1 MATCHES "${EXPECT_WARNING}")
+      message(FATAL_ERROR "the warning does not match '${EXPECT_WARNING}': ${CMAKE_MATCH_1}")
+    endif()
+  elseif(NOT stderr MATCHES "^${COUNT} scene files written to [^\n]+\n$")
+    message(FATAL_ERROR "expected the summary line alone on stderr; got:\n${stderr}")
   endif()
   list(LENGTH written n)
   if(NOT n EQUAL COUNT)

@@ -8,6 +8,9 @@ set(_mbm_run ${_src}/tests/cmake/mbm_run_converter.cmake)
 set(_mbm_good ${_src}/tests/data/mbm/cage_panda)
 set(_mbm_bad ${_src}/tests/data/mbm/bad)
 set(_mbm_robot ${_src}/data/robots/panda)
+# Another robot: the Panda renamed and re-rooted (docs/mbm.md, "Another robot").
+set(_mbm_renamed ${_src}/tests/data/urdf/renamed_panda/renamed_panda)
+set(_mbm_renamed_args "--urdf^${_mbm_renamed}.urdf^--srdf^${_mbm_renamed}.srdf")
 
 # The converter needs python3 with PyYAML (Debian: python3-yaml, in .ci/deps).
 execute_process(COMMAND python3 -c "import yaml" RESULT_VARIABLE _mbm_no_yaml OUTPUT_QUIET ERROR_QUIET)
@@ -36,6 +39,31 @@ else()
                    -DROBOT=${_mbm_robot} -DSETUP=tarball -DPROBLEM=${_mbm_good}
                    "-DARGS=--problems;${CMAKE_BINARY_DIR}/mbm/tarball/problems.tar.bz2"
                    -DCOMPARE=${_src}/data/mbm/panda -DCOUNT=1 -P ${_mbm_run})
+  # Three problems' original YAML (cage, table_pick, bookshelf_thin 0001), as three class
+  # folders, give the three shipped files byte for byte.
+  add_test(NAME mbm_convert_three_classes_reproduce_shipped
+           COMMAND ${CMAKE_COMMAND} -DTOOL=${_mbm_tool} -DWORK=${CMAKE_BINARY_DIR}/mbm/three
+                   -DROBOT=${_mbm_robot}
+                   "-DARGS=${_mbm_good};${_src}/tests/data/mbm/table_pick_panda;${_src}/tests/data/mbm/bookshelf_thin_panda"
+                   -DCOMPARE=${_src}/data/mbm/panda -DCOUNT=3 -P ${_mbm_run})
+  # The allowed collision matrix (tests/data/mbm/acm: a scene made for it): the pairs that
+  # matter, in the expected file; two unknown names skipped with one warning line.
+  add_test(NAME mbm_convert_allowed_collisions
+           COMMAND ${CMAKE_COMMAND} -DTOOL=${_mbm_tool} -DWORK=${CMAKE_BINARY_DIR}/mbm/acm
+                   -DROBOT=${_mbm_robot}
+                   "-DARGS=${_src}/tests/data/mbm/acm/acm_panda;--source;a scene made for the converter's tests ({class} {number}), not from MotionBenchMaker"
+                   -DCOMPARE=${_src}/tests/data/mbm/acm/expected -DCOUNT=1
+                   "-DEXPECT_WARNING=acm_panda/scene0001.yaml: warning: /allowed_collision_matrix: 2 names neither a link of the URDF nor an obstacle of the scene, skipped: octomap, ghost$"
+                   -P ${_mbm_run})
+  # The renamed, re-rooted Panda (tests/data/urdf/renamed_panda, as --robot-dir) plans its SRDF
+  # groups "gripper" (<joint> and <link> entries) and "arm" (a <chain>): the group's joints in
+  # the URDF's order, the others held at the start's values or MoveIt's default (0), frames by
+  # its root link arm_base (tests/data/mbm/renamed: problems made for it).
+  add_test(NAME mbm_convert_renamed_robot_groups
+           COMMAND ${CMAKE_COMMAND} -DTOOL=${_mbm_tool} -DWORK=${CMAKE_BINARY_DIR}/mbm/renamed_groups
+                   -DROBOT=${_src}/tests/data/urdf/renamed_panda -DROBOT_LINK=renamed_panda
+                   "-DARGS=${_src}/tests/data/mbm/renamed/joints_arm;--source;a problem made for the converter's tests ({class} {number}), not from MotionBenchMaker"
+                   -DCOMPARE=${_src}/tests/data/mbm/renamed/expected -DCOUNT=2 -P ${_mbm_run})
   # VAMP's archive itself (not in the repository: -DPCAPRM_MBM_TARBALL=.../problems.tar.bz2)
   # gives the 21 shipped files.
   set(PCAPRM_MBM_TARBALL "" CACHE FILEPATH
@@ -72,7 +100,10 @@ else()
       "start_out_of_limits|start_out_of_limits_panda/request0001.yaml: /start_state/joint_state/position/6: panda_joint7 = 3.0 is outside the URDF's limits \\[-2.9671, 2.9671\\]"
       "finger|finger_panda/request0001.yaml: /start_state/joint_state/position/7: panda_finger_joint1 = 0.04, but the URDF fixes this joint at 0.065"
       "pose_goal|pose_goal_panda/request0001.yaml: /goal_constraints/0/position_constraints: only joint goals are converted"
-      "mixed|mixed_panda/scene0002.yaml: /world/collision_objects/0/primitives/0/type: unknown primitive type 'cone'")
+      "mixed|mixed_panda/scene0002.yaml: /world/collision_objects/0/primitives/0/type: unknown primitive type 'cone'"
+      "unknown_group|unknown_group_panda/request0001.yaml: /group_name: group 'manipulator' is not a group of the robot \\(the SRDF's groups: panda_arm, hand, panda_arm_hand\\)$"
+      "group_no_joint|group_no_joint_panda/request0001.yaml: /group_name: group 'hand' has no movable joint"
+      "acm_asymmetric|acm_asymmetric_panda/scene0001.yaml: /allowed_collision_matrix/entry_values/1/0: \\(table, panda_hand\\) is false, but \\(panda_hand, table\\) at /allowed_collision_matrix/entry_values/0/1 is true \\(the matrix must be symmetric\\)")
     string(REPLACE "|" ";" parts "${case}")
     list(GET parts 0 name)
     list(GET parts 1 regex)
@@ -90,7 +121,7 @@ else()
       "device|none|/dev/null|/dev/null: not a regular file \\(a character device\\)"
       "too_big|big|@W@/big_panda|big_panda/scene0001.yaml: 17825792 bytes, above the 16777216 byte limit"
       "empty_folder|empty|@W@/empty_panda|empty_panda: no problem files"
-      "no_class_folder|plain|@W@/plain/scene0001.yaml^@W@/plain/request0001.yaml|plain/scene0001.yaml: cannot tell the problem's class: the folder must be named <class>_panda"
+      "no_class_folder|plain|@W@/plain/scene0001.yaml^@W@/plain/request0001.yaml|plain/scene0001.yaml: cannot tell the problem's class: the folder must be named <class>_<robot>"
       "not_tarball|none|--problems^${_mbm_good}/scene0001.yaml|scene0001.yaml: not a readable tar archive \\(not a tar file"
       "truncated_tarball|truncated_tarball|--problems^@W@/problems.tar.bz2|problems.tar.bz2: not a readable tar archive \\("
       "tar_symlink|tar_symlink|--problems^@W@/problems.tar|problems.tar:problems/cage_panda/scene0001.yaml: not a regular file \\(a symbolic link in the archive\\)"
@@ -101,7 +132,15 @@ else()
       "robot_bad_limit|none|${_mbm_good}^--robot-dir^${_mbm_bad}/robot_bad_limit|robot_bad_limit/panda.urdf: <joint name=\"panda_joint1\"> <limit lower>: expected 1 finite number, got 'abc'"
       "robot_no_chain|none|${_mbm_good}^--robot-dir^${_mbm_bad}/robot_no_chain|robot_no_chain/panda.urdf: no chain of joints from panda_link0 to panda_link8 \\(the group panda_arm\\)"
       "robot_malformed|none|${_mbm_good}^--robot-dir^${_mbm_bad}/robot_malformed|robot_malformed/panda.urdf:4: malformed XML"
-      "robot_dir_missing|none|${_mbm_good}^--robot-dir^@W@/nowhere|nowhere/panda.urdf: missing \\(--robot-dir names the folder of panda.urdf and panda.srdf\\)")
+      "robot_dir_missing|none|${_mbm_good}^--robot-dir^@W@/nowhere|nowhere: --robot-dir: the folder does not exist$"
+      "robot_dir_two_urdf|none|${_mbm_good}^--robot-dir^${_src}/tests/data/urdf|tests/data/urdf: --robot-dir: [0-9]+ .urdf files \\("
+      "robot_dir_no_urdf|none|${_mbm_good}^--robot-dir^${_src}/tests/data/mbm|tests/data/mbm: --robot-dir: no .urdf file \\(the folder must hold one .urdf and one .srdf"
+      "urdf_without_srdf|none|${_mbm_good}^--urdf^${_mbm_renamed}.urdf|mbm_to_scene.py: --urdf without --srdf \\(give both, or --robot-dir DIR\\)$"
+      "srdf_without_urdf|none|${_mbm_good}^--srdf^${_mbm_renamed}.srdf|mbm_to_scene.py: --srdf without --urdf \\(give both, or --robot-dir DIR\\)$"
+      "robot_dir_and_urdf|none|${_mbm_good}^--robot-dir^${_mbm_robot}^${_mbm_renamed_args}|mbm_to_scene.py: --robot-dir with --urdf/--srdf \\(give one or the other\\)$"
+      "robot_model_name|none|${_mbm_good}^${_mbm_renamed_args}|cage_panda/scene0001.yaml: /robot_model_name: robot 'panda' is not the renamed_panda \\(the URDF's <robot name>\\)$"
+      "frame_renamed_robot|none|${_mbm_bad}/frame_panda^${_mbm_renamed_args}|frame_panda/scene0001.yaml: /world/collision_objects/0/header/frame_id: frame 'panda_hand' is not the world \\('', 'world' or the robot base 'arm_base', at the world origin\\)$"
+      "held_out_of_limits|none|${_mbm_bad}/held_out_of_limits_arm^${_mbm_renamed_args}|held_out_of_limits_arm/request0001.yaml: /start_state/joint_state/position/8: arm_finger_joint2 = 0.09 is outside the URDF's limits \\[0.0, 0.08\\]$")
     string(REPLACE "|" ";" parts "${case}")
     list(GET parts 0 name)
     list(GET parts 1 setup)
@@ -120,6 +159,30 @@ else()
                    ${_mbm_tool} ${_mbm_good} ${CMAKE_BINARY_DIR}/mbm/no/such/folder)
   set_tests_properties(mbm_bad_out_missing PROPERTIES PASS_REGULAR_EXPRESSION
                        "no/such/folder: --out: the folder does not exist\nexit=2\n")
+endif()
+
+# (e) Another robot: the renamed, re-rooted Panda's copies of three problems convert (the group
+# from group_name, the finger joints held at the start's values, the frames by the new root) and
+# plan exactly the Panda's run of the originals (tests/cmake/mbm_renamed_robot.cmake).
+if(TARGET pcaprm_plan AND _mbm_no_yaml EQUAL 0)
+  foreach(cls cage table_pick bookshelf_thin)
+    add_test(NAME mbm_renamed_robot_plans_like_panda_${cls}-0001
+             COMMAND ${CMAKE_COMMAND} -DTOOL=${_mbm_tool} -DPLAN=$<TARGET_FILE:pcaprm_plan>
+                     -DPROBLEM=${_src}/tests/data/mbm/${cls}_panda -DNUMBER=0001
+                     -DROBOT=${_mbm_robot} -DURDF=${_mbm_renamed}.urdf -DSRDF=${_mbm_renamed}.srdf
+                     -DWORK=${CMAKE_BINARY_DIR}/mbm/renamed_${cls}
+                     -P ${_src}/tests/cmake/mbm_renamed_robot.cmake)
+    set_tests_properties(mbm_renamed_robot_plans_like_panda_${cls}-0001 PROPERTIES TIMEOUT 300)
+  endforeach()
+  # The two group problems above, converted with --urdf/--srdf, plan and verify: the loader
+  # takes the group, the held joints ("fixed") and the frames as written.
+  set(_mbm_w ${CMAKE_BINARY_DIR}/mbm/renamed_groups_plan)
+  add_test(NAME mbm_renamed_robot_groups_plan
+           COMMAND sh -c "rm -rf \"$3\" && mkdir -p \"$3\" && python3 \"$0\" \"$1\" --urdf \"$2.urdf\" --srdf \"$2.srdf\" --out \"$3\" && \"$4\" --scene \"$3/joints-0001.json\" --seed 1 && \"$4\" --scene \"$3/joints-0002.json\" --seed 1"
+                   ${_mbm_tool} ${_src}/tests/data/mbm/renamed/joints_arm ${_mbm_renamed} ${_mbm_w}
+                   $<TARGET_FILE:pcaprm_plan>)
+  set_tests_properties(mbm_renamed_robot_groups_plan PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION
+    "robot renamed_panda: 2 joints, [^\n]*\n.*\"robot\":\"renamed_panda\",[^\n]*\"solved\":true,[^\n]*\"task\":\"joints-0001\",[^\n]*\"verified\":true.*robot renamed_panda: 7 joints, [^\n]*\n.*\"solved\":true,[^\n]*\"task\":\"joints-0002\",[^\n]*\"verified\":true")
 endif()
 
 # (c) pcaprm_plan plans the first shipped problem of each class (each well under 3 s here:

@@ -1,0 +1,15 @@
+world:
+  collision_objects:
+    - id: table
+      primitives:
+        - type: box
+          dimensions: [0.5, 0.5, 0.02]
+      primitive_poses:
+        - position: [0.6, 0, 0.2]
+          orientation: [0, 0, 0, 1]
+allowed_collision_matrix:
+  entry_names: [panda_hand, table, panda_link0]
+  entry_values:
+    - [false, true, false]
+    - [false, false, false]
+    - [false, false, false]
