@@ -6,7 +6,9 @@
 #include <pcaprm/apps/task_files.hpp>
 #include <pcaprm/apps/view_file.hpp>
 
+#include <array>
 #include <random>
+#include <set>
 
 using namespace pcaprm;
 using apps::configuration;
@@ -79,7 +81,8 @@ TEST_CASE("view_json: every shape, the checker's world poses along the path, ini
     const std::vector<configuration> path{t.init, t.goal};
     const apps::view_run run{"t-object", "pca", "strict", "full", "solved", 7, true, true};
     const auto j = apps::view_json(t, run, path, nullptr, 0.05);
-    CHECK(j["format"] == "pcaprm-view/1");
+    CHECK(j["format"] == "pcaprm-view/2");
+    CHECK(j["meshes"] == nlohmann::json::array()); // the TX90 + SAH and t-object: no meshes
     CHECK(j["run"]["seed"] == 7);
     const auto shapes = robots::tx90_sah_shapes();
     REQUIRE(j["robot"]["shapes"].size() == shapes.size());
@@ -235,4 +238,158 @@ TEST_CASE("interpolate: at most max_view_frames frames, refused with the number 
                          doctest::Contains("would need 9.95e+299 frames, at most 100000"), error);
     CHECK_NOTHROW(apps::check_view_frames(path, 0.01, "--viewer-step"));
     CHECK(apps::view_frame_count(std::vector<configuration>{}, 1e-300) == 0);
+}
+
+// Issue 28, item 8: every distinct mesh once in the file's `meshes`, its vertices welded (an STL
+// file, or an unwelded OBJ like the Panda's, repeats a corner in every triangle that has it),
+// shapes naming their entry by index.
+namespace {
+std::array<long long, 3> micrometres(const Eigen::Vector3d& p) {
+    return {std::llround(p.x() * 1e6), std::llround(p.y() * 1e6), std::llround(p.z() * 1e6)};
+}
+
+Eigen::Vector3d file_vertex(const nlohmann::json& mesh, std::size_t k) {
+    const auto& v = mesh["vertices"];
+    return {v[3 * k].get<double>(), v[3 * k + 1].get<double>(), v[3 * k + 2].get<double>()};
+}
+
+// The pcaprm-view/1 encoding of a mesh shape (every shape's triangles inline, [[x, y, z], ...]),
+// to compare sizes with.
+nlohmann::json inline_mesh(const collision::triangle_mesh& m) {
+    nlohmann::json v = nlohmann::json::array(), t = nlohmann::json::array();
+    for (const auto& x : m.vertices)
+        v.push_back({std::round(x.x() * 1e6) / 1e6, std::round(x.y() * 1e6) / 1e6,
+                     std::round(x.z() * 1e6) / 1e6});
+    for (const auto& x : m.triangles)
+        t.push_back({x[0], x[1], x[2]});
+    return {{"vertices", std::move(v)}, {"triangles", std::move(t)}};
+}
+
+tasks::obstacle mesh_obstacle(std::shared_ptr<const collision::triangle_mesh> m, double x,
+                              const char* name) {
+    tasks::obstacle o;
+    o.kind = tasks::obstacle_kind::mesh;
+    o.mesh = std::move(m);
+    o.centre = Eigen::Vector3d(x, -1.5, 0.3);
+    o.name = name;
+    return o;
+}
+} // namespace
+
+TEST_CASE("view_json: each mesh once, vertices welded, the same triangles, a smaller file") {
+    // The Panda's link4 collision mesh: 900 vertices for 300 triangles, nothing shared.
+    const auto link4 = std::make_shared<const collision::triangle_mesh>(
+        collision::load_mesh(PCAPRM_SOURCE_DIR "/data/robots/panda/meshes/collision/link4.obj"));
+    REQUIRE(link4->vertices.size() == 3 * link4->triangles.size());
+    const auto link4_copy = std::make_shared<const collision::triangle_mesh>(*link4);
+    // A tetrahedron as soup (4 corners, 12 vertices), one triangle smaller than the rounding (two
+    // corners 1e-8 m apart: degenerate once welded) and one vertex no triangle uses.
+    collision::triangle_mesh tetra;
+    const std::array<Eigen::Vector3d, 4> corner{
+        Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.1, 0, 0), Eigen::Vector3d(0, 0.1, 0),
+        Eigen::Vector3d(0, 0, 0.1)};
+    for (const auto& f :
+         std::vector<std::array<int, 3>>{{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}) {
+        const auto k = static_cast<std::uint32_t>(tetra.vertices.size());
+        for (const int c : f)
+            tetra.vertices.push_back(corner[static_cast<std::size_t>(c)]);
+        tetra.triangles.push_back({k, k + 1, k + 2});
+    }
+    const auto k = static_cast<std::uint32_t>(tetra.vertices.size());
+    tetra.vertices.push_back(corner[1]);
+    tetra.vertices.push_back(corner[1] + Eigen::Vector3d(1e-8, 0, 0));
+    tetra.vertices.push_back(corner[2]);
+    tetra.triangles.push_back({k, k + 1, k + 2});
+    tetra.vertices.push_back(Eigen::Vector3d(5, 5, 5)); // unused
+    const auto tetra_ptr = std::make_shared<const collision::triangle_mesh>(tetra);
+
+    auto t = apps::load_task("t-object");
+    const std::size_t first = t.obstacles.size(); // then ours, then the TX90's fixed base
+    t.obstacles.push_back(mesh_obstacle(link4, 1.0, "a"));
+    t.obstacles.push_back(mesh_obstacle(link4, 1.4, "b"));      // the same object
+    t.obstacles.push_back(mesh_obstacle(link4_copy, 1.8, "c")); // another, same geometry
+    t.obstacles.push_back(mesh_obstacle(tetra_ptr, 2.2, "d"));
+    const apps::view_run run{"t-object", "pca", "strict", "full", "solved", 7, true, true};
+    const auto j = apps::view_json(t, run, {t.init, t.goal}, nullptr, 0.05);
+    CHECK(j["format"] == "pcaprm-view/2");
+    const auto& shapes = j["scene"]["shapes"];
+    REQUIRE(shapes.size() == first + 4 + 1);
+    REQUIRE(j["meshes"].size() == 2); // link4 once, whatever the object; the tetrahedron
+    for (std::size_t i = first; i < first + 3; ++i) {
+        CHECK(shapes[i]["shape"] == "mesh");
+        CHECK(shapes[i]["mesh"] == 0);
+        CHECK_FALSE(shapes[i].contains("vertices"));
+    }
+    CHECK(shapes[first + 3]["mesh"] == 1);
+
+    for (const auto& [m, entry] : {std::pair{link4, j["meshes"][0]}, {tetra_ptr, j["meshes"][1]}}) {
+        const auto& v = entry["vertices"];
+        const auto& tri = entry["triangles"];
+        REQUIRE(v.size() % 3 == 0);
+        REQUIRE(tri.size() % 3 == 0);
+        const std::size_t nv = v.size() / 3;
+        // The distinct corners (after the rounding) of the triangles that are not degenerate.
+        std::set<std::array<long long, 3>> distinct;
+        std::vector<std::array<std::uint32_t, 3>> kept;
+        for (const auto& x : m->triangles) {
+            const auto a = micrometres(m->vertices[x[0]]), b = micrometres(m->vertices[x[1]]),
+                       c = micrometres(m->vertices[x[2]]);
+            if (a == b || b == c || a == c) continue;
+            distinct.insert(a);
+            distinct.insert(b);
+            distinct.insert(c);
+            kept.push_back(x);
+        }
+        CHECK(nv == distinct.size());
+        std::set<std::array<long long, 3>> written;
+        for (std::size_t i = 0; i < nv; ++i)
+            written.insert(micrometres(file_vertex(entry, i)));
+        CHECK(written.size() == nv); // no two the same
+        // Every triangle kept, in order, at the original's three points (within the rounding).
+        REQUIRE(tri.size() == 3 * kept.size());
+        double worst = 0.0;
+        for (std::size_t i = 0; i < kept.size(); ++i)
+            for (std::size_t c = 0; c < 3; ++c) {
+                const auto idx = tri[3 * i + c].get<std::size_t>();
+                REQUIRE(idx < nv);
+                worst = std::max(worst, (file_vertex(entry, idx) - m->vertices[kept[i][c]]).norm());
+            }
+        CHECK(worst <= std::sqrt(3.0) * 0.5e-6 + 1e-12);
+    }
+    CHECK(j["meshes"][1]["vertices"].size() == 3 * 4);  // the tetrahedron's 4 corners
+    CHECK(j["meshes"][1]["triangles"].size() == 3 * 4); // the degenerate one dropped
+    CHECK(j["meshes"][0]["vertices"].size() < 3 * 900 / 4);
+
+    // The same file in pcaprm-view/1's encoding (each shape's triangles inline) is larger.
+    auto old = j;
+    old.erase("meshes");
+    for (std::size_t i = first; i < first + 4; ++i) {
+        auto& s = old["scene"]["shapes"][i];
+        const auto& m = i < first + 3 ? *link4 : tetra;
+        s.erase("mesh");
+        s.update(inline_mesh(m));
+    }
+    const std::size_t now = j.dump().size(), before = old.dump().size();
+    const std::size_t meshes_now = j["meshes"].dump().size();
+    std::size_t meshes_before = 0;
+    for (std::size_t i = first; i < first + 4; ++i)
+        meshes_before += inline_mesh(i < first + 3 ? *link4 : tetra).dump().size();
+    MESSAGE("meshes " << meshes_before << " -> " << meshes_now << " bytes, file " << before
+                      << " -> " << now);
+    CHECK(3 * meshes_now < meshes_before);
+    CHECK(now < before);
+}
+
+TEST_CASE("mesh_table: a mesh smaller than the rounding is an empty entry, the same object once") {
+    collision::triangle_mesh tiny;
+    tiny.vertices = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(2e-7, 0, 0),
+                     Eigen::Vector3d(0, 2e-7, 0)};
+    tiny.triangles = {{0, 1, 2}};
+    apps::view_detail::mesh_table table;
+    CHECK(table.index_of(tiny) == 0);
+    CHECK(table.index_of(tiny) == 0);
+    REQUIRE(table.entries().size() == 1);
+    CHECK(table.entries()[0].vertices.empty());
+    CHECK(table.entries()[0].triangles.empty());
+    CHECK(table.to_json() == nlohmann::json::parse(R"([{"vertices": [], "triangles": []}])"));
 }

@@ -1,4 +1,4 @@
-// The page: loads a pcaprm-view/1 file (?path=URL, a dropped file or the file chooser),
+// The page: loads a pcaprm-view/2 file (?path=URL, a dropped file or the file chooser),
 // validates it (view.js), builds it (scene.js) and plays the path. Renders on demand only
 // (camera moves, frame changes, toggles), so an idle page costs nothing.
 // window.pcaprmViewer is the handle the browser test (test/browser-test.mjs) drives.
@@ -98,9 +98,10 @@ function candidateDirections() {
 }
 
 // The direction `degrees` about z from "behind the robot" (goal wrist -> robot base), rising
-// `rise` per unit of horizontal distance.
-function aroundReach(degrees, rise) {
-  const base = world.robot[0].getWorldPosition(new THREE.Vector3());
+// `rise` per unit of horizontal distance. The base: robot shape 0 where it is now, or at pose
+// `at` ([x, y, z, ...]).
+function aroundReach(degrees, rise, at) {
+  const base = at ? new THREE.Vector3(at[0], at[1], at[2]) : world.robot[0].getWorldPosition(new THREE.Vector3());
   const back = base.sub(new THREE.Vector3(...view.goal.wrist)).setZ(0);
   if (back.lengthSq() < 1e-8) back.set(0, -1, 0);
   return back.normalize().applyAxisAngle(new THREE.Vector3(0, 0, 1), THREE.MathUtils.degToRad(degrees))
@@ -135,14 +136,7 @@ function distanceToFit(radius) {
 }
 
 function frameSphere(centre, radius, direction = clearestDirection(centre, distanceToFit(radius))) {
-  const distance = distanceToFit(radius);
-  camera.position.copy(centre).addScaledVector(direction, distance);
-  camera.near = Math.max(1e-3, distance / 200);
-  camera.far = distance * 20;
-  camera.updateProjectionMatrix();
-  controls.target.copy(centre);
-  controls.update();
-  requestRender();
+  placeCamera(centre, direction, distanceToFit(radius));
 }
 
 function handOf(meshes) {
@@ -173,6 +167,107 @@ function viewGoal(direction) {
   const reach = centre.distanceTo(base);
   frameSphere(centre.clone().lerp(base, 0.4), 0.75 * reach + 0.1,
     direction ? aroundReach(direction.degrees, direction.rise) : undefined);
+}
+
+// The default camera (the view a file opens with): the robot at the start and at the goal, the
+// tip's trail and the goal, framed from the candidate direction from which obstacles hide the
+// fewest of their sample points (ties: the earlier candidate). Everything from the file's poses,
+// not the robot's current frame, so it is the same whenever it is asked for.
+const DEFAULT_RISES = [0.55, 1.0, 0.3, 1.8]; // elevation: rise per unit of horizontal distance
+const DEFAULT_AZIMUTHS = [-90, 90, -60, 60, -120, 120, -30, 30, -150, 150, 180, 0]; // see aroundReach
+
+// World-space box and centre of robot shape i's geometry at pose p ([x, y, z, qx, qy, qz, qw]).
+function shapeBoxAt(i, p) {
+  const g = world.robot[i].geometry;
+  if (!g.boundingBox) g.computeBoundingBox();
+  const m = new THREE.Matrix4().compose(new THREE.Vector3(p[0], p[1], p[2]),
+    new THREE.Quaternion(p[3], p[4], p[5], p[6]), new THREE.Vector3(1, 1, 1));
+  return g.boundingBox.clone().applyMatrix4(m);
+}
+
+// The box to frame and the points whose line of sight counts: every robot shape's centre at the
+// start and at the goal, at most 12 points of the tip's trail, the goal's tip.
+function defaultSubject() {
+  const box = new THREE.Box3();
+  const points = [];
+  for (const poses of [view.path.poses[0], view.goal.poses]) {
+    poses.forEach((p, i) => {
+      const b = shapeBoxAt(i, p);
+      if (b.isEmpty()) return; // an empty mesh table entry: nothing to see
+      box.union(b);
+      points.push(b.getCenter(new THREE.Vector3()));
+    });
+  }
+  const trail = view.path.wrist;
+  for (const w of trail) box.expandByPoint(new THREE.Vector3(...w));
+  const samples = Math.min(12, trail.length);
+  for (let k = 0; k < samples; k++) {
+    const w = trail[Math.round((k * (trail.length - 1)) / Math.max(1, samples - 1))];
+    points.push(new THREE.Vector3(...w));
+  }
+  points.push(new THREE.Vector3(...view.goal.wrist));
+  box.expandByPoint(points[points.length - 1]);
+  return { box, points };
+}
+
+// The distance along `direction` (target -> camera, unit) from the box's centre at which every
+// corner of the box is inside the view, with a 10 % margin.
+function distanceToFitBox(box, centre, direction) {
+  const back = direction.clone().normalize();
+  const right = new THREE.Vector3().crossVectors(camera.up, back).normalize();
+  const up = new THREE.Vector3().crossVectors(back, right);
+  const tanV = Math.tan(THREE.MathUtils.degToRad(camera.fov) / 2) * 0.9;
+  const tanH = tanV * camera.aspect;
+  let d = 0;
+  for (let c = 0; c < 8; c++) {
+    const q = new THREE.Vector3(c & 1 ? box.max.x : box.min.x, c & 2 ? box.max.y : box.min.y,
+      c & 4 ? box.max.z : box.min.z).sub(centre);
+    const z = q.dot(back);
+    d = Math.max(d, z + Math.abs(q.dot(right)) / tanH, z + Math.abs(q.dot(up)) / tanV);
+  }
+  return Math.max(d, 0.05);
+}
+
+// For each candidate: [direction, distance, hidden points]; in candidate order.
+function defaultCandidates() {
+  const { box, points } = defaultSubject();
+  const centre = box.getCenter(new THREE.Vector3());
+  const ray = new THREE.Raycaster();
+  const out = [];
+  for (const rise of DEFAULT_RISES) {
+    for (const degrees of DEFAULT_AZIMUTHS) {
+      const direction = aroundReach(degrees, rise, view.path.poses[0][0]);
+      const distance = distanceToFitBox(box, centre, direction);
+      const eye = centre.clone().addScaledVector(direction, distance);
+      let hidden = 0;
+      for (const p of points) {
+        const along = p.clone().sub(eye);
+        ray.far = along.length() - 1e-3;
+        ray.set(eye, along.normalize());
+        if (ray.intersectObjects(world.obstacles, false).length > 0) hidden++;
+      }
+      out.push({ direction, distance, hidden, degrees, rise });
+    }
+  }
+  return { centre, points: points.length, candidates: out };
+}
+
+function viewDefault() {
+  if (!world) return null;
+  const { centre, points, candidates } = defaultCandidates();
+  const best = candidates.reduce((a, b) => (b.hidden < a.hidden ? b : a));
+  placeCamera(centre, best.direction, best.distance);
+  return { degrees: best.degrees, rise: best.rise, hidden: best.hidden, points };
+}
+
+function placeCamera(centre, direction, distance) {
+  camera.position.copy(centre).addScaledVector(direction, distance);
+  camera.near = Math.max(1e-3, distance / 200);
+  camera.far = distance * 20;
+  camera.updateProjectionMatrix();
+  controls.target.copy(centre);
+  controls.update();
+  requestRender();
 }
 
 // The sun's shadow camera has to cover the scene.
@@ -303,7 +398,7 @@ function show(v, source) {
   resize();
   placeSun();
   setFrame(0);
-  viewAll();
+  viewDefault();
 }
 
 // Loads a URL (relative to the page, or absolute) or a File; resolves to the resulting state.
@@ -348,9 +443,10 @@ slider.addEventListener('input', () => {
   setFrame(slider.value);
 });
 playButton.addEventListener('click', () => setPlaying(!playing));
+$('view-default').addEventListener('click', viewDefault);
 $('view-all').addEventListener('click', viewAll);
 $('view-hand').addEventListener('click', viewHand);
-$('view-goal').addEventListener('click', viewGoal);
+$('view-goal').addEventListener('click', () => viewGoal()); // not the event as a direction
 for (const [key, box] of Object.entries(layerToggles)) {
   box.addEventListener('change', () => {
     if (world) world.layers[key].visible = box.checked;
@@ -448,6 +544,8 @@ window.pcaprmViewer = {
   play: () => setPlaying(true),
   pause: () => setPlaying(false),
   load: startLoad,
+  viewDefault,
+  defaultCandidates: () => (world ? defaultCandidates() : null),
   viewAll,
   viewHand,
   viewGoal,

@@ -1,4 +1,4 @@
-// three.js objects for a validated pcaprm-view/1 file (view.js). Everything is built in the
+// three.js objects for a validated pcaprm-view/2 file (view.js). Everything is built in the
 // file's world frame (z up, metres) under one root group at the identity, so a mesh's world
 // pose is exactly the pose the file gives (the camera's up is z instead, see main.js).
 // Every drawable gets userData.role ("robot" | "scene" | "ghost" | "roadmap" | "pca-box" |
@@ -24,10 +24,25 @@ const GOAL_COMPONENT_COLOUR = 0xd6336c;
 const OTHER_NODE_COLOUR = 0x6f86a8;
 const WRIST_PATH_COLOUR = 0x1b2550;
 const PCA_BOX_COLOUR = 0xf2b705;
+// Meshes: both sides (a file's winding is not checked), flat faces (no normals in the file).
+const MESH_MATERIAL = { side: THREE.DoubleSide, flatShading: true };
+
+// One BufferGeometry per entry of the file's meshes, shared by every shape naming it (robot
+// shape, its goal ghost, obstacles). Indexed, no normals of its own: mesh materials are
+// flat-shaded (a collision mesh's faces, as an STL file's soup looked).
+export function meshGeometries(view) {
+  return view.meshes.map((m) => {
+    const g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.Float32BufferAttribute(m.vertices, 3));
+    g.setIndex(m.triangles); // Uint16 or Uint32 as the vertex count needs
+    g.computeBoundingSphere();
+    return g;
+  });
+}
 
 // The shape's geometry in its local frame; cylinders and capsules along local z (three.js
-// builds them along y).
-export function shapeGeometry(s) {
+// builds them along y). A mesh's comes from `geometries` (meshGeometries), shared.
+export function shapeGeometry(s, geometries) {
   let g;
   switch (s.shape) {
     case 'box':
@@ -40,13 +55,8 @@ export function shapeGeometry(s) {
     case 'capsule': // three's height is the middle section, as in the file
       g = new THREE.CapsuleGeometry(s.radius, s.height, 6, 24);
       break;
-    case 'mesh': {
-      g = new THREE.BufferGeometry();
-      g.setAttribute('position', new THREE.Float32BufferAttribute(s.vertices.flat(), 3));
-      g.setIndex(s.triangles.flat());
-      g.computeVertexNormals();
-      return g;
-    }
+    case 'mesh':
+      return geometries[s.mesh];
     default: // validateView rejects these; kept so a caller skipping it fails loudly
       throw new Error(`unknown shape ${JSON.stringify(s.shape)}`);
   }
@@ -76,11 +86,68 @@ function layer(name) {
   return g;
 }
 
-// Dark edges make flat-lit boxes readable; a child, so it follows the mesh's pose.
-function outline(mesh, colour) {
-  const c = new THREE.Color(colour).multiplyScalar(0.55);
-  const lines = new THREE.LineSegments(new THREE.EdgesGeometry(mesh.geometry, 25),
-    new THREE.LineBasicMaterial({ color: c, transparent: true, opacity: 0.6 }));
+const CREASE_DEGREES = 25; // an edge is drawn where its faces turn more than this
+
+// The crease and boundary edges of an indexed mesh geometry (the file's meshes: welded, so an
+// edge is a pair of vertex indices), as THREE.EdgesGeometry finds them but without hashing
+// positions into strings: on a mesh of 10^5 triangles, a tenth of the time.
+export function creaseEdges(geometry, degrees = CREASE_DEGREES) {
+  const p = geometry.getAttribute('position').array;
+  const index = geometry.index.array;
+  const n = p.length / 3;
+  const cos = Math.cos(THREE.MathUtils.degToRad(degrees));
+  const normals = new Float64Array(index.length); // per triangle, unit (0 if degenerate)
+  for (let t = 0; t < index.length; t += 3) {
+    const a = 3 * index[t], b = 3 * index[t + 1], c = 3 * index[t + 2];
+    const ux = p[b] - p[a], uy = p[b + 1] - p[a + 1], uz = p[b + 2] - p[a + 2];
+    const vx = p[c] - p[a], vy = p[c + 1] - p[a + 1], vz = p[c + 2] - p[a + 2];
+    const nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
+    const len = Math.hypot(nx, ny, nz);
+    if (len > 0) {
+      normals[t] = nx / len;
+      normals[t + 1] = ny / len;
+      normals[t + 2] = nz / len;
+    }
+  }
+  const open = new Map(); // edge (lower index * n + higher) -> the first triangle that has it
+  const out = [];
+  const emit = (i, j) => out.push(p[3 * i], p[3 * i + 1], p[3 * i + 2], p[3 * j], p[3 * j + 1], p[3 * j + 2]);
+  for (let t = 0; t < index.length; t += 3) {
+    if (normals[t] === 0 && normals[t + 1] === 0 && normals[t + 2] === 0) continue; // no area
+    for (let e = 0; e < 3; e++) {
+      const i = index[t + e], j = index[t + ((e + 1) % 3)];
+      const key = i < j ? i * n + j : j * n + i;
+      const other = open.get(key);
+      if (other === undefined) {
+        open.set(key, t);
+        continue;
+      }
+      open.delete(key); // a third triangle on this edge starts it again
+      const dot = normals[t] * normals[other] + normals[t + 1] * normals[other + 1] + normals[t + 2] * normals[other + 2];
+      if (dot <= cos) emit(i, j);
+    }
+  }
+  for (const key of open.keys()) emit(Math.floor(key / n), key % n); // boundary edges
+  const g = new THREE.BufferGeometry();
+  g.setAttribute('position', new THREE.Float32BufferAttribute(out, 3));
+  return g;
+}
+
+// Dark edges make flat-lit boxes readable; a child, so it follows the mesh's pose. One edge
+// geometry per geometry (a shared mesh's too) and one material per colour.
+function outline(mesh, colour, world) {
+  let edges = world.edges.get(mesh.geometry);
+  if (!edges) {
+    edges = world.meshGeometries.includes(mesh.geometry) ? creaseEdges(mesh.geometry)
+      : new THREE.EdgesGeometry(mesh.geometry, CREASE_DEGREES);
+    world.edges.set(mesh.geometry, edges);
+  }
+  let material = world.outlineMaterials.get(colour);
+  if (!material) {
+    const c = new THREE.Color(colour).multiplyScalar(0.55);
+    world.outlineMaterials.set(colour, (material = new THREE.LineBasicMaterial({ color: c, transparent: true, opacity: 0.6 })));
+  }
+  const lines = new THREE.LineSegments(edges, material);
   mesh.add(tag(lines, mesh.userData.role, `${mesh.userData.name} outline`, { kind: 'outline' }));
 }
 
@@ -93,18 +160,19 @@ function buildRobot(view, world) {
   const colours = groupColours(view);
   view.robot.shapes.forEach((s, i) => {
     const colour = colours.get(s.group);
-    if (!materials.has(colour)) materials.set(colour, solid(colour, s.shape === 'mesh' ? { side: THREE.DoubleSide } : {}));
-    const geometry = shapeGeometry(s);
-    const mesh = new THREE.Mesh(geometry, materials.get(colour));
+    const key = `${colour} ${s.shape === 'mesh'}`;
+    if (!materials.has(key)) materials.set(key, solid(colour, s.shape === 'mesh' ? MESH_MATERIAL : {}));
+    const geometry = shapeGeometry(s, world.meshGeometries);
+    const mesh = new THREE.Mesh(geometry, materials.get(key));
     tag(mesh, 'robot', s.name, { index: i, group: s.group, link: s.link });
     mesh.castShadow = mesh.receiveShadow = true;
-    outline(mesh, colour);
+    outline(mesh, colour, world);
     world.layers.robot.add(mesh);
     world.robot.push(mesh);
 
     // The goal ghost shares the geometry: one translucent colour, no depth writes so the
     // robot behind it stays visible.
-    const ghost = new THREE.Mesh(geometry, world.ghostMaterial);
+    const ghost = new THREE.Mesh(geometry, s.shape === 'mesh' ? world.ghostMeshMaterial : world.ghostMaterial);
     tag(ghost, 'ghost', s.name, { index: i, group: s.group, link: s.link });
     ghost.renderOrder = 2;
     world.layers.ghost.add(ghost);
@@ -116,13 +184,13 @@ function buildRobot(view, world) {
 
 function buildObstacles(view, world) {
   const material = solid(OBSTACLE_COLOUR, { roughness: 0.85 });
-  const meshMaterial = solid(OBSTACLE_COLOUR, { roughness: 0.85, side: THREE.DoubleSide });
+  const meshMaterial = solid(OBSTACLE_COLOUR, { roughness: 0.85, ...MESH_MATERIAL });
   view.scene.shapes.forEach((s, i) => {
-    const mesh = new THREE.Mesh(shapeGeometry(s), s.shape === 'mesh' ? meshMaterial : material);
+    const mesh = new THREE.Mesh(shapeGeometry(s, world.meshGeometries), s.shape === 'mesh' ? meshMaterial : material);
     tag(mesh, 'scene', s.name, { index: i });
     setPose(mesh, s.pose);
     mesh.castShadow = mesh.receiveShadow = true;
-    outline(mesh, OBSTACLE_COLOUR);
+    outline(mesh, OBSTACLE_COLOUR, world);
     world.layers.scene.add(mesh);
     world.obstacles.push(mesh);
   });
@@ -229,10 +297,13 @@ export function buildWorld(view) {
     ghost: [],
     obstacles: [],
     lineMaterials: [],
-    ghostMaterial: new THREE.MeshStandardMaterial({
-      color: GHOST_COLOUR, transparent: true, opacity: 0.25, depthWrite: false, roughness: 0.5,
-    }),
+    meshGeometries: meshGeometries(view),
+    edges: new Map(),
+    outlineMaterials: new Map(),
   };
+  const ghost = { color: GHOST_COLOUR, transparent: true, opacity: 0.25, depthWrite: false, roughness: 0.5 };
+  world.ghostMaterial = new THREE.MeshStandardMaterial(ghost);
+  world.ghostMeshMaterial = new THREE.MeshStandardMaterial({ ...ghost, flatShading: true });
   world.root.name = 'pcaprm view';
   buildRobot(view, world);
   buildObstacles(view, world);
@@ -241,7 +312,10 @@ export function buildWorld(view) {
   buildPcaBox(view, world);
   for (const g of Object.values(world.layers)) world.root.add(g);
   world.root.updateMatrixWorld(true);
-  world.dispose = () => disposeTree(world.root);
+  world.dispose = () => {
+    disposeTree(world.root);
+    for (const g of world.meshGeometries) g.dispose(); // a table entry no shape names, too
+  };
   return world;
 }
 

@@ -1,8 +1,8 @@
-// Parsing and validation of pcaprm-view/1 files (docs/viewer.md). No three.js here: the whole
+// Parsing and validation of pcaprm-view/2 files (docs/viewer.md). No three.js here: the whole
 // file is checked before anything is drawn, and the first problem is reported with the JSON
 // path of the field, e.g. "path.poses[3] has 25 entries, robot.shapes has 26".
 
-export const FORMAT = 'pcaprm-view/1';
+export const FORMAT = 'pcaprm-view/2';
 export const SHAPES = ['box', 'capsule', 'cylinder', 'sphere', 'mesh'];
 
 export class ViewError extends Error {
@@ -86,7 +86,8 @@ function pose(v, where) {
 }
 
 // Shape fields shared by robot and scene shapes; the pose (scene only) is checked by the caller.
-function shape(s, where) {
+// meshCount: the length of the file's meshes (a mesh shape names one by index).
+function shape(s, where, meshCount) {
   object(s, where);
   string(field(s, 'name', where), `${where}.name`);
   const kind = string(field(s, 'shape', where), `${where}.shape`);
@@ -105,23 +106,53 @@ function shape(s, where) {
     case 'sphere':
       positive(field(s, 'radius', where), `${where}.radius`);
       break;
-    case 'mesh': {
-      const vertices = array(field(s, 'vertices', where), `${where}.vertices`);
-      if (vertices.length < 3) fail(`${where}.vertices has ${vertices.length} entries, need at least 3`);
-      vertices.forEach((p, i) => vec3(p, `${where}.vertices[${i}]`));
-      const triangles = array(field(s, 'triangles', where), `${where}.triangles`);
-      if (triangles.length < 1) fail(`${where}.triangles is empty`);
-      triangles.forEach((t, i) => {
-        array(t, `${where}.triangles[${i}]`, 3, 'expected 3 vertex indices');
-        t.forEach((k, j) =>
-          index(k, `${where}.triangles[${i}][${j}]`, vertices.length, `${where}.vertices`));
-      });
+    case 'mesh':
+      index(field(s, 'mesh', where), `${where}.mesh`, meshCount, 'meshes');
       break;
-    }
     default:
       fail(`${where}.shape is ${JSON.stringify(kind)}: expected one of ${SHAPES.join(', ')}`);
   }
   return s;
+}
+
+// The index of the first entry that is not a finite number, or -1.
+function firstNonFinite(a) {
+  for (let k = 0; k < a.length; k++) if (!Number.isFinite(a[k])) return k;
+  return -1;
+}
+
+// The index of the first entry that is not an integer in [0, n), or -1.
+function firstNotBelow(a, n) {
+  for (let k = 0; k < a.length; k++) {
+    const x = a[k];
+    if (!(Number.isInteger(x) && x >= 0 && x < n)) return k;
+  }
+  return -1;
+}
+
+// The mesh table: each entry {vertices: [x0, y0, z0, x1, ...], triangles: [i0, j0, k0, ...]},
+// flat. Plain loops, the message built only on failure: a fine mesh has 10^6 numbers and more.
+function meshes(list) {
+  array(list, 'meshes');
+  list.forEach((m, i) => {
+    const where = `meshes[${i}]`;
+    object(m, where);
+    const v = array(field(m, 'vertices', where), `${where}.vertices`);
+    if (v.length % 3 !== 0)
+      fail(`${where}.vertices has ${v.length} numbers, not a multiple of 3 ([x, y, z] per vertex)`);
+    const bad = firstNonFinite(v);
+    if (bad >= 0) number(v[bad], `${where}.vertices[${bad}]`);
+    const t = array(field(m, 'triangles', where), `${where}.triangles`);
+    if (t.length % 3 !== 0)
+      fail(`${where}.triangles has ${t.length} numbers, not a multiple of 3 (3 vertex indices per triangle)`);
+    const n = v.length / 3;
+    const k = firstNotBelow(t, n);
+    if (k >= 0) {
+      index(t[k], `${where}.triangles[${k}]`);
+      fail(`${where}.triangles[${k}] is ${t[k]}, ${where} has ${n} vertices`);
+    }
+  });
+  return list;
 }
 
 // World poses of every robot shape, as in path.poses[k], init.poses and goal.poses.
@@ -206,16 +237,20 @@ function pcaBox(b) {
 export function validateView(v) {
   object(v, 'the file');
   const format = field(v, 'format', '');
-  if (format !== FORMAT)
-    fail(`format is ${JSON.stringify(format)}, expected ${JSON.stringify(FORMAT)}`);
+  if (format !== FORMAT) {
+    // pcaprm-view/1 inlined every mesh shape's triangles; its writer is gone.
+    const older = format === 'pcaprm-view/1' ? ' (an older pcaprm\'s file: write it again with --viewer-out)' : '';
+    fail(`format is ${JSON.stringify(format)}, expected ${JSON.stringify(FORMAT)}${older}`);
+  }
   run(field(v, 'run', ''));
+  const meshCount = meshes(field(v, 'meshes', '')).length;
 
   const robot = object(field(v, 'robot', ''), 'robot');
   const shapes = array(field(robot, 'shapes', 'robot'), 'robot.shapes');
   if (shapes.length === 0) fail('robot.shapes is empty');
   shapes.forEach((s, i) => {
     const where = `robot.shapes[${i}]`;
-    shape(s, where);
+    shape(s, where, meshCount);
     index(field(s, 'link', where), `${where}.link`);
     string(field(s, 'group', where), `${where}.group`);
   });
@@ -223,7 +258,7 @@ export function validateView(v) {
   const scene = object(field(v, 'scene', ''), 'scene');
   array(field(scene, 'shapes', 'scene'), 'scene.shapes').forEach((s, i) => {
     const where = `scene.shapes[${i}]`;
-    shape(s, where);
+    shape(s, where, meshCount);
     pose(field(s, 'pose', where), `${where}.pose`);
   });
 

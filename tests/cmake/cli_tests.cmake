@@ -166,7 +166,7 @@ if(TARGET bench_table1)
   set_tests_properties(cli_bench_list_settings PROPERTIES PASS_REGULAR_EXPRESSION "neighbours=VALUE")
 endif()
 
-# --viewer-out: a consistent pcaprm-view/1 file, the same run; the browser test's input.
+# --viewer-out: a consistent pcaprm-view/2 file, the same run; the browser test's input.
 if(TARGET ${_demo})
   foreach(t t-object yellow-can)
     add_test(NAME viewer_file_${t}
@@ -195,6 +195,10 @@ endif()
 # (.ci/deps does all three); skipped with a note where one is missing.
 find_program(PCAPRM_NODE node)
 find_program(PCAPRM_CHROMIUM NAMES chromium chromium-browser)
+# The viewer's file validation (viewer/view.js) in Node alone: no browser, no npm packages.
+if(PCAPRM_NODE)
+  add_test(NAME viewer_unit COMMAND ${PCAPRM_NODE} ${PROJECT_SOURCE_DIR}/viewer/test/view-test.mjs)
+endif()
 if(PCAPRM_NODE AND PCAPRM_CHROMIUM AND EXISTS ${PROJECT_SOURCE_DIR}/viewer/node_modules/playwright-core
    AND TARGET ${_demo})
   # One browser for the three files; the file-independent checks (malformed variants, ...) run

@@ -1,5 +1,6 @@
-# CTest: --viewer-out writes a pcaprm-view/1 file whose arrays agree with each other, and the run
-# is the same as without it (same JSON line but the time).
+# CTest: --viewer-out writes a pcaprm-view/2 file whose arrays agree with each other (and every
+# mesh index names an entry of `meshes`), and the run is the same as without it (same JSON line
+# but the time).
 # cmake -DDEMO=<tx90_sah_grasp> -DTASK=t-object -DOUT=<file.json> -P viewer_file.cmake
 include(${CMAKE_CURRENT_LIST_DIR}/demo_line.cmake)
 file(REMOVE ${OUT})
@@ -17,7 +18,21 @@ string(JSON first LENGTH "${view}" path poses 0)
 math(EXPR last_index "${frames} - 1")
 string(JSON last LENGTH "${view}" path poses ${last_index})
 string(JSON nodes LENGTH "${view}" roadmap wrist)
-if(NOT format STREQUAL "pcaprm-view/1" OR NOT poses EQUAL frames OR NOT first EQUAL shapes
+string(JSON meshes LENGTH "${view}" meshes)
+foreach(list robot scene)
+  string(JSON n LENGTH "${view}" ${list} shapes)
+  math(EXPR n "${n} - 1")
+  foreach(i RANGE ${n})
+    string(JSON kind GET "${view}" ${list} shapes ${i} shape)
+    if(kind STREQUAL "mesh")
+      string(JSON k GET "${view}" ${list} shapes ${i} mesh)
+      if(NOT k LESS meshes)
+        message(FATAL_ERROR "${OUT}: ${list}.shapes[${i}].mesh is ${k}, meshes has ${meshes}")
+      endif()
+    endif()
+  endforeach()
+endforeach()
+if(NOT format STREQUAL "pcaprm-view/2" OR NOT poses EQUAL frames OR NOT first EQUAL shapes
    OR NOT last EQUAL shapes OR frames LESS 2 OR nodes LESS 2)
   message(FATAL_ERROR "${OUT}: format ${format}, ${frames} frames, ${poses} pose rows, "
                       "${first}/${last} poses per row for ${shapes} shapes, ${nodes} nodes")

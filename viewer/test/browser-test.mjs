@@ -1,19 +1,25 @@
-// Browser test of the viewer: loads real pcaprm-view/1 files in headless Chromium and checks the
-// scene graph against the file, the slider, the error reporting of malformed files, and that a
-// screenshot is not blank. One line per check; exit code 1 if any fails.
+// Browser test of the viewer: loads real pcaprm-view/2 files in headless Chromium and checks the
+// scene graph against the file, the default camera (the robot is seen), the slider, the error
+// reporting of malformed files, and that a screenshot is not blank. One line per check; exit
+// code 1 if any fails.
 //
-//   node viewer/test/browser-test.mjs --view build/viewer-data/view-t-object.json \
+//   node viewer/test/browser-test.mjs --view build/viewer-data/t-object-view.json \
 //                                     --screenshot build/viewer-t-object.png
 //
 // --view and --screenshot may be repeated (paired in order). Without --view: every
-// build/viewer-data/*.json, screenshots to build/viewer-<name>.png. CHROMIUM overrides
+// build/viewer-data/<name>-view.json, screenshots to build/viewer-<name>.png. CHROMIUM overrides
 // /usr/bin/chromium.
 import { existsSync, readdirSync, readFileSync } from 'node:fs';
 import { mkdir, writeFile } from 'node:fs/promises';
 import path from 'node:path';
-import { launchBrowser, openViewer, parseArgs, repoRoot, servedPath, startServer } from './harness.mjs';
+import { launchBrowser, openViewer, parseArgs, repoRoot, servedPath, silhouetteFractions, startServer } from './harness.mjs';
 
 const VIEWPORT = { width: 1280, height: 800 };
+// The default camera must show this much of the robot at the start (and of the goal ghost), as
+// shares of the canvas. The camera before issue 28 showed 0.55 % of the robot at t-object (the
+// arm behind the shelf's back board), 1.0 % at panda-table-pick.
+const MIN_ROBOT_PIXELS = 0.02;
+const MIN_GOAL_PIXELS = 0.01;
 
 let passed = 0;
 let failed = 0;
@@ -106,7 +112,28 @@ function malformedFiles(text, view) {
   out.push(['broken JSON', text.slice(0, Math.floor(text.length / 2)), 'invalid JSON']);
   let v = copy();
   v.format = 'pcaprm-view/0';
-  out.push(['wrong format', JSON.stringify(v), 'format is "pcaprm-view/0", expected "pcaprm-view/1"']);
+  out.push(['wrong format', JSON.stringify(v), 'format is "pcaprm-view/0", expected "pcaprm-view/2"']);
+  v = copy();
+  v.format = 'pcaprm-view/1';
+  out.push(['the older format', JSON.stringify(v), 'expected "pcaprm-view/2" (an older pcaprm\'s file: write it again with --viewer-out)']);
+  // The mesh table: a shape naming no entry, a triangle naming no vertex, a vertex list that is
+  // not [x, y, z] triples (on a tetrahedron added for the purpose: a file may have no mesh).
+  const m = view.meshes.length;
+  const tetra = () => ({ vertices: [0, 0, 0, 0.1, 0, 0, 0, 0.1, 0, 0, 0, 0.1], triangles: [0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3] });
+  v = copy();
+  v.robot.shapes[0] = { ...v.robot.shapes[0], shape: 'mesh', mesh: m };
+  out.push(['a mesh index out of range', JSON.stringify(v), `robot.shapes[0].mesh is ${m}, meshes has ${m}`]);
+  v = copy();
+  v.meshes.push(tetra());
+  v.meshes[m].triangles[7] = 4;
+  out.push(['a triangle index out of range', JSON.stringify(v), `meshes[${m}].triangles[7] is 4, meshes[${m}] has 4 vertices`]);
+  v = copy();
+  v.meshes.push(tetra());
+  v.meshes[m].vertices.pop();
+  out.push(['mesh vertices not in triples', JSON.stringify(v), `meshes[${m}].vertices has 11 numbers, not a multiple of 3`]);
+  v = copy();
+  delete v.meshes;
+  out.push(['no mesh table', JSON.stringify(v), 'meshes is missing']);
   v = copy();
   const k = Math.min(3, view.path.frames - 1);
   v.path.poses[k].pop();
@@ -156,6 +183,61 @@ async function testFile(browser, server, file, screenshot, extended) {
       return `${frames} frames`;
     });
     if (!loaded) return;
+
+    // Issue 28, item 8: the camera a file opens with frames the robot with nothing in front: the
+    // robot at the start and the goal ghost cover enough of the canvas, counted in a render with
+    // each in one flat colour (harness.mjs).
+    await check(`${name}: the default camera shows the robot (>= ${100 * MIN_ROBOT_PIXELS} % of the canvas) and the goal (>= ${100 * MIN_GOAL_PIXELS} %)`, async () => {
+      const s = await silhouetteFractions(page);
+      const chosen = await page.evaluate(() => {
+        const { candidates } = window.pcaprmViewer.defaultCandidates();
+        const best = candidates.reduce((a, b) => (b.hidden < a.hidden ? b : a));
+        return `${best.degrees} deg, rise ${best.rise}, ${best.hidden} sample points hidden`;
+      });
+      const pct = (x) => `${(100 * x).toFixed(2)} %`;
+      expect(s.robot >= MIN_ROBOT_PIXELS, `the robot covers ${pct(s.robot)} of the canvas (camera: ${chosen})`);
+      expect(s.goal >= MIN_GOAL_PIXELS, `the goal ghost covers ${pct(s.goal)} of the canvas (camera: ${chosen})`);
+      return `robot ${pct(s.robot)}, goal ${pct(s.goal)} of ${s.width}x${s.height}; camera ${chosen}`;
+    });
+
+    // The camera files opened with before (now the "whole scene" button: the whole scene's
+    // sphere, seen from where the fewest hand shapes are hidden) looks at the back of t-object's
+    // shelf with the arm behind it: the count above must see that.
+    if (view.run.task === 't-object') {
+      await check(`${name}: the same count fails the camera before issue 28 ("whole scene")`, async () => {
+        await page.evaluate(() => window.pcaprmViewer.viewAll());
+        const s = await silhouetteFractions(page);
+        await page.evaluate(() => window.pcaprmViewer.viewDefault());
+        expect(s.robot < MIN_ROBOT_PIXELS, `the robot covers ${(100 * s.robot).toFixed(2)} % from "whole scene"`);
+        return `robot ${(100 * s.robot).toFixed(2)} %, goal ${(100 * s.goal).toFixed(2)} % from "whole scene"`;
+      });
+    }
+
+    await check(`${name}: one geometry per mesh table entry, shared by its shapes and ghosts`, async () => {
+      const r = await page.evaluate(() => {
+        const { world, view } = window.pcaprmViewer;
+        const byEntry = new Map(); // entry -> the geometries drawing it
+        const add = (m, s) => {
+          if (s.shape !== 'mesh') return;
+          if (!byEntry.has(s.mesh)) byEntry.set(s.mesh, new Set());
+          byEntry.get(s.mesh).add(m.geometry);
+        };
+        world.robot.forEach((m, i) => add(m, view.robot.shapes[i]));
+        world.ghost.forEach((m, i) => add(m, view.robot.shapes[i]));
+        world.obstacles.forEach((m, i) => add(m, view.scene.shapes[i]));
+        const geometries = new Set([...byEntry.values()].flatMap((g) => [...g]));
+        const wrong = [...byEntry.entries()].filter(([k, g]) => {
+          const [geometry] = [...g];
+          return g.size !== 1 || geometry.index.count !== view.meshes[k].triangles.length ||
+            geometry.getAttribute('position').count !== view.meshes[k].vertices.length / 3;
+        }).map(([k]) => k);
+        const shapes = [...view.robot.shapes, ...view.scene.shapes].filter((s) => s.shape === 'mesh').length;
+        return { entries: byEntry.size, geometries: geometries.size, wrong, shapes };
+      });
+      expect(r.wrong.length === 0, `mesh table entries ${r.wrong.join(', ')}: not one geometry of the entry's vertices and triangles`);
+      expect(r.geometries === r.entries, `${r.geometries} geometries for ${r.entries} mesh table entries`);
+      return `${r.shapes} mesh shapes (and their ghosts), ${r.entries} entries, ${r.geometries} geometries`;
+    });
 
     await check(`${name}: the legend lists the file's robot groups`, async () => {
       const groups = [...new Set(view.robot.shapes.map((s) => s.group))];
@@ -382,14 +464,50 @@ async function testFile(browser, server, file, screenshot, extended) {
       }
     });
 
-    // The future "mesh" shape: a tetrahedron obstacle must load as one more scene mesh.
-    await check(`${name}: a "mesh" obstacle loads`, async () => {
+    // The outlines of mesh table entries (scene.js's creaseEdges): the edges THREE.EdgesGeometry
+    // finds, on a tetrahedron (6, all creases), a flat square of two triangles (its 4 sides, not
+    // the diagonal) and a welded cube (12, not the 6 face diagonals).
+    await check(`${name}: mesh outlines are the crease and boundary edges`, async () => {
+      const page2 = await openViewer(context, server.origin, served);
+      try {
+        const r = await page2.evaluate(async () => {
+          const { creaseEdges } = await import('./scene.js');
+          const { THREE } = window.pcaprmViewer;
+          const geometry = (v, t) => {
+            const g = new THREE.BufferGeometry();
+            g.setAttribute('position', new THREE.Float32BufferAttribute(v, 3));
+            g.setIndex(t);
+            return g;
+          };
+          const cube = [];
+          for (let k = 0; k < 8; k++) cube.push(k & 1, (k >> 1) & 1, (k >> 2) & 1);
+          const shapes = {
+            tetrahedron: geometry([0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1], [0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3]),
+            square: geometry([0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0], [0, 1, 2, 0, 2, 3]),
+            cube: geometry(cube, [0, 2, 3, 0, 3, 1, 4, 5, 7, 4, 7, 6, 0, 1, 5, 0, 5, 4, 2, 6, 7, 2, 7, 3, 0, 4, 6, 0, 6, 2, 1, 3, 7, 1, 7, 5]),
+          };
+          return Object.fromEntries(Object.entries(shapes).map(([k, g]) =>
+            [k, [creaseEdges(g).getAttribute('position').count / 2, new THREE.EdgesGeometry(g, 25).getAttribute('position').count / 2]]));
+        });
+        for (const [k, want] of Object.entries({ tetrahedron: 6, square: 4, cube: 12 }))
+          expect(r[k][0] === want && r[k][1] === want, `${k}: ${r[k][0]} edges, THREE.EdgesGeometry ${r[k][1]}, want ${want}`);
+        return Object.entries(r).map(([k, [n]]) => `${k} ${n}`).join(', ');
+      } finally {
+        await page2.close();
+      }
+    });
+
+    // "mesh" obstacles: two tetrahedra naming one new mesh table entry load as two more scene
+    // meshes of one geometry; an empty entry (a mesh smaller than the writer's rounding) too.
+    await check(`${name}: "mesh" obstacles sharing a mesh table entry load`, async () => {
       const v = JSON.parse(text);
-      v.scene.shapes.push({
-        name: 'test-tetrahedron', shape: 'mesh', pose: [0, 0, 0.5, 0, 0, 0, 1],
-        vertices: [[0, 0, 0], [0.1, 0, 0], [0, 0.1, 0], [0, 0, 0.1]],
-        triangles: [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]],
-      });
+      const k = v.meshes.length;
+      v.meshes.push({ vertices: [0, 0, 0, 0.1, 0, 0, 0, 0.1, 0, 0, 0, 0.1], triangles: [0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3] });
+      v.meshes.push({ vertices: [], triangles: [] });
+      v.scene.shapes.push(
+        { name: 'test-tetrahedron', shape: 'mesh', pose: [0, 0, 0.5, 0, 0, 0, 1], mesh: k },
+        { name: 'test-tetrahedron-2', shape: 'mesh', pose: [0, 0.3, 0.5, 0, 0, 0, 1], mesh: k },
+        { name: 'test-empty', shape: 'mesh', pose: [0, 0, 0, 0, 0, 0, 1], mesh: k + 1 });
       const url = '/__test__/mesh.json';
       server.memory.set(url, JSON.stringify(v));
       const page2 = await openViewer(context, server.origin, url);
@@ -398,8 +516,13 @@ async function testFile(browser, server, file, screenshot, extended) {
         expect(state === 'loaded', `state is "${state}": ${await page2.locator('#error').textContent()}`);
         const c = await sceneCounts(page2);
         expect(c.scene === v.scene.shapes.length, `${c.scene} scene meshes, want ${v.scene.shapes.length}`);
+        const shared = await page2.evaluate(() => {
+          const o = window.pcaprmViewer.world.obstacles;
+          return o[o.length - 3].geometry === o[o.length - 2].geometry && o[o.length - 3].geometry.index.count === 12;
+        });
+        expect(shared, 'the two tetrahedra do not share one geometry of 4 triangles');
         expect(page2.problems.length === 0, page2.problems.join('; '));
-        return `${c.scene} scene meshes`;
+        return `${c.scene} scene meshes, the tetrahedra on one geometry`;
       } finally {
         server.memory.delete(url);
         await page2.close();
@@ -416,9 +539,10 @@ async function main() {
   let shots = args.screenshot;
   if (views.length === 0) {
     const dir = path.join(repoRoot, 'build/viewer-data');
-    views = existsSync(dir) ? readdirSync(dir).filter((f) => f.endsWith('.json')).sort().map((f) => path.join(dir, f)) : [];
+    // *-view.json: the CTests also leave path files (*-path.json) there.
+    views = existsSync(dir) ? readdirSync(dir).filter((f) => f.endsWith('-view.json')).sort().map((f) => path.join(dir, f)) : [];
     if (views.length === 0) throw new Error(`no --view given and no view files in ${dir}`);
-    shots = views.map((f) => path.join(repoRoot, 'build', `viewer-${path.basename(f, '.json').replace(/^view-/, '')}.png`));
+    shots = views.map((f) => path.join(repoRoot, 'build', `viewer-${path.basename(f, '-view.json')}.png`));
   }
   if (shots.length > views.length) throw new Error('more --screenshot than --view arguments');
 

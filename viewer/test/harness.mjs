@@ -111,3 +111,56 @@ export async function openViewer(context, origin, viewUrl) {
   await page.evaluate(() => window.pcaprmViewer?.ready);
   return page;
 }
+
+// The share of the canvas showing the robot (at its current frame) and the goal ghost, as the
+// page's camera sees them among the obstacles: rendered once each with that object in one flat
+// colour (magenta, no lighting, outlines off), the other overlays hidden, and the pixels of that
+// colour counted, but for those under the page's layer panel (drawn over the canvas, as a
+// screenshot shows it). The page is left as it was.
+export const silhouetteFractions = (page) => page.evaluate(() => {
+  const { world, scene, renderer, camera, THREE } = window.pcaprmViewer;
+  const flat = new THREE.MeshBasicMaterial({ color: 0xff00ff });
+  const layers = Object.entries(world.layers);
+  const shown = layers.map(([, g]) => g.visible);
+  const gl = renderer.getContext();
+  // The panel's rectangle in drawing-buffer pixels, rows counted from the top.
+  const c = renderer.domElement.getBoundingClientRect();
+  const r = document.getElementById('layers').getBoundingClientRect();
+  const sx = gl.drawingBufferWidth / c.width;
+  const sy = gl.drawingBufferHeight / c.height;
+  const panel = [(r.left - c.left) * sx, (r.right - c.left) * sx, (r.top - c.top) * sy, (r.bottom - c.top) * sy];
+  const count = (meshes, layer) => {
+    layers.forEach(([k, g]) => { g.visible = k === layer || k === 'scene'; });
+    const saved = meshes.map((m) => [m.material, m.children.map((c) => c.visible)]);
+    for (const m of meshes) {
+      m.material = flat;
+      for (const c of m.children) c.visible = false;
+    }
+    renderer.render(scene, camera);
+    const w = gl.drawingBufferWidth;
+    const h = gl.drawingBufferHeight;
+    const px = new Uint8Array(w * h * 4);
+    gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
+    let n = 0;
+    for (let y = 0; y < h; y++) {
+      const top = h - 1 - y; // readPixels' rows start at the bottom
+      for (let x = 0; x < w; x++) {
+        const i = 4 * (y * w + x);
+        if (!(px[i] >= 200 && px[i + 1] <= 60 && px[i + 2] >= 200)) continue;
+        if (x >= panel[0] && x < panel[1] && top >= panel[2] && top < panel[3]) continue;
+        n++;
+      }
+    }
+    meshes.forEach((m, i) => {
+      m.material = saved[i][0];
+      m.children.forEach((c, j) => { c.visible = saved[i][1][j]; });
+    });
+    return n / (w * h);
+  };
+  const robot = count(world.robot, 'robot');
+  const goal = count(world.ghost, 'ghost');
+  layers.forEach(([, g], i) => { g.visible = shown[i]; });
+  flat.dispose();
+  renderer.render(scene, camera);
+  return { robot, goal, width: gl.drawingBufferWidth, height: gl.drawingBufferHeight };
+});

@@ -2,11 +2,11 @@
 // the roadmap and V_S on, the camera on the hand near the goal.
 //
 //   node viewer/test/screenshot.mjs                 # docs/viewer-t-object.png, docs/viewer-yellow-can.png
-//   node viewer/test/screenshot.mjs --view build/viewer-data/view-t-object.json --out shot.png \
-//        [--frame 0.6|last|120] [--camera goal|hand|all|DEG:RISE] [--edges on] [--size 1280x800]
+//   node viewer/test/screenshot.mjs --view build/viewer-data/t-object-view.json --out shot.png \
+//        [--frame 0.6|last|120] [--camera goal|hand|all|default|DEG:RISE] [--edges on] [--size 1280x800]
 //
 // --frame: a fraction of the path (0..1, with a point), "last", or a frame index. --camera
-// DEG:RISE: the "goal" framing seen from that direction. Roadmap edges are off unless --edges on
+// default: the view a file opens with; DEG:RISE: the "goal" framing seen from that direction. Roadmap edges are off unless --edges on
 // (at yellow-can they hide the hand).
 import { existsSync } from 'node:fs';
 import { mkdir, readFile, writeFile } from 'node:fs/promises';
@@ -17,8 +17,8 @@ import { launchBrowser, openViewer, parseArgs, repoRoot, servedPath, startServer
 // rise; see aroundReach in main.js), picked by eye: at t-object the automatic choice looks
 // through the shelf's open back, where a board hides the arm].
 const DEFAULTS = [
-  ['build/viewer-data/view-t-object.json', 'docs/viewer-t-object.png', '-60:0.45'],
-  ['build/viewer-data/view-yellow-can.json', 'docs/viewer-yellow-can.png', '-120:0.55'],
+  ['build/viewer-data/t-object-view.json', 'docs/viewer-t-object.png', '-60:0.45'],
+  ['build/viewer-data/yellow-can-view.json', 'docs/viewer-yellow-can.png', '-120:0.55'],
 ];
 
 const args = parseArgs(process.argv.slice(2), ['view', 'out', 'frame', 'camera', 'edges', 'size']);
@@ -55,7 +55,8 @@ try {
       const last = v.frameCount - 1;
       const k = f === 'last' ? last : f.includes('.') ? Math.round(Number(f) * last) : Number(f);
       v.setFrame(k);
-      if (camera === 'all') v.viewAll();
+      if (camera === 'default') v.viewDefault();
+      else if (camera === 'all') v.viewAll();
       else if (camera === 'hand') v.viewHand();
       else if (camera.includes(':')) {
         const [degrees, rise] = camera.split(':').map(Number);

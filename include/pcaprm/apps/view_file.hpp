@@ -1,7 +1,10 @@
 #pragma once
-// The viewer's file, format pcaprm-view/1 (docs/viewer.md): everything viewer/ draws, in world
+// The viewer's file, format pcaprm-view/2 (docs/viewer.md): everything viewer/ draws, in world
 // coordinates, so that the page needs no kinematics of its own:
 //  * robot.shapes and scene.shapes: every collision primitive (the FCL checker's), sizes in m;
+//    a mesh shape names an entry of `meshes` by index;
+//  * meshes: every distinct triangle mesh once, vertices welded after the rounding (see
+//    mesh_table), as flat arrays;
 //  * path: the path interpolated every `step` control units, with the world pose of every robot
 //    shape at every frame, and the wrist (flange) position;
 //  * init and goal: the same poses at the query's ends (the goal is drawn as a ghost);
@@ -16,11 +19,13 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "pcaprm/apps/grasp.hpp"
@@ -32,7 +37,7 @@
 
 namespace pcaprm::apps {
 
-inline constexpr const char* view_format = "pcaprm-view/1";
+inline constexpr const char* view_format = "pcaprm-view/2";
 inline constexpr double default_view_step = 0.01; // control units between frames
 
 // The run a view file shows (its "run" object).
@@ -204,8 +209,113 @@ template <class Vector>
     return "unknown";
 }
 
-// The shape's fields without its pose.
-[[nodiscard]] inline nlohmann::json shape(const collision::primitive& p) {
+// A mesh as the view file holds it: the vertices rounded to 1e-6 m (the writer's rounding, as
+// integers of micrometres), exact duplicates merged (an STL file or an unwelded OBJ repeats a
+// corner in every triangle that has it), the triangles re-indexed onto them; a triangle with two
+// corners merged into one vertex (smaller than the rounding) is dropped, and so is a vertex no
+// triangle kept uses. Vertices are numbered in the order the kept triangles first use them.
+struct welded_mesh {
+    std::vector<std::array<std::int64_t, 3>> vertices; // micrometres
+    std::vector<std::array<std::uint32_t, 3>> triangles;
+    friend bool operator==(const welded_mesh&, const welded_mesh&) = default;
+};
+
+[[nodiscard]] inline std::array<std::int64_t, 3> micrometres(const Eigen::Vector3d& p) {
+    // |p| is within the geometry bound (collision/geometry_bounds.hpp): far inside int64 range.
+    return {std::llround(p.x() * 1e6), std::llround(p.y() * 1e6), std::llround(p.z() * 1e6)};
+}
+
+struct vertex_hash {
+    std::size_t operator()(const std::array<std::int64_t, 3>& k) const noexcept {
+        std::uint64_t h = 0xcbf29ce484222325ull;
+        for (const auto x : k)
+            h = (h ^ static_cast<std::uint64_t>(x)) * 0x100000001b3ull;
+        return static_cast<std::size_t>(h ^ (h >> 29));
+    }
+};
+
+[[nodiscard]] inline welded_mesh weld(const collision::triangle_mesh& m) {
+    welded_mesh w;
+    std::unordered_map<std::array<std::int64_t, 3>, std::uint32_t, vertex_hash> index;
+    index.reserve(m.triangles.size());
+    for (const auto& t : m.triangles) {
+        const std::array<std::array<std::int64_t, 3>, 3> k{micrometres(m.vertices[t[0]]),
+                                                           micrometres(m.vertices[t[1]]),
+                                                           micrometres(m.vertices[t[2]])};
+        if (k[0] == k[1] || k[1] == k[2] || k[0] == k[2]) continue; // degenerate after rounding
+        std::array<std::uint32_t, 3> out{};
+        for (int c = 0; c < 3; ++c) {
+            const auto [it, added] =
+                index.try_emplace(k[c], static_cast<std::uint32_t>(w.vertices.size()));
+            if (added) w.vertices.push_back(k[c]);
+            out[c] = it->second;
+        }
+        w.triangles.push_back(out);
+    }
+    return w;
+}
+
+// The file's `meshes`: each distinct mesh once. A mesh object met again (two shapes of one
+// triangle_mesh: the URDF reader shares one per file and scale) is found by its address; another
+// object with the same welded geometry (the same file read twice) by content.
+class mesh_table {
+public:
+    // The index in `meshes` of m's geometry, added if new.
+    [[nodiscard]] std::size_t index_of(const collision::triangle_mesh& m) {
+        if (const auto it = by_object_.find(&m); it != by_object_.end()) return it->second;
+        welded_mesh w = weld(m);
+        const std::size_t h = content_hash(w);
+        std::size_t i = entries_.size();
+        const auto [lo, hi] = by_content_.equal_range(h);
+        for (auto it = lo; it != hi; ++it)
+            if (entries_[it->second] == w) {
+                i = it->second;
+                break;
+            }
+        if (i == entries_.size()) {
+            entries_.push_back(std::move(w));
+            by_content_.emplace(h, i);
+        }
+        by_object_.emplace(&m, i);
+        return i;
+    }
+
+    [[nodiscard]] const std::vector<welded_mesh>& entries() const noexcept { return entries_; }
+
+    // [{"vertices": [x0, y0, z0, x1, ...] (m), "triangles": [i0, j0, k0, i1, ...]}, ...]
+    [[nodiscard]] nlohmann::json to_json() const {
+        nlohmann::json a = nlohmann::json::array();
+        for (const auto& w : entries_) {
+            nlohmann::json v = nlohmann::json::array(), t = nlohmann::json::array();
+            for (const auto& p : w.vertices)
+                for (const auto x : p)
+                    v.push_back(static_cast<double>(x) / 1e6); // == rounded(x, 1e6)
+            for (const auto& tri : w.triangles)
+                for (const auto k : tri)
+                    t.push_back(k);
+            a.push_back({{"vertices", std::move(v)}, {"triangles", std::move(t)}});
+        }
+        return a;
+    }
+
+private:
+    [[nodiscard]] static std::size_t content_hash(const welded_mesh& w) {
+        std::size_t h = vertex_hash{}({static_cast<std::int64_t>(w.vertices.size()),
+                                       static_cast<std::int64_t>(w.triangles.size()), 0});
+        for (const auto& p : w.vertices)
+            h = h * 31 + vertex_hash{}(p);
+        for (const auto& t : w.triangles)
+            h = h * 31 + vertex_hash{}({t[0], t[1], t[2]});
+        return h;
+    }
+
+    std::unordered_map<const collision::triangle_mesh*, std::size_t> by_object_;
+    std::unordered_multimap<std::size_t, std::size_t> by_content_;
+    std::vector<welded_mesh> entries_;
+};
+
+// The shape's fields without its pose; a mesh's geometry goes to `meshes`, the shape names it.
+[[nodiscard]] inline nlohmann::json shape(const collision::primitive& p, mesh_table& meshes) {
     nlohmann::json j;
     j["name"] = std::string(p.name);
     j["shape"] = shape_name(p.kind);
@@ -221,16 +331,9 @@ template <class Vector>
     case collision::shape_kind::sphere:
         j["radius"] = rounded(p.size.x(), 1e6);
         break;
-    case collision::shape_kind::mesh: { // the triangles themselves: the viewer draws them
-        nlohmann::json v = nlohmann::json::array(), t = nlohmann::json::array();
-        for (const auto& x : p.mesh->vertices)
-            v.push_back(position(x));
-        for (const auto& x : p.mesh->triangles)
-            t.push_back({x[0], x[1], x[2]});
-        j["vertices"] = std::move(v);
-        j["triangles"] = std::move(t);
+    case collision::shape_kind::mesh:
+        j["mesh"] = meshes.index_of(*p.mesh);
         break;
-    }
     }
     return j;
 }
@@ -301,9 +404,10 @@ robot_view_json(const Robot& model, const view_robot_info& info,
                   {"pose", "[x, y, z, qx, qy, qz, qw]"},
                   {"controls", info.configuration_unit}};
 
+    mesh_table meshes;
     nlohmann::json robot = nlohmann::json::array();
     for (const auto& s : shapes) {
-        auto o = shape(s.shape);
+        auto o = shape(s.shape, meshes);
         o["link"] = s.link;
         o["group"] = link_group(model, s.link);
         robot.push_back(std::move(o));
@@ -312,11 +416,12 @@ robot_view_json(const Robot& model, const view_robot_info& info,
 
     nlohmann::json scene = nlohmann::json::array();
     for (const auto& p : scene_shapes) {
-        auto o = shape(p);
+        auto o = shape(p, meshes);
         o["pose"] = pose(p.pose);
         scene.push_back(std::move(o));
     }
     j["scene"] = {{"shapes", std::move(scene)}};
+    j["meshes"] = meshes.to_json();
 
     const std::vector<Q> shown = path.empty() ? std::vector<Q>{init} : path;
     const auto ip = interpolate(shown, step);
