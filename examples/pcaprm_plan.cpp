@@ -40,7 +40,6 @@
 namespace {
 
 using path_type = std::vector<Eigen::VectorXd>;
-constexpr std::uint64_t max_smooth_tries = 1'000'000;
 
 nlohmann::json numbers(const Eigen::VectorXd& v) {
     nlohmann::json a = nlohmann::json::array();
@@ -51,10 +50,14 @@ nlohmann::json numbers(const Eigen::VectorXd& v) {
 
 nlohmann::json path_json(const pcaprm::apps::robot_task& t, const path_type& path,
                          const std::string& sampler, std::uint64_t seed,
-                         const pcaprm::path_verification& v, pcaprm::path_check mode) {
+                         const pcaprm::path_verification& v, pcaprm::path_check mode,
+                         double raw_length) {
     nlohmann::json j;
     j["task"] = t.name;
-    j["certified"] = v.certified; // every segment proved free (collision/certified_motion.hpp)
+    j["path_length"] =
+        pcaprm::path_length(pcaprm::apps::robot_space(*t.robot), path); // after --smooth
+    j["path_length_raw"] = raw_length; // the planner's path, before --smooth
+    j["certified"] = v.certified;      // every segment proved free (collision/certified_motion.hpp)
     j["verification"] = pcaprm::to_string(mode);
     j["robot"] = t.robot->name();
     j["sampler"] = sampler;
@@ -83,7 +86,7 @@ int main(int argc, char** argv) {
                  "adaptive PCA-based sampling of Rosell et al. 2013, or a baseline)."};
     std::string scene_path, sampler_name = "pca", out_file, viewer_file, verify_file;
     std::uint64_t seed = 1;
-    std::uint64_t smooth = 0;
+    std::uint64_t smooth = default_smooth_tries;
     double viewer_step = default_view_step;
     std::vector<std::string> settings; // --set and the shortcut flags (--regions, ...), in order
     app.add_option("--scene", scene_path, "The scene and query file (docs/scene-format.md)");
@@ -95,7 +98,7 @@ int main(int argc, char** argv) {
         ->check(count_in(0))
         ->capture_default_str();
     add_setting_flags<robot_plan_options>(app, settings);
-    app.add_option("--smooth", smooth, "Random shortcutting tries (0: none)")
+    app.add_option("--smooth", smooth, "Random shortcutting tries of the returned path (0: none)")
         ->check(count_in(0, max_smooth_tries))
         ->capture_default_str();
     app.add_option("--out", out_file,
@@ -127,7 +130,11 @@ int main(int argc, char** argv) {
         std::cout << "robot " << task.robot->name() << ": " << task.robot->dimension()
                   << " joints, tip " << task.robot->tip_name() << ", "
                   << task.robot->collision_bodies().size() << " collision bodies, "
-                  << task.robot->self_collision_pairs().size() << " self pairs\n";
+                  << task.robot->self_collision_pairs().size() << " self pairs";
+        if (!task.allowed_self_pairs.empty() || !task.allowed_obstacles.empty())
+            std::cout << " (the scene allows " << task.allowed_self_pairs.size() << " link pairs, "
+                      << task.allowed_obstacles.size() << " link-obstacle pairs)";
+        std::cout << "\n";
         if (!task.robot->self_collision_notes().empty())
             std::cout << task.robot->self_collision_notes() << "\n";
         for (const auto& w : task.warnings) // MoveIt's conventions (apps/robot_scene.hpp)
@@ -188,6 +195,12 @@ int main(int argc, char** argv) {
         if (app.count("--out") > 0) outputs.push_back({"--out", out_file});
         if (app.count("--viewer-out") > 0) outputs.push_back({"--viewer-out", viewer_file});
         if (scene.urdf->srdf) inputs.push_back({"--scene /robot/srdf", *scene.urdf->srdf});
+        // Every file the scene pulls in: the robot's meshes (as the URDF resolved them) and its
+        // package folders count as inputs too.
+        for (const auto& m : task.robot->mesh_files())
+            inputs.push_back({"--scene /robot mesh", m});
+        for (const auto& p : scene.urdf->package_path)
+            inputs.push_back({"--scene /robot/package_path", p});
         for (const auto& o : task.obstacles)
             if (o.mesh) {
                 const std::filesystem::path m(o.mesh->file);
@@ -275,9 +288,10 @@ int main(int argc, char** argv) {
         }
         if (v.valid && !out_file.empty()) {
             try {
-                write_file_atomically(
-                    out_file,
-                    path_json(task, path, sampler_name, seed, v, opt.verification).dump(1) + "\n");
+                write_file_atomically(out_file, path_json(task, path, sampler_name, seed, v,
+                                                          opt.verification, raw_length)
+                                                        .dump(1) +
+                                                    "\n");
             } catch (const std::exception& e) {
                 std::cerr << "error: " << e.what() << "\n";
                 return 2;

@@ -43,9 +43,6 @@ using pcaprm::robots::tx90_sah;
 using configuration = tx90_sah::configuration;
 using path_type = std::vector<configuration>;
 
-// Each try costs up to one motion check: above this, --smooth is a typo, not a request.
-constexpr std::uint64_t max_smooth_tries = 1'000'000;
-
 nlohmann::json vec_json(const auto& v, double scale = 1.0) {
     nlohmann::json a = nlohmann::json::array();
     for (Eigen::Index i = 0; i < v.size(); ++i)
@@ -55,7 +52,7 @@ nlohmann::json vec_json(const auto& v, double scale = 1.0) {
 
 nlohmann::json path_json(const pcaprm::tasks::task& t, const path_type& path,
                          const std::string& sampler, std::uint64_t seed, const char* level,
-                         bool certified, pcaprm::path_check mode) {
+                         bool certified, pcaprm::path_check mode, double raw_length) {
     constexpr double rad2deg = 180.0 / 3.14159265358979323846;
     const tx90_sah model = pcaprm::apps::make_tx90_sah(t);
     nlohmann::json j;
@@ -65,6 +62,8 @@ nlohmann::json path_json(const pcaprm::tasks::task& t, const path_type& path,
     j["sampler"] = sampler;
     j["seed"] = seed;
     j["self_collision"] = level;
+    j["path_length"] = pcaprm::apps::path_length(path); // control space, after --smooth
+    j["path_length_raw"] = raw_length;                  // the planner's path, before it
     j["units"] = {{"controls", "[0,1]"}, {"joints", "deg"}, {"flange", "m"}, {"scene", "m, rad"}};
     j["base"] = {{"position", vec_json(t.base.position)}, {"yaw", t.base.yaw}};
     nlohmann::json obs = nlohmann::json::array();
@@ -104,7 +103,7 @@ int main(int argc, char** argv) {
     std::string task_name = "t-object", sampler_name = "pca", level_name = "full", out_file,
                 profile_name = "strict", scene_path;
     std::uint64_t seed = 1;
-    int smooth = 0;
+    std::uint64_t smooth = pcaprm::apps::default_smooth_tries;
     std::string verify_file;
     std::vector<std::string> settings; // --set and the named planner flags, in order
     const auto names = [](const auto& list) {
@@ -136,7 +135,7 @@ int main(int argc, char** argv) {
     app.add_option("--self-collision", level_name, "Self-collision pairs tested while planning")
         ->check(CLI::IsMember({"full", "arm_only", "none"}))
         ->capture_default_str();
-    app.add_option("--smooth", smooth, "Random shortcutting tries (0: none)")
+    app.add_option("--smooth", smooth, "Random shortcutting tries of the returned path (0: none)")
         ->check(count_in(0, max_smooth_tries))
         ->capture_default_str();
     app.add_option("--out", out_file,
@@ -274,8 +273,10 @@ int main(int argc, char** argv) {
                 opt.metric == edge_metric::controls ? std::min(opt.prm.resolution, 0.005) : 0.005;
             const std::size_t applied = pcaprm::apps::shortcut(
                 path, task, opt.level, step, static_cast<std::size_t>(smooth), rng);
-            std::printf("smoothing: %d tries, %zu shortcuts, %zu waypoints, length %.4f -> %.4f\n",
-                        smooth, applied, path.size(), raw, path_length(path));
+            std::printf(
+                "smoothing: %llu tries, %zu shortcuts, %zu waypoints, length %.4f -> %.4f\n",
+                static_cast<unsigned long long>(smooth), applied, path.size(), raw,
+                path_length(path));
         }
         // The check of the returned path, whatever the profile and flags: full self-collision,
         // every waypoint, every segment certified (or sampled at strict_verification_resolution
@@ -314,7 +315,7 @@ int main(int argc, char** argv) {
             try {
                 pcaprm::apps::write_file_atomically(
                     out_file, path_json(task, path, sampler_name, seed, to_string(opt.level),
-                                        v.certified, opt.verification)
+                                        v.certified, opt.verification, raw_length)
                                       .dump(1) +
                                   "\n");
             } catch (const std::exception& e) {

@@ -55,8 +55,15 @@ endif()
 
 # Robots from URDF + SRDF (the planar arm of tests/data/urdf, the shipped Panda), checked with FCL.
 if(TARGET pcaprm::urdf AND PCAPRM_WITH_FCL)
-  pcaprm_add_test(test_urdf SOURCES test_urdf.cpp test_certified_urdf.cpp test_covering_spheres.cpp test_sphere_batch.cpp LIBS pcaprm::urdf pcaprm::fcl)
+  set(_urdf_sources test_urdf.cpp test_certified_urdf.cpp test_covering_spheres.cpp test_sphere_batch.cpp)
+  set(_urdf_libs pcaprm::urdf pcaprm::fcl)
+  if(TARGET pcaprm::apps) # + URDF robots' scene files (allowed collisions, the writer)
+    list(APPEND _urdf_sources test_robot_scene.cpp)
+    list(APPEND _urdf_libs pcaprm::apps)
+  endif()
+  pcaprm_add_test(test_urdf SOURCES ${_urdf_sources} LIBS ${_urdf_libs})
   target_compile_definitions(test_urdf PRIVATE PCAPRM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  pcaprm_use_apps_compiled(test_urdf URDF)
 endif()
 
 if(TARGET pcaprm::ompl)

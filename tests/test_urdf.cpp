@@ -637,10 +637,27 @@ TEST_CASE("urdf error u2: malformed XML, with tinyxml2's line") {
     CHECK(has(load_error("meshes/wedge.obj"), "wedge.obj:1: malformed XML"));
 }
 
-TEST_CASE("urdf error u3: well-formed XML that urdfdom refuses") {
-    CHECK(has(load_error("bad/urdfdom_rejects.urdf"),
-              "urdfdom_rejects.urdf: urdfdom cannot read the URDF: malformed XML or URDF "
-              "structure"));
+TEST_CASE("urdf error u3: well-formed XML that urdfdom refuses, with urdfdom's reason in the "
+          "message and nothing on stderr") {
+    // stderr into a file while loading: urdfdom's console lines come through the loader only.
+    const auto captured = std::filesystem::temp_directory_path() / "pcaprm_u3_stderr.txt";
+    std::fflush(stderr);
+    const int saved = ::dup(2);
+    REQUIRE(saved >= 0);
+    FILE* f = std::fopen(captured.c_str(), "w");
+    REQUIRE(f);
+    ::dup2(::fileno(f), 2);
+    const auto e = load_error("bad/urdfdom_rejects.urdf");
+    std::fflush(stderr);
+    ::dup2(saved, 2);
+    ::close(saved);
+    std::fclose(f);
+    CAPTURE(e);
+    CHECK(has(e, "urdfdom_rejects.urdf: urdfdom cannot read the URDF: malformed XML or URDF "
+                 "structure (urdfdom: "));
+    CHECK(has(e, "1 2")); // urdfdom's reason names the bad vector
+    CHECK(std::filesystem::file_size(captured) == 0);
+    std::filesystem::remove(captured);
 }
 
 TEST_CASE("urdf error u4: unknown joint type; floating and planar refused by name") {

@@ -80,6 +80,10 @@ pcaprm_rel(out_is_the_scene pcaprm_plan
 pcaprm_rel(out_is_the_srdf pcaprm_plan
   "cp ${_src}/data/robots/panda/panda.srdf . && sed -e 's|\\.\\./robots/panda/panda.srdf|'\"$D\"'/panda.srdf|' -e 's|\\.\\./robots|${_src}/data/robots|' ${_scene} > scene.json && sum1=$(cksum < panda.srdf) && timeout 60 $P --scene scene.json --viewer-out panda.srdf 2>&1; echo \"exit=$?\"; test \"$sum1\" = \"$(cksum < panda.srdf)\" && echo srdf-intact"
   "--viewer-out panda.srdf names the input --scene /robot/srdf [^ ]*panda.srdf [^\n]*refusing to overwrite it\nexit=2\nsrdf-intact")
+# A robot mesh the URDF pulls in is an input too (on a copy of the robot's folder).
+pcaprm_rel(out_is_a_robot_mesh pcaprm_plan
+  "mkdir robots && cp -r ${_src}/data/robots/panda robots/ && mkdir examples && cp ${_scene} examples/scene.json && sum1=$(cksum < robots/panda/meshes/collision/link5.obj) && timeout 60 $P --scene examples/scene.json --out robots/panda/meshes/collision/link5.obj 2>&1; echo \"exit=$?\"; test \"$sum1\" = \"$(cksum < robots/panda/meshes/collision/link5.obj)\" && echo mesh-intact"
+  "--out robots/panda/meshes/collision/link5.obj names the input --scene /robot mesh [^ ]*link5.obj [^\n]*refusing to overwrite it\nexit=2\nmesh-intact")
 pcaprm_rel(out_empty_name pcaprm_plan
   "${_run} --out '' 2>&1; echo \"exit=$?\""
   "error: pcaprm: invalid parameter: --out '': the output file name is empty\nexit=2")

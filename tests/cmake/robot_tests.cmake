@@ -33,6 +33,20 @@ add_test(NAME urdf_joint_near_limit_clamped
 set_tests_properties(urdf_joint_near_limit_clamped PROPERTIES
   PASS_REGULAR_EXPRESSION "pcaprm: warning: [^ ]*planar-arm-near-limit.json: /query/init/positions/0: 3.14165 is outside the limits of joint1 \\[-3.14159, 3.14159\\] by at most 0.0001: clamped onto 3.14159.*\"solved\":true")
 
+# The scene's allowed collisions (MoveIt's allowed collision matrix): the start above touches
+# hanging-block; allowed against every link, the problem plans.
+add_test(NAME urdf_allowed_collisions_plan
+         COMMAND pcaprm_plan --scene ${_src}/tests/data/scenes/planar-arm-allowed.json --seed 1)
+set_tests_properties(urdf_allowed_collisions_plan PROPERTIES
+  PASS_REGULAR_EXPRESSION "the scene allows 0 link pairs, 3 link-obstacle pairs.*\"solved\":true.*\"verified\":true")
+
+# Paths are shortcut by default (apps::default_smooth_tries), and the path file records both
+# lengths; --smooth 0 returns the planner's path.
+add_test(NAME urdf_path_shortcut_by_default
+         COMMAND sh -c "\"$0\" --scene '${_src}/data/examples/panda-bookshelf.json' --seed 1 --out '${CMAKE_BINARY_DIR}/shortcut-default-path.json' | tail -1 > '${CMAKE_BINARY_DIR}/shortcut-default.log' && \"$0\" --scene '${_src}/data/examples/panda-bookshelf.json' --seed 1 --smooth 0 | tail -1 >> '${CMAKE_BINARY_DIR}/shortcut-default.log' && python3 '${_src}/tests/cmake/check_shortcut_default.py' '${CMAKE_BINARY_DIR}/shortcut-default.log' '${CMAKE_BINARY_DIR}/shortcut-default-path.json'"
+                 ${_plan})
+set_tests_properties(urdf_path_shortcut_by_default PROPERTIES PASS_REGULAR_EXPRESSION "shortcut-ok")
+
 # The Panda (data/robots/panda) in two MotionBenchMaker problems: planned, verified, written.
 # The viewer files go to viewer-data/ for the browser test (viewer_browser, cli_tests.cmake).
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/viewer-data)
@@ -62,7 +76,8 @@ foreach(case
     "urdf_positions_count|/query/init/positions: expected an array of 3 joint values \\(joint1 ... joint3\\), got 2"
     "urdf_query_form_unknown|/query/goal/pose: unknown form 'pose'"
     "urdf_tip_unreachable|/query/goal/tip: no IK solution for the tip 'link3' within the joint limits"
-    "urdf_start_in_collision|/query/init: in collision: robot body 'link[23]' with obstacle 'hanging-block'")
+    "urdf_start_in_collision|/query/init: in collision: robot body 'link[23]' with obstacle 'hanging-block'"
+    "urdf_allowed_unknown_body|/robot/allowed_collisions/0/1: 'no-such-block' is neither a link of the robot 'planar_arm' nor an obstacle of the scene")
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 name)
   list(GET parts 1 regex)

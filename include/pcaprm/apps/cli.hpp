@@ -16,6 +16,15 @@
 
 namespace pcaprm::apps {
 
+// --smooth's default, in both planning programs: a returned path is shortcut by default (as
+// MoveIt simplifies its solutions), 100 random tries; --smooth 0 returns the planner's path.
+// Measured on the 21 shipped MotionBenchMaker problems (data/mbm/panda), seed 1: path length
+// median 7.90 -> 5.19 rad, the longest 17.83 -> 7.39 (docs/robots.md). Each try costs at most one
+// motion check.
+inline constexpr std::uint64_t default_smooth_tries = 100;
+// Above this, --smooth is a typo, not a request.
+inline constexpr std::uint64_t max_smooth_tries = 1'000'000;
+
 // Parses a decimal count in [lo, hi]; returns an error message, or "" if valid.
 [[nodiscard]] inline std::string check_count(const std::string& s, std::uint64_t lo,
                                              std::uint64_t hi) {

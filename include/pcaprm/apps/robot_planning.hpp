@@ -90,12 +90,14 @@ struct robot_plan_options {
 
 using robot_checker = collision::fcl_checker<robots::urdf_robot>;
 
-// The FCL checker of the task's robot in its scene (every self pair of the robot), with the
-// given narrow phase (verify_robot_path's: FCL's).
+// The FCL checker of the task's robot in its scene (every self pair of the robot but the
+// scene's allowed pairs, every link against every obstacle but the allowed ones), with the given
+// narrow phase (verify_robot_path's: FCL's).
 [[nodiscard]] inline robot_checker
 make_robot_task_checker(const robot_task& t,
                         collision::narrow_phase narrow = collision::narrow_phase::analytic) {
-    auto c = collision::make_robot_checker(*t.robot, tasks::scene_primitives(t.obstacles));
+    auto c = collision::make_robot_checker(*t.robot, tasks::scene_primitives(t.obstacles),
+                                           checked_self_pairs(t), t.allowed_obstacles);
     c.set_narrow_phase(narrow);
     return c;
 }

@@ -12,6 +12,10 @@
 // value -3.14159265 against a limit written -3.14159; MoveIt itself fixes a start state up to
 // 0.05 rad out of bounds, FixStartStateBounds' start_state_max_bounds_error).
 //
+// "allowed_collisions" pairs: each name a link of the robot or an obstacle of the scene (a name
+// that is neither, or both, and two obstacles are refused by pointer); a link pair the robot does
+// not check anyway changes nothing.
+//
 // The query's forms, init and goal alike:
 //   {"positions": [x1, ..., xn]}        the group's coordinates in order (rad, m)
 //   {"joints": {"name": x, ...}}        every coordinate by joint name
@@ -24,6 +28,7 @@
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -31,10 +36,12 @@
 #include <random>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "pcaprm/apps/impl/config.hpp"
 #include "pcaprm/apps/scene_file.hpp"
+#include "pcaprm/collision/shapes.hpp"
 #include "pcaprm/error.hpp"
 #include "pcaprm/tasks/task.hpp"
 #include "pcaprm/urdf/tip_ik.hpp"
@@ -49,10 +56,25 @@ struct robot_task {
     std::shared_ptr<const robots::urdf_robot> robot;
     std::vector<tasks::obstacle> obstacles;
     Eigen::VectorXd init, goal;
+    // The scene's "allowed_collisions": the robot's self pairs not tested, and the (link,
+    // obstacle index) pairs not tested (checked_self_pairs, make_robot_task_checker).
+    std::vector<collision::link_pair> allowed_self_pairs;
+    std::vector<collision::obstacle_exclusion> allowed_obstacles;
     // One line each, for the program to print: the robot's (robots::urdf_robot::warnings) and
     // the query's (a joint value within robots::joint_limit_tolerance outside a limit, clamped).
     std::vector<std::string> warnings;
 };
+
+// The self pairs the task's checker tests: the robot's, in its order, but the allowed ones.
+[[nodiscard]] inline std::vector<collision::link_pair> checked_self_pairs(const robot_task& t) {
+    std::set<std::pair<std::size_t, std::size_t>> allowed;
+    for (const auto& a : t.allowed_self_pairs)
+        allowed.insert(std::minmax(a.a, a.b));
+    std::vector<collision::link_pair> out;
+    for (const auto& p : t.robot->self_collision_pairs())
+        if (!allowed.count(std::minmax(p.a, p.b))) out.push_back(p);
+    return out;
+}
 
 // The robot options of a scene file whose robot is a URDF robot.
 [[nodiscard]] PCAPRM_APPS_INLINE robots::urdf_robot_options robot_options(const scene_file& s);

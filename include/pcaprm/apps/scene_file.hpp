@@ -6,6 +6,7 @@
 //   pcaprm: invalid parameter: shelf.json: /obstacles/3/size/1: must be a finite number > 0
 //
 // Needs nlohmann-json (not part of pcaprm::core). Definitions: impl/scene_file.ipp.
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <filesystem>
@@ -50,16 +51,24 @@ struct urdf_robot_description {
     std::vector<std::pair<std::string, double>> fixed; // joints outside the group
     Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
     std::vector<std::filesystem::path> package_path;
+    // "allowed_collisions": pairs of names never tested against each other (MoveIt's allowed
+    // collision matrix): a link with a link (that self pair dropped) or a link with an obstacle
+    // of the scene. Resolved against the robot once it is loaded (apps/robot_scene.hpp).
+    std::vector<std::array<std::string, 2>> allowed;
+    // The "robot" object as written: the writer (to_scene_json) gives it back field by field,
+    // so that write -> read -> write is the same text.
+    nlohmann::json written;
     // The query as written: its form depends on the robot's joints, so it is read once the
     // robot is loaded (apps/robot_scene.hpp), with these pointers in its messages.
     nlohmann::json init, goal;
 };
 
 struct scene_file {
-    std::string file; // as given to load_scene ("" for parse_scene without a file)
+    std::string file; // as given to load_scene or parse_scene (its messages name it)
     // The TX90 + SAH task ("model": "tx90-sah"); for a URDF robot, its name and obstacles only.
     tasks::task task;
     std::optional<urdf_robot_description> urdf; // "robot": {"urdf": ...}
+    bool has_reference = false;                 // the file has a "reference" section
     std::optional<std::string> profile;
     std::vector<std::string> settings; // "key=value"
     tuned_profiles profiles;           // planner.profiles.<name>.{settings, pca, baseline}
@@ -88,7 +97,9 @@ struct scene_file {
 // profile, profiles (settings, pca, baseline rows of each), settings.
 [[nodiscard]] PCAPRM_APPS_INLINE nlohmann::ordered_json planner_json(const scene_file& s);
 
-// A scene as a scene file: to_scene_json(task) with its planner section before "reference".
+// A scene as a scene file: to_scene_json(task) with its planner section before "reference";
+// a URDF robot's scene with its "robot" object and query as written (fields in the documented
+// order) and "reference" only when it has one. Write -> read -> write is the same text.
 [[nodiscard]] PCAPRM_APPS_INLINE nlohmann::ordered_json to_scene_json(const scene_file& s);
 
 // The text of a scene file: one line per top-level field, per obstacle, per configuration and

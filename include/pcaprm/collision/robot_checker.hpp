@@ -12,10 +12,13 @@
 
 namespace pcaprm::collision {
 
+// `allowed`: (link, scene primitive index) pairs not tested either (a scene's allowed
+// collisions).
 template <robots::robot R>
 [[nodiscard]] fcl_checker<R> make_robot_checker(const R& r, std::vector<primitive> scene,
-                                                const std::vector<link_pair>& self_pairs) {
-    std::vector<obstacle_exclusion> ex;
+                                                const std::vector<link_pair>& self_pairs,
+                                                std::vector<obstacle_exclusion> allowed = {}) {
+    std::vector<obstacle_exclusion> ex = std::move(allowed);
     for (auto& f : r.fixed_bodies()) {
         for (const std::size_t link : f.excluded_links)
             ex.push_back({link, scene.size()});

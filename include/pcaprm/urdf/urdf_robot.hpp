@@ -40,6 +40,7 @@
 //    Mesh file names: see resolve_mesh_candidates. <visual> is ignored.
 //  * FK (link_frames, tip_pose) allocates nothing once the frames vector has link_count() entries:
 //    the joints are flat arrays in link order.
+#include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <tinyxml2.h>
@@ -249,8 +250,14 @@ public:
     [[nodiscard]] const std::string& self_collision_notes() const noexcept { return notes_; }
     // One line each for a program to print as warnings: SRDF <disable_collisions> entries naming
     // links the URDF lacks (skipped, as MoveIt skips them), <group_state> values clamped onto a
-    // limit they missed by at most joint_limit_tolerance.
+    // limit they missed by at most joint_limit_tolerance, and urdfdom's console lines ("FILE:
+    // urdfdom: ..."; they never reach stderr directly).
     [[nodiscard]] const std::vector<std::string>& warnings() const noexcept { return warnings_; }
+    // The collision mesh files the robot was read from, as the URDF's names resolved (each once):
+    // inputs, which no output may overwrite.
+    [[nodiscard]] const std::vector<std::filesystem::path>& mesh_files() const noexcept {
+        return mesh_files_;
+    }
 
     // --- the tip -------------------------------------------------------------------------------
     [[nodiscard]] std::size_t tip_link() const noexcept { return tip_; }
@@ -363,6 +370,7 @@ private:
     std::vector<collision::link_pair> self_pairs_;
     std::string notes_;
     std::vector<std::string> warnings_;
+    std::vector<std::filesystem::path> mesh_files_;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -412,6 +420,30 @@ resolve_mesh_candidates(const std::string& filename, const std::filesystem::path
 // Loading
 
 namespace urdf_detail {
+
+// While alive, urdfdom's console_bridge lines (warnings and errors: console_bridge's default
+// level) go into `lines` instead of stderr, so that a program shows them as its own lines
+// (urdf_robot::warnings, or the error of a URDF urdfdom refuses). console_bridge's handler is
+// process-wide: load robots from one thread at a time.
+class console_capture final : public console_bridge::OutputHandler {
+public:
+    explicit console_capture(std::vector<std::string>& lines) : lines_(lines) {
+        console_bridge::useOutputHandler(this);
+    }
+    ~console_capture() override { console_bridge::restorePreviousOutputHandler(); }
+    console_capture(const console_capture&) = delete;
+    console_capture& operator=(const console_capture&) = delete;
+
+    void log(const std::string& text, console_bridge::LogLevel, const char*, int) override {
+        std::string t = text;
+        while (!t.empty() && (t.back() == '\n' || t.back() == ' '))
+            t.pop_back();
+        if (!t.empty()) lines_.push_back(std::move(t));
+    }
+
+private:
+    std::vector<std::string>& lines_;
+};
 
 struct xml_link {
     std::string name;
@@ -643,16 +675,27 @@ inline void check_link_geometry(const std::string& file, tinyxml2::XMLElement* l
     tinyxml2::XMLPrinter printer;
     doc->Print(&printer);
     urdf::ModelInterfaceSharedPtr model;
-    try {
-        model = urdf::parseURDF(std::string(printer.CStr()));
-    } catch (const std::exception&) {
-        model.reset();
+    std::vector<std::string> said; // urdfdom's console lines, as this loader's own
+    {
+        const urdf_detail::console_capture capture(said);
+        try {
+            model = urdf::parseURDF(std::string(printer.CStr()));
+        } catch (const std::exception& e) {
+            said.push_back(e.what());
+            model.reset();
+        }
     }
-    if (!model)
-        fail(F + ": urdfdom cannot read the URDF: malformed XML or URDF structure (urdfdom's "
-                 "reason is printed on stderr)");
+    if (!model) {
+        std::string reason;
+        for (const auto& line : said)
+            reason += (reason.empty() ? "" : "; ") + line;
+        fail(F + ": urdfdom cannot read the URDF: malformed XML or URDF structure" +
+             (reason.empty() ? std::string() : " (urdfdom: " + reason + ")"));
+    }
 
     urdf_robot r;
+    for (const auto& line : said)
+        r.warnings_.push_back(F + ": urdfdom: " + line);
     r.name_ = model->getName();
     r.base_ = o.base;
     const std::size_t n = order.size();
@@ -956,6 +999,7 @@ inline void check_link_geometry(const std::string& file, tinyxml2::XMLElement* l
                                         number(scale.z());
                 auto& mesh = meshes[key];
                 if (!mesh) {
+                    r.mesh_files_.push_back(*found);
                     try {
                         mesh = std::make_shared<const collision::triangle_mesh>(
                             collision::load_mesh(*found, scale));

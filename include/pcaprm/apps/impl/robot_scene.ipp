@@ -116,6 +116,47 @@ inline void check_limits(const reader& r, const robots::urdf_robot& robot, Eigen
     r.fail(at + "/" + v.begin().key(), "unknown form '" + v.begin().key() + "'");
 }
 
+// The scene's allowed pairs against the robot's links and the scene's obstacles.
+inline void resolve_allowed(const reader& r, const urdf_robot_description& d, robot_task& t) {
+    const auto& robot = *t.robot;
+    const auto link_of = [&](const std::string& n) -> std::optional<std::size_t> {
+        const auto& names = robot.link_names();
+        for (std::size_t i = 0; i < names.size(); ++i)
+            if (names[i] == n) return i;
+        return std::nullopt;
+    };
+    const auto obstacle_of = [&](const std::string& n) -> std::optional<std::size_t> {
+        for (std::size_t k = 0; k < t.obstacles.size(); ++k)
+            if (t.obstacles[k].name == n) return k;
+        return std::nullopt;
+    };
+    for (std::size_t i = 0; i < d.allowed.size(); ++i) {
+        const std::string at = "/robot/allowed_collisions/" + std::to_string(i);
+        std::optional<std::size_t> link[2], obstacle[2];
+        for (std::size_t k = 0; k < 2; ++k) {
+            const std::string& n = d.allowed[i][k];
+            link[k] = link_of(n);
+            obstacle[k] = obstacle_of(n);
+            if (!link[k] && !obstacle[k])
+                r.fail(at + "/" + std::to_string(k),
+                       "'" + n + "' is neither a link of the robot '" + robot.name() +
+                           "' nor an obstacle of the scene");
+            if (link[k] && obstacle[k])
+                r.fail(at + "/" + std::to_string(k),
+                       "'" + n + "' names both a link of the robot and an obstacle");
+        }
+        if (obstacle[0] && obstacle[1])
+            r.fail(at, "two obstacles ('" + d.allowed[i][0] + "', '" + d.allowed[i][1] +
+                           "'): obstacles are never tested against each other");
+        if (link[0] && link[1]) {
+            t.allowed_self_pairs.push_back({*link[0], *link[1]});
+            continue;
+        }
+        const std::size_t k = link[0] ? 0 : 1;
+        t.allowed_obstacles.push_back({*link[k], *obstacle[1 - k]});
+    }
+}
+
 } // namespace robot_scene_detail
 
 [[nodiscard]] PCAPRM_APPS_INLINE robots::urdf_robot_options robot_options(const scene_file& s) {
@@ -163,6 +204,7 @@ load_robot_task(const scene_file& s, std::shared_ptr<const robots::urdf_robot> r
         t.warnings.push_back(s.file + ": /robot: " + w);
     t.init = query_value(r, *t.robot, d.init, "/query/init", nullptr, t.warnings);
     t.goal = query_value(r, *t.robot, d.goal, "/query/goal", &t.init, t.warnings);
+    resolve_allowed(r, d, t);
     return t;
 }
 

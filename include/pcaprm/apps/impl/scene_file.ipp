@@ -278,8 +278,11 @@ template <int N>
 // "robot": {"urdf", "srdf", "group" | "joints", "tip", "fixed", "base", "package_path"}.
 [[nodiscard]] inline urdf_robot_description urdf_description(const reader& r, const json& v) {
     const std::string at = "/robot";
-    r.only(v, at, {"urdf", "srdf", "group", "joints", "tip", "fixed", "base", "package_path"});
+    r.only(v, at,
+           {"urdf", "srdf", "group", "joints", "tip", "fixed", "base", "package_path",
+            "allowed_collisions"});
     urdf_robot_description d;
+    d.written = v;
     const auto file = [&](const json& x, const std::string& where) {
         const std::string name = r.text(x, where);
         if (name.empty()) r.fail(where, "must not be empty");
@@ -315,6 +318,22 @@ template <int N>
         for (std::size_t i = 0; i < pp.size(); ++i)
             d.package_path.push_back(file(pp[i], at + "/package_path/" + std::to_string(i)));
     }
+    if (v.contains("allowed_collisions")) {
+        const std::string aat = at + "/allowed_collisions";
+        const json& a = v["allowed_collisions"];
+        if (!a.is_array()) r.fail(aat, "expected an array of [name, name] pairs");
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            const std::string pat = aat + "/" + std::to_string(i);
+            if (!a[i].is_array() || a[i].size() != 2)
+                r.fail(pat, "expected a pair [name, name] (a link with a link or an obstacle)");
+            std::array<std::string, 2> pr{r.text(a[i][0], pat + "/0"), r.text(a[i][1], pat + "/1")};
+            for (int k = 0; k < 2; ++k)
+                if (pr[static_cast<std::size_t>(k)].empty())
+                    r.fail(pat + "/" + std::to_string(k), "must not be empty");
+            if (pr[0] == pr[1]) r.fail(pat, "names '" + pr[0] + "' twice");
+            d.allowed.push_back(std::move(pr));
+        }
+    }
     return d;
 }
 
@@ -328,6 +347,7 @@ template <int N>
     if (r.text(r.field(j, "", "format"), "/format") != scene_format)
         r.fail("/format", "must be \"" + std::string(scene_format) + "\"");
     scene_file s;
+    s.file = file;
     s.task.name = r.text(r.field(j, "", "name"), "/name");
     if (s.task.name.empty()) r.fail("/name", "must not be empty");
 
@@ -390,7 +410,8 @@ template <int N>
     // The paper's parameters (Table 1) for the planner's defaults; profiles override them.
     s.task.paper = tasks::paper_params;
     s.task.original_file = tasks::paper_params;
-    if (j.contains("reference")) scene_detail::reference(r, j["reference"], s.task);
+    s.has_reference = j.contains("reference");
+    if (s.has_reference) scene_detail::reference(r, j["reference"], s.task);
     return s;
 }
 
@@ -523,7 +544,9 @@ private:
     return ref;
 }
 
-[[nodiscard]] PCAPRM_APPS_INLINE nlohmann::ordered_json to_scene_json(const tasks::task& t) {
+namespace scene_detail {
+
+[[nodiscard]] inline nlohmann::ordered_json obstacles_json(const tasks::task& t) {
     using json = nlohmann::ordered_json;
     const auto vec = [](const auto& v) {
         json a = json::array();
@@ -555,6 +578,35 @@ private:
         x["pose"] = pose;
         obs.push_back(x);
     }
+    return obs;
+}
+
+// A URDF robot's scene: its "robot" object and query as written, in the documented order.
+[[nodiscard]] inline nlohmann::ordered_json urdf_scene_json(const scene_file& s) {
+    using json = nlohmann::ordered_json;
+    json robot = json::object();
+    for (const char* key : {"urdf", "srdf", "group", "joints", "tip", "fixed", "base",
+                            "package_path", "allowed_collisions"})
+        if (s.urdf->written.contains(key)) robot[key] = json(s.urdf->written[key]);
+    json j = {{"format", scene_format},
+              {"name", s.task.name},
+              {"robot", robot},
+              {"obstacles", obstacles_json(s.task)},
+              {"query", {{"init", json(s.urdf->init)}, {"goal", json(s.urdf->goal)}}}};
+    return j;
+}
+
+} // namespace scene_detail
+
+[[nodiscard]] PCAPRM_APPS_INLINE nlohmann::ordered_json to_scene_json(const tasks::task& t) {
+    using json = nlohmann::ordered_json;
+    const auto vec = [](const auto& v) {
+        json a = json::array();
+        for (Eigen::Index i = 0; i < v.size(); ++i)
+            a.push_back(v(i));
+        return a;
+    };
+    const json obs = scene_detail::obstacles_json(t);
     return {
         {"format", scene_format},
         {"name", t.name},
@@ -611,13 +663,14 @@ private:
 }
 
 [[nodiscard]] PCAPRM_APPS_INLINE nlohmann::ordered_json to_scene_json(const scene_file& s) {
-    auto j = to_scene_json(s.task);
+    auto j = s.urdf ? scene_detail::urdf_scene_json(s) : to_scene_json(s.task);
     const auto planner = planner_json(s);
-    if (planner.empty()) return j;
-    auto reference = j["reference"];
+    const bool reference = !s.urdf || s.has_reference;
+    const nlohmann::ordered_json ref =
+        reference ? reference_json(s.task) : nlohmann::ordered_json{};
     j.erase("reference");
-    j["planner"] = planner;
-    j["reference"] = reference;
+    if (!planner.empty()) j["planner"] = planner;
+    if (reference) j["reference"] = ref;
     return j;
 }
 
@@ -651,6 +704,10 @@ private:
             out += last ? "  }\n" : "  },\n";
         }
         out += " },\n";
+    }
+    if (!j.contains("reference")) {
+        out.erase(out.size() - 2, 1); // the last field's comma
+        return out + "}\n";
     }
     out += " \"reference\": " + j["reference"].dump() + "\n}\n";
     return out;

@@ -3,6 +3,9 @@
 // value throws with the file and the JSON pointer. Used by their impl/*.ipp only.
 #include <nlohmann/json.hpp>
 
+#include <cmath>
+#include <limits>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -103,8 +106,13 @@ public:
             if (!q) fail(at + "/quaternion_xyzw", "must not be zero");
             return Eigen::AngleAxisd(Eigen::Quaterniond((*q)(3), (*q)(0), (*q)(1), (*q)(2)));
         }
+        // A unit axis (within rounding: the writer's, of an angle-axis read before) is kept as
+        // written, so that write -> read -> write gives the same digits; any other is normalized.
+        const Eigen::Vector3d written = vector<3>(field(v, at, "axis"), at + "/axis");
         const auto axis =
-            collision::normalized_direction<3>(vector<3>(field(v, at, "axis"), at + "/axis"));
+            std::abs(written.norm() - 1.0) <= 8 * std::numeric_limits<double>::epsilon()
+                ? std::optional<Eigen::Vector3d>(written)
+                : collision::normalized_direction<3>(written);
         if (!axis) fail(at + "/axis", "must not be zero");
         if (v.contains("angle") == v.contains("angle_deg"))
             fail(at, "give exactly one of angle [rad] and angle_deg");
