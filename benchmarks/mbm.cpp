@@ -241,7 +241,7 @@ struct planner_spec {
     bool lean = false;    // verify_factor 1: no internal re-check of the found path
     bool sampled = false; // motion_check sampled: the found path re-sampled at 1/10 (before
                           // certified motions, every pcaprm planner did this)
-    bool spheres = true;  // the checker's sphere tier (collision/covering_spheres.hpp)
+    bool spheres = true;  // the checker's sphere tier (geometry/covering_spheres.hpp)
     bool lanes = true;    // motions in batches through the lanes tier (sphere_batch.hpp)
 };
 

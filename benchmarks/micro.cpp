@@ -246,7 +246,7 @@ std::vector<vec> near_goal(const pcaprm::tasks::task& t, double r, std::size_t n
 }
 
 // range(0): task; range(1): 0 goal, 1 uniform random in [0,1]^11, 2 near the goal (+-0.02);
-// range(2): the narrow phase, 0 FCL, 1 analytic (collision/narrow_phase.hpp; issue 18). Counter
+// range(2): the narrow phase, 0 FCL, 1 analytic (geometry/narrow_phase.hpp; issue 18). Counter
 // fcl_calls: pair tests per check that reached fcl::collide.
 void BM_CollisionCheck(benchmark::State& state) {
     const auto t = task_of(static_cast<int>(state.range(0)));
@@ -299,7 +299,7 @@ void BM_ObstacleCount(benchmark::State& state) {
         Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
         pose.linear() = Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized().matrix();
         pose.translation() = centre + spread.cwiseProduct(Eigen::Vector3d(u(rng), u(rng), u(rng)));
-        scene.push_back(pcaprm::collision::primitive::box(
+        scene.push_back(pcaprm::geometry::primitive::box(
             Eigen::Vector3d(side(rng), side(rng), side(rng)), pose));
     }
     auto checker = pcaprm::collision::make_robot_checker(pcaprm::apps::make_tx90_sah(t), scene,

@@ -2,7 +2,7 @@
 // 21 checked self pairs) in MotionBenchMaker scenes (data/examples/panda-*.json), with FCL's narrow
 // phase alone (/0) and with the analytic one (/1: a mesh's bounding box first, FCL for what
 // overlaps; the planners' default); without (/0) and with (/1) the sphere tier before FCL
-// (collision/covering_spheres.hpp, the default). Part of bench_micro (its main is in micro.cpp).
+// (geometry/covering_spheres.hpp, the default). Part of bench_micro (its main is in micro.cpp).
 //
 //   bench_micro --benchmark_filter=Panda --benchmark_repetitions=5
 //

@@ -142,11 +142,24 @@ endif()
 add_test(NAME package_add_subdirectory
          COMMAND sh -c "'${CMAKE_COMMAND}' -S '${CMAKE_CURRENT_SOURCE_DIR}/package' -B '${_pkg}/sub' -DPCAPRM_SOURCE_DIR='${PROJECT_SOURCE_DIR}' -DCMAKE_BUILD_TYPE=Release >/dev/null && '${CMAKE_COMMAND}' --build '${_pkg}/sub' --target consumer && '${_pkg}/sub/consumer'")
 
-# Layering: pcaprm::core's umbrella header, the hand-arm regions, the analytic narrow phase and the
-# covering spheres include no FCL and no OMPL
-# header (the checker and the planning setup are in pcaprm::fcl's collision/ and apps/).
+# Layering, by folder: no header includes one of a folder above its own (the folder order is in
+# tests/cmake/check_layering.py: settings, the core, geometry, robots, urdf, collision, tasks,
+# scenarios, ompl, apps); the self-test checks that an upward include and an unknown folder are
+# refused.
+add_test(NAME layering_folder_order
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_layering.py ${PROJECT_SOURCE_DIR}/include/pcaprm)
+set_tests_properties(layering_folder_order PROPERTIES PASS_REGULAR_EXPRESSION "layering-ok")
+add_test(NAME layering_folder_order_self_test
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_layering.py --self-test)
+set_tests_properties(layering_folder_order_self_test PROPERTIES PASS_REGULAR_EXPRESSION "self-test ok")
+
+# Layering, by library: pcaprm::core's umbrella header, the settings machinery, the geometry
+# (shapes, meshes, the analytic narrow phase, the covering spheres), the robots and the hand-arm
+# regions include no FCL and no OMPL header (the checkers and the planning setup are in
+# pcaprm::fcl's collision/ and apps/).
 set(_deps_cmd "")
-foreach(h pcaprm.hpp robots/robot.hpp robots/tx90_sah/regions.hpp robots/tx90_sah/model.hpp robots/tx90_sah/geometry.hpp tasks/task.hpp collision/narrow_phase.hpp collision/covering_spheres.hpp collision/sphere_batch.hpp robots/frame_lanes.hpp)
+file(GLOB _geometry_headers RELATIVE ${PROJECT_SOURCE_DIR}/include/pcaprm ${PROJECT_SOURCE_DIR}/include/pcaprm/geometry/*.hpp)
+foreach(h pcaprm.hpp settings/registry.hpp planner/settings.hpp ${_geometry_headers} robots/robot.hpp robots/tx90_sah/regions.hpp robots/tx90_sah/model.hpp robots/tx90_sah/geometry.hpp tasks/task.hpp collision/sphere_batch.hpp robots/frame_lanes.hpp)
   string(APPEND _deps_cmd "'${CMAKE_CXX_COMPILER}' -std=c++20 -M -I'${PROJECT_SOURCE_DIR}/include' -isystem '${_eigen_inc}' -x c++ '${PROJECT_SOURCE_DIR}/include/pcaprm/${h}' && ")
 endforeach()
 add_test(NAME layering_core_needs_no_fcl_or_ompl

@@ -1,7 +1,7 @@
 #pragma once
 // What the covering-sphere tests share (test_covering_spheres.cpp, test_sphere_batch.cpp): the
 // shipped Panda and the mixed-joints test arm, and a cluttered random scene around a robot's base.
-#include "pcaprm/collision/shapes.hpp"
+#include "pcaprm/geometry/shapes.hpp"
 #include "pcaprm/urdf/urdf_robot.hpp"
 
 #include <Eigen/Core>
@@ -33,9 +33,9 @@ inline pcaprm::robots::urdf_robot mixed_arm() {
 
 // 12 boxes, cylinders, capsules and spheres (size 0.1 to 1 times `size`) in a shell 0.5 to 1.2
 // times `reach` around the base, clear of the base itself.
-inline std::vector<pcaprm::collision::primitive> clutter(double reach, double size,
-                                                         std::uint64_t seed) {
-    using pcaprm::collision::primitive;
+inline std::vector<pcaprm::geometry::primitive> clutter(double reach, double size,
+                                                        std::uint64_t seed) {
+    using pcaprm::geometry::primitive;
     std::vector<primitive> scene;
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> u(-1.0, 1.0), s(0.1 * size, size);

@@ -68,14 +68,14 @@ constexpr double tip_r = 0.1;
 
 using checker_2r = collision::fcl_checker<planar_2r>;
 
-[[nodiscard]] checker_2r make_2r(const std::vector<collision::primitive>& scene,
-                                 const std::vector<collision::obstacle_exclusion>& ex = {}) {
+[[nodiscard]] checker_2r make_2r(const std::vector<geometry::primitive>& scene,
+                                 const std::vector<geometry::obstacle_exclusion>& ex = {}) {
     Eigen::Isometry3d along_x = Eigen::Isometry3d::Identity();
     along_x.translation() = Eigen::Vector3d(0.5, 0.0, 0.0);
     along_x.linear() = Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitY()).matrix();
-    std::vector<collision::link_shape> shapes{
-        {0, collision::primitive::capsule(0.05, 1.0, along_x, "capsule")},
-        {1, collision::primitive::sphere(tip_r, Eigen::Vector3d(0.6, 0.0, 0.0), "tip")},
+    std::vector<geometry::link_shape> shapes{
+        {0, geometry::primitive::capsule(0.05, 1.0, along_x, "capsule")},
+        {1, geometry::primitive::sphere(tip_r, Eigen::Vector3d(0.6, 0.0, 0.0), "tip")},
     };
     return {planar_2r{}, shapes, scene, {{0, 1}}, ex};
 }
@@ -91,30 +91,30 @@ using checker_2r = collision::fcl_checker<planar_2r>;
 
 // n random obstacles (boxes, spheres, cylinders, capsules; half-sizes in [0.01, max_half])
 // around `centre`.
-[[nodiscard]] std::vector<collision::primitive> random_obstacles(std::size_t n,
-                                                                 const Eigen::Vector3d& centre,
-                                                                 double spread, std::uint64_t seed,
-                                                                 double max_half = 0.1) {
+[[nodiscard]] std::vector<geometry::primitive> random_obstacles(std::size_t n,
+                                                                const Eigen::Vector3d& centre,
+                                                                double spread, std::uint64_t seed,
+                                                                double max_half = 0.1) {
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> s(0.01, max_half);
-    std::vector<collision::primitive> out;
+    std::vector<geometry::primitive> out;
     for (std::size_t k = 0; k < n; ++k) {
         const auto pose = random_pose(rng, centre, spread);
         std::string name = "o"; // piece by piece: GCC 12's -Wrestrict false positive
         name += std::to_string(k);
         switch (k % 4) {
         case 0:
-            out.push_back(collision::primitive::box(
+            out.push_back(geometry::primitive::box(
                 Eigen::Vector3d(2 * s(rng), 2 * s(rng), 2 * s(rng)), pose, name));
             break;
         case 1:
-            out.push_back(collision::primitive::sphere(s(rng), pose.translation(), name));
+            out.push_back(geometry::primitive::sphere(s(rng), pose.translation(), name));
             break;
         case 2:
-            out.push_back(collision::primitive::cylinder(s(rng), 2 * s(rng), pose, name));
+            out.push_back(geometry::primitive::cylinder(s(rng), 2 * s(rng), pose, name));
             break;
         default:
-            out.push_back(collision::primitive::capsule(s(rng), 2 * s(rng), pose, name));
+            out.push_back(geometry::primitive::capsule(s(rng), 2 * s(rng), pose, name));
             break;
         }
     }
@@ -245,12 +245,12 @@ TEST_CASE("broad phase: the 2R verdict equals brute force on 0, 1, 10 and 1,000 
     const Eigen::Vector3d here(0.0, 0.0, 0.0), far(50.0, 0.0, 0.0);
     struct scene_case {
         const char* name;
-        std::vector<collision::primitive> scene;
+        std::vector<geometry::primitive> scene;
         bool expect_collisions;
     };
     std::vector<scene_case> cases;
     cases.push_back({"no obstacles", {}, false});
-    cases.push_back({"1 near", {collision::primitive::sphere(0.3, {0.0, 1.2, 0.0}, "b")}, true});
+    cases.push_back({"1 near", {geometry::primitive::sphere(0.3, {0.0, 1.2, 0.0}, "b")}, true});
     cases.push_back({"10 near", random_obstacles(10, here, 1.6, 1), true});
     cases.push_back({"1000 near", random_obstacles(1000, here, 4.0, 2, 0.03), true});
     cases.push_back({"1 far", random_obstacles(1, far, 5.0, 3), false});
@@ -286,20 +286,20 @@ TEST_CASE("broad phase: obstacles exactly touching the robot give the brute-forc
     std::mt19937_64 rng(7);
     std::uniform_real_distribution<double> angle(-std::numbers::pi, std::numbers::pi),
         dir(-1.0, 1.0), tiny(-1e-6, 1e-6);
-    std::vector<collision::primitive> scene;
+    std::vector<geometry::primitive> scene;
     std::vector<Eigen::Vector2d> at;
     for (int k = 0; k < 64; ++k) {
         const Eigen::Vector2d q(angle(rng), angle(rng));
         Eigen::Vector3d u(dir(rng), dir(rng), dir(rng));
         u.normalize();
         const double r = 0.02 + 0.001 * k;
-        scene.push_back(collision::primitive::sphere(r, tip_of(q) + (tip_r + r) * u, "touching"));
+        scene.push_back(geometry::primitive::sphere(r, tip_of(q) + (tip_r + r) * u, "touching"));
         at.push_back(q);
     }
     for (const double y : {0.1, -0.1}) { // the capsule spans y in [-0.05, 0.05] at q = 0
         Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
         t.translation() = Eigen::Vector3d(0.5, y, 0.0);
-        scene.push_back(collision::primitive::box(Eigen::Vector3d(0.2, 0.1, 0.1), t, "face"));
+        scene.push_back(geometry::primitive::box(Eigen::Vector3d(0.2, 0.1, 0.1), t, "face"));
     }
     at.push_back(Eigen::Vector2d(0.0, 0.0));
     auto broad = make_2r(scene), brute = broad;
@@ -322,8 +322,8 @@ TEST_CASE("broad phase: obstacles exactly touching the robot give the brute-forc
 TEST_CASE("broad phase: one huge obstacle containing the robot collides everywhere, as brute "
           "force says; an excluded one nowhere") {
     Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-    const std::vector<collision::primitive> scene{
-        collision::primitive::box(Eigen::Vector3d::Constant(100.0), t, "huge")};
+    const std::vector<geometry::primitive> scene{
+        geometry::primitive::box(Eigen::Vector3d::Constant(100.0), t, "huge")};
     const auto v = compare_2r(make_2r(scene), 20000, 5);
     CHECK(v.disagree == 0);
     CHECK(v.colliding == v.n);

@@ -6,7 +6,7 @@
 #include "pcaprm/apps/task_files.hpp"
 #include "pcaprm/apps/tx90_sah_checker.hpp"
 #include "pcaprm/collision/certified_motion.hpp"
-#include "pcaprm/collision/clearance.hpp"
+#include "pcaprm/geometry/clearance.hpp"
 #include "pcaprm/planner/path_tools.hpp"
 #include "pcaprm/space/box_space.hpp"
 
@@ -27,8 +27,8 @@ namespace {
 
 // Points on the surface of a shape (link frame): box corners and face centres, a capsule's or
 // cylinder's end caps and rims, a sphere's poles, every mesh vertex.
-std::vector<Eigen::Vector3d> surface_points(const collision::primitive& p) {
-    using collision::shape_kind;
+std::vector<Eigen::Vector3d> surface_points(const geometry::primitive& p) {
+    using geometry::shape_kind;
     std::vector<Eigen::Vector3d> out;
     const auto& s = p.size;
     switch (p.kind) {
@@ -80,13 +80,13 @@ TEST_CASE("certified: clearance lower bounds never exceed FCL's distance; close 
     // Random placed pairs of every primitive kind; FCL's distance as the reference.
     std::mt19937_64 rng(7);
     std::uniform_real_distribution<double> u(-1.0, 1.0), sz(0.02, 0.4);
-    const collision::shape_kind kinds[] = {
-        collision::shape_kind::box, collision::shape_kind::capsule, collision::shape_kind::cylinder,
-        collision::shape_kind::sphere};
+    const geometry::shape_kind kinds[] = {geometry::shape_kind::box, geometry::shape_kind::capsule,
+                                          geometry::shape_kind::cylinder,
+                                          geometry::shape_kind::sphere};
     int apart = 0, tight = 0;
     double worst_excess = -1.0;
     for (int it = 0; it < 4000; ++it) {
-        collision::primitive a, b;
+        geometry::primitive a, b;
         for (auto* p : {&a, &b}) {
             p->kind = kinds[rng() % 4];
             p->size = Eigen::Vector3d(sz(rng), sz(rng), sz(rng));
@@ -101,9 +101,9 @@ TEST_CASE("certified: clearance lower bounds never exceed FCL's distance; close 
         fcl::DistanceRequestd req;
         fcl::DistanceResultd res;
         const double d = fcl::distance(ga.get(), a.pose, gb.get(), b.pose, req, res);
-        collision::narrow::convex ca{a.kind, &a.size, &a.pose, nullptr, 0};
-        collision::narrow::convex cb{b.kind, &b.size, &b.pose, nullptr, 0};
-        const auto lb = collision::narrow::clearance_lower_bound(ca, cb);
+        geometry::narrow::convex ca{a.kind, &a.size, &a.pose, nullptr, 0};
+        geometry::narrow::convex cb{b.kind, &b.size, &b.pose, nullptr, 0};
+        const auto lb = geometry::narrow::clearance_lower_bound(ca, cb);
         if (d <= 0.0) {
             CHECK(lb.lower <= 1e-6);
             continue;
@@ -228,8 +228,8 @@ TEST_CASE("certified error c4: a robot with no displacement bound is sampled, an
     static_assert(
         !motion_certifying<collision::fcl_checker<turning_sphere>, turning_sphere::configuration>);
     static_assert(motion_certifying<apps::tx90_sah_checker, config>);
-    const std::vector<collision::link_shape> body{
-        {0, collision::primitive::sphere(0.1, Eigen::Vector3d(1, 0, 0), "ball")}};
+    const std::vector<geometry::link_shape> body{
+        {0, geometry::primitive::sphere(0.1, Eigen::Vector3d(1, 0, 0), "ball")}};
     collision::fcl_checker<turning_sphere> checker(turning_sphere{}, body, {}, {});
     const box_space<1> space(Eigen::Matrix<double, 1, 1>(-1.0), Eigen::Matrix<double, 1, 1>(1.0));
     const std::vector<turning_sphere::configuration> path{turning_sphere::configuration(0.0),

@@ -66,15 +66,15 @@ Eigen::VectorXd random_in(const urdf_robot& r, std::mt19937_64& rng) {
 }
 
 // Every mesh vertex, box corner, sphere pole (link frame) of a body.
-std::vector<Eigen::Vector3d> body_points(const collision::primitive& p) {
+std::vector<Eigen::Vector3d> body_points(const geometry::primitive& p) {
     std::vector<Eigen::Vector3d> out;
     const auto& s = p.size;
     switch (p.kind) {
-    case collision::shape_kind::mesh:
+    case geometry::shape_kind::mesh:
         for (const auto& v : p.mesh->vertices)
             out.push_back(p.pose * v);
         break;
-    case collision::shape_kind::box:
+    case geometry::shape_kind::box:
         for (int k = 0; k < 8; ++k)
             out.push_back(p.pose * Eigen::Vector3d((k & 1 ? 0.5 : -0.5) * s.x(),
                                                    (k & 2 ? 0.5 : -0.5) * s.y(),
@@ -87,7 +87,7 @@ std::vector<Eigen::Vector3d> body_points(const collision::primitive& p) {
                 v(k) = e * s.x();
                 out.push_back(p.pose * v);
             }
-        if (p.kind != collision::shape_kind::sphere) {
+        if (p.kind != geometry::shape_kind::sphere) {
             out.push_back(p.pose * Eigen::Vector3d(0, 0, 0.5 * s.y()));
             out.push_back(p.pose * Eigen::Vector3d(0, 0, -0.5 * s.y()));
         }
@@ -159,7 +159,7 @@ TEST_CASE("certified: a 0.3 mm plate between two 0.001 rad samples: sampled miss
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     pose.linear() = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     pose.translation() = pose.linear() * Eigen::Vector3d(2.0, 0.0, 0.0);
-    const auto plate = collision::primitive::box({0.004, 0.0003, 0.004}, pose, "plate");
+    const auto plate = geometry::primitive::box({0.004, 0.0003, 0.004}, pose, "plate");
     const auto space = box_space<>(arm.lower(), arm.upper());
     const std::vector<Eigen::VectorXd> path{Eigen::VectorXd::Constant(1, 0.0),
                                             Eigen::VectorXd::Constant(1, 0.02)};
@@ -183,7 +183,7 @@ TEST_CASE("certified: a 0.3 mm plate between two 0.001 rad samples: sampled miss
     CHECK(v.detail.find("arm with plate") != std::string::npos);
     // Moved 3 mm above the fingertip's path, the plate is missed by both, and certified.
     pose.translation().z() += 0.003;
-    const auto above = collision::primitive::box({0.004, 0.0003, 0.004}, pose, "plate");
+    const auto above = geometry::primitive::box({0.004, 0.0003, 0.004}, pose, "plate");
     collision::motion_certifier clear(collision::make_robot_checker(arm, {above}));
     CHECK(clear.certify(path[0], path[1]).certified());
 }
@@ -215,17 +215,17 @@ TEST_CASE("certified: random Panda edges among boxes: certified edges are free a
     o.group = "panda_arm";
     const auto panda = robots::load_urdf_robot(o);
     // A shelf-like scene in front of the arm: a table top, a back wall and a shelf board.
-    std::vector<collision::primitive> scene;
+    std::vector<geometry::primitive> scene;
     const auto at = [](double x, double y, double z) {
         Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
         t.translation() << x, y, z;
         return t;
     };
-    scene.push_back(collision::primitive::box({0.8, 1.2, 0.04}, at(0.6, 0.0, 0.1), "table"));
-    scene.push_back(collision::primitive::box({0.04, 1.2, 0.9}, at(0.95, 0.0, 0.55), "wall"));
-    scene.push_back(collision::primitive::box({0.5, 1.2, 0.02}, at(0.7, 0.0, 0.3), "board"));
-    scene.push_back(collision::primitive::cylinder(0.03, 0.2, at(0.45, 0.1, 0.45), "can"));
-    scene.push_back(collision::primitive::sphere(0.05, {0.3, -0.2, 0.55}, "ball"));
+    scene.push_back(geometry::primitive::box({0.8, 1.2, 0.04}, at(0.6, 0.0, 0.1), "table"));
+    scene.push_back(geometry::primitive::box({0.04, 1.2, 0.9}, at(0.95, 0.0, 0.55), "wall"));
+    scene.push_back(geometry::primitive::box({0.5, 1.2, 0.02}, at(0.7, 0.0, 0.3), "board"));
+    scene.push_back(geometry::primitive::cylinder(0.03, 0.2, at(0.45, 0.1, 0.45), "can"));
+    scene.push_back(geometry::primitive::sphere(0.05, {0.3, -0.2, 0.55}, "ball"));
     auto checker = collision::make_robot_checker(panda, scene);
     collision::motion_certifier cert(collision::make_robot_checker(panda, scene));
     const auto space = box_space<>(panda.lower(), panda.upper());
@@ -296,7 +296,7 @@ TEST_CASE("certified errors: NaN motions, bad options, robots without a bound, u
     // undecided below min_step, with the pair, not certified and not a collision.
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     pose.translation() << 0.0, 0.0, 0.0005 + 0.05 + 1e-9; // the sphere's top at z = 0.0005
-    const auto lid = collision::primitive::box({6.0, 6.0, 0.1}, pose, "lid");
+    const auto lid = geometry::primitive::box({6.0, 6.0, 0.1}, pose, "lid");
     collision::certifier_options coarse;
     coarse.min_step = 1e-4;
     collision::motion_certifier graze(collision::make_robot_checker(arm, {lid}), coarse);

@@ -73,13 +73,13 @@ struct ball {
     Eigen::Isometry3d along_x = Eigen::Isometry3d::Identity();
     along_x.translation() = Eigen::Vector3d(0.5, 0.0, 0.0);
     along_x.linear() = Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitY()).matrix();
-    std::vector<collision::link_shape> shapes{
-        {0, collision::primitive::capsule(capsule_r, 1.0, along_x, "capsule")},
-        {1, collision::primitive::sphere(tip_r, Eigen::Vector3d(l1, 0.0, 0.0), "tip")},
+    std::vector<geometry::link_shape> shapes{
+        {0, geometry::primitive::capsule(capsule_r, 1.0, along_x, "capsule")},
+        {1, geometry::primitive::sphere(tip_r, Eigen::Vector3d(l1, 0.0, 0.0), "tip")},
     };
-    std::vector<collision::primitive> scene;
+    std::vector<geometry::primitive> scene;
     for (const auto& b : obstacles)
-        scene.push_back(collision::primitive::sphere(b.r, b.c, "ball"));
+        scene.push_back(geometry::primitive::sphere(b.r, b.c, "ball"));
     // Self pair: the tip can fold back onto the first link's capsule.
     return {planar_2r{}, shapes, scene, {{0, 1}}};
 }
@@ -156,7 +156,7 @@ TEST_CASE("checks() counts is_valid calls only; copies count on their own") {
 
 TEST_CASE("checker rejects bad construction input") {
     using C = collision::fcl_checker<planar_2r>;
-    const auto s = collision::primitive::sphere(0.1, Eigen::Vector3d::Zero());
+    const auto s = geometry::primitive::sphere(0.1, Eigen::Vector3d::Zero());
     // pcaprm::error like the rest of the library (it derives from std::invalid_argument).
     CHECK_THROWS_WITH_AS(C(planar_2r{}, {{2, s}}, {}, {}), doctest::Contains("link out of range"),
                          pcaprm::error);
@@ -165,7 +165,7 @@ TEST_CASE("checker rejects bad construction input") {
     CHECK_THROWS_WITH_AS(C(planar_2r{}, {{0, s}}, {s}, {}, {{0, 1}}),
                          doctest::Contains("obstacle exclusion"), pcaprm::error);
     CHECK_THROWS_WITH_AS(
-        C(planar_2r{}, {{0, collision::primitive::sphere(-1.0, {0, 0, 0})}}, {}, {}),
+        C(planar_2r{}, {{0, geometry::primitive::sphere(-1.0, {0, 0, 0})}}, {}, {}),
         doctest::Contains("negative size"), pcaprm::error);
 }
 

@@ -1,13 +1,13 @@
-// Covering spheres (collision/covering_spheres.hpp): every shipped body lies in the union of each
+// Covering spheres (geometry/covering_spheres.hpp): every shipped body lies in the union of each
 // level's spheres (mesh vertices, points on every triangle's edges and faces; random points of
 // each primitive's solid), the fine spheres under the coarse sphere that holds a point hold it
 // too; the fit's tightness is reported; the sphere tier gives the exact checker's verdicts; bad
 // input is refused by name.
 #include <doctest/doctest.h>
 
-#include "pcaprm/collision/covering_spheres.hpp"
 #include "pcaprm/collision/robot_checker.hpp"
 #include "pcaprm/error.hpp"
+#include "pcaprm/geometry/covering_spheres.hpp"
 #include "pcaprm/robots/tx90_sah/model.hpp"
 #include "pcaprm/urdf/urdf_robot.hpp"
 
@@ -24,10 +24,10 @@
 #include <vector>
 
 using namespace pcaprm;
-using collision::primitive;
-using collision::shape_kind;
-using collision::sphere;
-using collision::sphere_cover;
+using geometry::primitive;
+using geometry::shape_kind;
+using geometry::sphere;
+using geometry::sphere_cover;
 
 namespace {
 
@@ -111,15 +111,15 @@ struct body_report {
     double worst_overreach = 0.0; // leaves beyond the body's box / its bound's radius
 };
 
-void check_bodies(const std::string& robot, const std::vector<collision::link_shape>& bodies,
+void check_bodies(const std::string& robot, const std::vector<geometry::link_shape>& bodies,
                   body_report& rep) {
     std::mt19937_64 rng(5);
     for (const auto& ls : bodies) {
-        const auto c = collision::cover(ls.shape);
+        const auto c = geometry::cover(ls.shape);
         CHECK(!c.nodes.empty());
         CHECK(c.leaves().size() <= (ls.shape.kind == shape_kind::mesh
-                                        ? collision::cover_options{}.leaves
-                                        : collision::cover_options{}.primitive_leaves));
+                                        ? geometry::cover_options{}.leaves
+                                        : geometry::cover_options{}.primitive_leaves));
         for (const auto& nd : c.nodes) // children come after their parent, in range
             CHECK((nd.child == 0 || nd.child + 1 < c.nodes.size()));
         std::size_t outside = 0;
@@ -127,12 +127,12 @@ void check_bodies(const std::string& robot, const std::vector<collision::link_sh
         for (const auto& q : pts)
             outside += covered(c, q) ? 0 : 1;
         CHECK_MESSAGE(outside == 0, robot << " body '" << ls.shape.name << "' ("
-                                          << std::string(collision::to_string(ls.shape.kind))
+                                          << std::string(geometry::to_string(ls.shape.kind))
                                           << "): " << outside << " of " << pts.size()
                                           << " points outside its spheres");
-        const auto fit = collision::fit_of(ls.shape, c);
+        const auto fit = geometry::fit_of(ls.shape, c);
         MESSAGE(robot << " " << ls.shape.name << " ("
-                      << std::string(collision::to_string(ls.shape.kind)) << "): " << fit.leaves
+                      << std::string(geometry::to_string(ls.shape.kind)) << "): " << fit.leaves
                       << " leaves, depth " << fit.depth << ", leaf volume / shape "
                       << fit.leaf_volume / fit.shape_volume << ", overreach "
                       << fit.overreach * 1000 << " mm");
@@ -170,45 +170,45 @@ TEST_CASE("covering spheres contain every shipped body, level by level (TX90 + S
 TEST_CASE("covering spheres: degenerate meshes and extreme sizes stay covered; bad input refused") {
     std::mt19937_64 rng(9);
     // A mesh whose triangles all collapse on one point, and a needle.
-    auto point = std::make_shared<collision::triangle_mesh>();
+    auto point = std::make_shared<geometry::triangle_mesh>();
     point->vertices = {Eigen::Vector3d(0.3, -0.2, 0.1)};
     point->triangles = {{0, 0, 0}};
     const auto pc =
-        collision::cover(primitive::triangles(point, Eigen::Isometry3d::Identity(), "pt"));
+        geometry::cover(primitive::triangles(point, Eigen::Isometry3d::Identity(), "pt"));
     CHECK(covered(pc, point->vertices[0]));
     for (const double scale : {1e-9, 1.0, 1e6}) {
-        auto needle = std::make_shared<collision::triangle_mesh>();
+        auto needle = std::make_shared<geometry::triangle_mesh>();
         needle->vertices = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(scale, 0, 0),
                             Eigen::Vector3d(scale, 1e-3 * scale, 0), Eigen::Vector3d(0, 0, scale)};
         needle->triangles = {{0, 1, 2}, {0, 2, 3}, {1, 3, 2}};
         const auto p = primitive::triangles(needle, Eigen::Isometry3d::Identity(), "needle");
-        const auto c = collision::cover(p);
+        const auto c = geometry::cover(p);
         for (const auto& q : points_of(p, rng))
             CHECK_MESSAGE(covered(c, q), "scale " << scale);
         const auto b = primitive::box(Eigen::Vector3d(scale, 2 * scale, 0.5 * scale),
                                       Eigen::Isometry3d::Identity(), "b");
-        const auto cb = collision::cover(b);
+        const auto cb = geometry::cover(b);
         for (const auto& q : points_of(b, rng))
             CHECK_MESSAGE(covered(cb, q), "box scale " << scale);
     }
     const auto nan = primitive::box(Eigen::Vector3d(1, NAN, 1), Eigen::Isometry3d::Identity(), "n");
-    CHECK_THROWS_WITH_AS((void)collision::cover(nan),
-                         doctest::Contains("'n' has a NaN or Inf size"), error);
-    collision::cover_options zero;
+    CHECK_THROWS_WITH_AS((void)geometry::cover(nan), doctest::Contains("'n' has a NaN or Inf size"),
+                         error);
+    geometry::cover_options zero;
     zero.leaves = 0;
     CHECK_THROWS_WITH_AS(
-        (void)collision::cover(primitive::sphere(1.0, Eigen::Vector3d::Zero(), "s"), zero),
+        (void)geometry::cover(primitive::sphere(1.0, Eigen::Vector3d::Zero(), "s"), zero),
         doctest::Contains("leaves must be >= 1"), error);
-    collision::cover_options no_primitive_leaves;
+    geometry::cover_options no_primitive_leaves;
     no_primitive_leaves.primitive_leaves = 0;
-    CHECK_THROWS_WITH_AS((void)collision::cover(primitive::box(Eigen::Vector3d::Ones(),
-                                                               Eigen::Isometry3d::Identity(), "b"),
-                                                no_primitive_leaves),
+    CHECK_THROWS_WITH_AS((void)geometry::cover(primitive::box(Eigen::Vector3d::Ones(),
+                                                              Eigen::Isometry3d::Identity(), "b"),
+                                               no_primitive_leaves),
                          doctest::Contains("'b': covering sphere leaves must be >= 1"), error);
-    collision::cover_options nan_margin;
+    geometry::cover_options nan_margin;
     nan_margin.margin = NAN;
     CHECK_THROWS_WITH_AS(
-        (void)collision::cover(primitive::sphere(1.0, Eigen::Vector3d::Zero(), "s"), nan_margin),
+        (void)geometry::cover(primitive::sphere(1.0, Eigen::Vector3d::Zero(), "s"), nan_margin),
         doctest::Contains("margin must be >= 0"), error);
 }
 

@@ -1,6 +1,6 @@
 // Input files (include/pcaprm/io/input_file.hpp; docs/errors.md, "Input files"): a regular file
 // of bounded size, anything else refused by name without being opened; and the geometry rule
-// shared by the readers (include/pcaprm/collision/geometry_bounds.hpp). Runs as root in CI.
+// shared by the readers (include/pcaprm/geometry/bounds.hpp). Runs as root in CI.
 #include <doctest/doctest.h>
 
 #include <Eigen/Geometry>
@@ -14,7 +14,7 @@
 #include <sys/types.h>
 #include <unistd.h>
 
-#include <pcaprm/collision/geometry_bounds.hpp>
+#include <pcaprm/geometry/bounds.hpp>
 #include <pcaprm/io/input_file.hpp>
 
 namespace fs = std::filesystem;
@@ -120,7 +120,7 @@ TEST_CASE("input file: the size limit is checked before reading; a missing file 
 }
 
 TEST_CASE("geometry bounds: 1e6 is the bound; directions are normalised without overflow") {
-    using namespace pcaprm::collision;
+    using namespace pcaprm::geometry;
     CHECK(max_geometry_value == 1e6);
     CHECK(within_geometry_bounds(1e6));
     CHECK(within_geometry_bounds(-1e6));

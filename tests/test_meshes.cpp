@@ -1,11 +1,11 @@
-// Triangle-mesh obstacles (collision/triangle_mesh.hpp, the FCL checker's BVH models): OBJ and
+// Triangle-mesh obstacles (geometry/triangle_mesh.hpp, the FCL checker's BVH models): OBJ and
 // STL read as written, errors that name the file and line, and a mesh box that collides exactly
 // where the primitive box does.
 #include <doctest/doctest.h>
 
 #include "pcaprm/apps/task_files.hpp"
 #include "pcaprm/apps/tx90_sah_checker.hpp"
-#include "pcaprm/collision/triangle_mesh.hpp"
+#include "pcaprm/geometry/triangle_mesh.hpp"
 
 #include <cstring>
 #include <filesystem>
@@ -56,13 +56,13 @@ std::string error_of(auto&& f) {
 
 TEST_CASE("read_obj: vertices, polygons fanned into triangles, v/vt/vn and negative indices") {
     std::istringstream in(box_obj(0.2, 0.04, 0.04));
-    const auto m = collision::read_obj(in, "box.obj");
+    const auto m = geometry::read_obj(in, "box.obj");
     CHECK(m.vertices.size() == 8);
     CHECK(m.triangles.size() == 12);
     CHECK(m.lower().isApprox(Eigen::Vector3d(-0.1, -0.02, -0.02)));
     CHECK(m.upper().isApprox(Eigen::Vector3d(0.1, 0.02, 0.02)));
     std::istringstream neg("v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\n");
-    const auto t = collision::read_obj(neg, "neg.obj");
+    const auto t = geometry::read_obj(neg, "neg.obj");
     REQUIRE(t.triangles.size() == 1);
     CHECK(t.triangles[0] == std::array<std::uint32_t, 3>{0, 1, 2});
 }
@@ -71,7 +71,7 @@ TEST_CASE("read_obj / read_stl errors name the file and the line") {
     const auto obj = [](const char* text) {
         return error_of([&] {
             std::istringstream in(text);
-            (void)collision::read_obj(in, "m.obj");
+            (void)geometry::read_obj(in, "m.obj");
         });
     };
     CHECK(obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n") ==
@@ -84,31 +84,31 @@ TEST_CASE("read_obj / read_stl errors name the file and the line") {
     CHECK(obj("v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n") ==
           "pcaprm: invalid parameter: m.obj: every triangle has zero area");
     CHECK(error_of([] {
-              (void)collision::read_stl("hello", "m.stl");
+              (void)geometry::read_stl("hello", "m.stl");
           }).find("m.stl: not an STL file") != std::string::npos);
     CHECK(error_of([] {
-              (void)collision::read_stl("solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n"
-                                        "vertex 1 0 0\nendloop\n",
-                                        "m.stl");
+              (void)geometry::read_stl("solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n"
+                                       "vertex 1 0 0\nendloop\n",
+                                       "m.stl");
           }) == "pcaprm: invalid parameter: m.stl:6: a facet needs 3 vertices, got 2");
     CHECK(error_of([] {
-              (void)collision::load_mesh("shape.ply");
+              (void)geometry::load_mesh("shape.ply");
           }).find("unknown mesh format '.ply' (.obj or .stl)") != std::string::npos);
     CHECK(error_of([] {
-              (void)collision::load_mesh("/no/such/mesh.obj");
+              (void)geometry::load_mesh("/no/such/mesh.obj");
           }).find("/no/such/mesh.obj: mesh file missing") != std::string::npos);
 }
 
 TEST_CASE("read_stl: binary and ASCII give the same triangles; load_mesh scales") {
     const std::vector<std::array<float, 9>> tris{{0, 0, 0, 1, 0, 0, 0, 1, 0},
                                                  {0, 0, 0, 0, 1, 0, 0, 0, 1}};
-    const auto bin = collision::read_stl(binary_stl(tris), "b.stl");
-    const auto ascii = collision::read_stl("solid t\n facet normal 0 0 1\n  outer loop\n"
-                                           "   vertex 0 0 0\n   vertex 1 0 0\n   vertex 0 1 0\n"
-                                           "  endloop\n endfacet\n facet normal 1 0 0\n"
-                                           "  outer loop\n   vertex 0 0 0\n   vertex 0 1 0\n"
-                                           "   vertex 0 0 1\n  endloop\n endfacet\nendsolid t\n",
-                                           "a.stl");
+    const auto bin = geometry::read_stl(binary_stl(tris), "b.stl");
+    const auto ascii = geometry::read_stl("solid t\n facet normal 0 0 1\n  outer loop\n"
+                                          "   vertex 0 0 0\n   vertex 1 0 0\n   vertex 0 1 0\n"
+                                          "  endloop\n endfacet\n facet normal 1 0 0\n"
+                                          "  outer loop\n   vertex 0 0 0\n   vertex 0 1 0\n"
+                                          "   vertex 0 0 1\n  endloop\n endfacet\nendsolid t\n",
+                                          "a.stl");
     REQUIRE(bin.triangles.size() == 2);
     REQUIRE(ascii.triangles.size() == 2);
     for (std::size_t i = 0; i < bin.vertices.size(); ++i)
@@ -116,7 +116,7 @@ TEST_CASE("read_stl: binary and ASCII give the same triangles; load_mesh scales"
     const auto dir = std::filesystem::temp_directory_path() / "pcaprm_test_meshes";
     std::filesystem::create_directories(dir);
     std::ofstream(dir / "t.STL", std::ios::binary) << binary_stl(tris);
-    const auto scaled = collision::load_mesh(dir / "t.STL", Eigen::Vector3d(2, 3, 4));
+    const auto scaled = geometry::load_mesh(dir / "t.STL", Eigen::Vector3d(2, 3, 4));
     CHECK(scaled.upper() == Eigen::Vector3d(2, 3, 4));
     CHECK(scaled.scale == Eigen::Vector3d(2, 3, 4));
 }
@@ -130,7 +130,7 @@ TEST_CASE("a mesh box collides exactly where the primitive box does (t-object, n
     auto& o = meshed.obstacles[static_cast<std::size_t>(bar - t.obstacles.begin())];
     std::istringstream in(box_obj(o.dims.x(), o.dims.y(), o.dims.z()));
     o.kind = tasks::obstacle_kind::mesh;
-    o.mesh = std::make_shared<const collision::triangle_mesh>(collision::read_obj(in, "bar.obj"));
+    o.mesh = std::make_shared<const geometry::triangle_mesh>(geometry::read_obj(in, "bar.obj"));
     auto boxes = apps::make_tx90_sah_checker(t);
     auto mesh = apps::make_tx90_sah_checker(meshed);
     std::mt19937_64 rng(11);
@@ -158,7 +158,7 @@ TEST_CASE("mesh files: vertices above 1e6 m after scaling are refused with the l
     const auto obj = [](const char* text, const Eigen::Vector3d& scale) {
         return error_of([&] {
             std::istringstream in(text);
-            (void)collision::read_obj(in, "m.obj", scale);
+            (void)geometry::read_obj(in, "m.obj", scale);
         });
     };
     const std::string bound = " is above 1e6 in absolute value (the bound of lengths [m] and "
@@ -175,14 +175,14 @@ TEST_CASE("mesh files: vertices above 1e6 m after scaling are refused with the l
     // Binary STL: named by facet (floats up to 3.4e38 fit).
     const std::vector<std::array<float, 9>> tris{{0, 0, 0, 1, 0, 0, 0, 1, 0},
                                                  {0, 0, 0, 0, 1, 0, 0, 0, 3e7f}};
-    CHECK(error_of([&] { (void)collision::read_stl(binary_stl(tris), "b.stl"); }) ==
+    CHECK(error_of([&] { (void)geometry::read_stl(binary_stl(tris), "b.stl"); }) ==
           "pcaprm: invalid parameter: b.stl: facet 2: a vertex coordinate: 3e+07" + bound);
     // load_mesh scales while reading, so the message has the line.
     const auto dir = std::filesystem::temp_directory_path() / "pcaprm_test_mesh_bounds";
     std::filesystem::create_directories(dir);
     std::ofstream(dir / "far.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
     CHECK(error_of([&] {
-              (void)collision::load_mesh(dir / "far.obj", Eigen::Vector3d(1, 2e6, 1));
+              (void)geometry::load_mesh(dir / "far.obj", Eigen::Vector3d(1, 2e6, 1));
           }).ends_with("far.obj:3: a vertex coordinate (1 times the scale 2e+06): 2e+06" + bound));
     std::filesystem::remove_all(dir);
 }
@@ -193,16 +193,16 @@ TEST_CASE("mesh files: a FIFO or a device is refused by name, unopened") {
     std::filesystem::create_directories(dir);
     const auto fifo = dir / "bowl.stl";
     REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
-    CHECK(error_of([&] { (void)collision::load_mesh(fifo); }) ==
+    CHECK(error_of([&] { (void)geometry::load_mesh(fifo); }) ==
           "pcaprm: i/o error: " + fifo.string() +
               ": not a regular file (a FIFO): refusing to read the mesh file");
     std::filesystem::create_symlink("/dev/zero", dir / "zero.obj");
-    CHECK(error_of([&] { (void)collision::load_mesh(dir / "zero.obj"); })
+    CHECK(error_of([&] { (void)geometry::load_mesh(dir / "zero.obj"); })
               .ends_with("zero.obj: not a regular file (a character device): refusing to read "
                          "the mesh file"));
     { std::ofstream(dir / "big.stl").flush(); } // sparse: no disk, refused before reading
     std::filesystem::resize_file(dir / "big.stl", io::mesh_input.max_bytes + 1);
-    CHECK(error_of([&] { (void)collision::load_mesh(dir / "big.stl"); })
+    CHECK(error_of([&] { (void)geometry::load_mesh(dir / "big.stl"); })
               .ends_with("big.stl: 268435457 bytes, above the 268435456 byte limit for mesh "
                          "files"));
     std::filesystem::remove_all(dir);
@@ -232,7 +232,7 @@ TEST_CASE("the FCL checker refuses a shape beyond the geometry bound (the reader
               (void)apps::make_tx90_sah_checker(t);
           }).find("'huge-block' has a size or position above 1e6 m") != std::string::npos);
     // A mesh: its vertices are bounded, as the readers bound them (its size may be 2e6).
-    auto wide = std::make_shared<collision::triangle_mesh>();
+    auto wide = std::make_shared<geometry::triangle_mesh>();
     wide->vertices = {{-1e6, 0, -50}, {1e6, 0, -50}, {0, 1e6, -50}};
     wide->triangles = {{0, 1, 2}};
     t.obstacles.back().kind = tasks::obstacle_kind::mesh;

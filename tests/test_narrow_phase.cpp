@@ -1,4 +1,4 @@
-// The analytic narrow phase (collision/narrow_phase.hpp, issue 18 item 1) against FCL 0.7 on the
+// The analytic narrow phase (geometry/narrow_phase.hpp, issue 18 item 1) against FCL 0.7 on the
 // same pairs: every pair of kinds among box, capsule, cylinder and sphere, 20,000 random
 // placements each (sizes and rotations random, centres close enough that about half touch), and
 // the distances it is built on against brute-force minima. FCL is the reference: every
@@ -10,8 +10,8 @@
 
 #include "pcaprm/apps/task_files.hpp"
 #include "pcaprm/collision/fcl_checker.hpp"
-#include "pcaprm/collision/narrow_phase.hpp"
 #include "pcaprm/collision/robot_checker.hpp"
+#include "pcaprm/geometry/narrow_phase.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -25,29 +25,29 @@
 #include <string>
 
 using namespace pcaprm;
-using collision::shape_kind;
-namespace narrow = collision::narrow;
+using geometry::shape_kind;
+namespace narrow = geometry::narrow;
 
 namespace {
 
-[[nodiscard]] collision::primitive make(shape_kind k, std::mt19937_64& rng) {
+[[nodiscard]] geometry::primitive make(shape_kind k, std::mt19937_64& rng) {
     std::uniform_real_distribution<double> size(0.01, 0.2), u(-1.0, 1.0), c(-0.12, 0.12);
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     pose.linear() = Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized().matrix();
     pose.translation() = Eigen::Vector3d(c(rng), c(rng), c(rng));
     switch (k) {
     case shape_kind::box:
-        return collision::primitive::box(Eigen::Vector3d(size(rng), size(rng), size(rng)), pose);
+        return geometry::primitive::box(Eigen::Vector3d(size(rng), size(rng), size(rng)), pose);
     case shape_kind::capsule:
-        return collision::primitive::capsule(0.5 * size(rng), size(rng), pose);
+        return geometry::primitive::capsule(0.5 * size(rng), size(rng), pose);
     case shape_kind::cylinder:
-        return collision::primitive::cylinder(0.5 * size(rng), size(rng), pose);
+        return geometry::primitive::cylinder(0.5 * size(rng), size(rng), pose);
     default:
-        return collision::primitive::sphere(0.5 * size(rng), pose.translation());
+        return geometry::primitive::sphere(0.5 * size(rng), pose.translation());
     }
 }
 
-[[nodiscard]] bool fcl_touch(const collision::primitive& a, const collision::primitive& b) {
+[[nodiscard]] bool fcl_touch(const geometry::primitive& a, const geometry::primitive& b) {
     const auto ga = collision::fcl_detail::make_geometry(a);
     const auto gb = collision::fcl_detail::make_geometry(b);
     fcl::CollisionRequestd req;
@@ -57,7 +57,7 @@ namespace {
 
 // How far the two are from the verdict's boundary, by FCL's other GJK (GST_INDEP: its own GJK and
 // EPA, not libccd's): the penetration depth when it finds contact, else the distance.
-[[nodiscard]] double referee_gap(const collision::primitive& a, const collision::primitive& b) {
+[[nodiscard]] double referee_gap(const geometry::primitive& a, const geometry::primitive& b) {
     const auto ga = collision::fcl_detail::make_geometry(a);
     const auto gb = collision::fcl_detail::make_geometry(b);
     fcl::CollisionRequestd req(1, true);
@@ -71,7 +71,7 @@ namespace {
     return std::abs(fcl::distance(ga.get(), a.pose, gb.get(), b.pose, dreq, dres));
 }
 
-[[nodiscard]] narrow::verdict ours(const collision::primitive& a, const collision::primitive& b) {
+[[nodiscard]] narrow::verdict ours(const geometry::primitive& a, const geometry::primitive& b) {
     return narrow::intersect({a.kind, a.size, a.pose}, {b.kind, b.size, b.pose});
 }
 
@@ -84,8 +84,8 @@ TEST_CASE("narrow phase: the verdict of FCL on 20,000 random pairs of every two 
     std::mt19937_64 rng(1801);
     for (std::size_t i = 0; i < kinds.size(); ++i)
         for (std::size_t j = i; j < kinds.size(); ++j) {
-            CAPTURE(std::string(collision::to_string(kinds[i])) + "-" +
-                    collision::to_string(kinds[j]));
+            CAPTURE(std::string(geometry::to_string(kinds[i])) + "-" +
+                    geometry::to_string(kinds[j]));
             std::size_t agree = 0, disagree = 0, undecided = 0, touching = 0, symmetric = 0;
             constexpr std::size_t n = 20000;
             for (std::size_t k = 0; k < n; ++k) {
@@ -148,22 +148,22 @@ TEST_CASE("narrow phase: touching, containment and meshes") {
     Eigen::Isometry3d moved = id;
     // Two unit boxes sharing a face: touching counts as intersecting, as in FCL.
     moved.translation() = Eigen::Vector3d(1.0, 0.0, 0.0);
-    const auto b1 = collision::primitive::box(Eigen::Vector3d::Ones(), id);
-    const auto b2 = collision::primitive::box(Eigen::Vector3d::Ones(), moved);
+    const auto b1 = geometry::primitive::box(Eigen::Vector3d::Ones(), id);
+    const auto b2 = geometry::primitive::box(Eigen::Vector3d::Ones(), moved);
     CHECK(ours(b1, b2) == narrow::verdict::touching);
     moved.translation() = Eigen::Vector3d(1.0 + 1e-9, 0.0, 0.0);
-    CHECK(ours(b1, collision::primitive::box(Eigen::Vector3d::Ones(), moved)) ==
+    CHECK(ours(b1, geometry::primitive::box(Eigen::Vector3d::Ones(), moved)) ==
           narrow::verdict::apart);
     // A small cylinder inside a big box, a capsule through a cylinder: touching.
-    const auto big = collision::primitive::box(Eigen::Vector3d::Constant(10.0), id);
-    const auto cyl = collision::primitive::cylinder(0.1, 0.2, id);
+    const auto big = geometry::primitive::box(Eigen::Vector3d::Constant(10.0), id);
+    const auto cyl = geometry::primitive::cylinder(0.1, 0.2, id);
     CHECK(ours(big, cyl) == narrow::verdict::touching);
-    CHECK(ours(cyl, collision::primitive::capsule(0.01, 5.0, id)) == narrow::verdict::touching);
+    CHECK(ours(cyl, geometry::primitive::capsule(0.01, 5.0, id)) == narrow::verdict::touching);
     // A mesh is left to the caller.
-    auto mesh = std::make_shared<collision::triangle_mesh>();
+    auto mesh = std::make_shared<geometry::triangle_mesh>();
     mesh->vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
     mesh->triangles = {{0, 1, 2}};
-    CHECK(ours(collision::primitive::triangles(mesh, id), b1) == narrow::verdict::undecided);
+    CHECK(ours(geometry::primitive::triangles(mesh, id), b1) == narrow::verdict::undecided);
 }
 
 // The short version of the checker-level differential test (the long one: tests/tools/

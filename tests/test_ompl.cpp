@@ -182,10 +182,11 @@ TEST_CASE("RegionPRM as an ompl::base::Planner: solves the 6-D slot, exports its
         CHECK(path->check());
         for (std::size_t i = 0; i + 1 < path->getStateCount(); ++i)
             CHECK(p.si->checkMotion(path->getState(i), path->getState(i + 1)));
-        CHECK((pcaprm::ompl_bridge::to_eigen(path->getState(0), D) - p.world.start()).norm() == 0.0);
-        CHECK(
-            (pcaprm::ompl_bridge::to_eigen(path->getState(path->getStateCount() - 1), D) - p.world.goal())
-                .norm() == 0.0);
+        CHECK((pcaprm::ompl_bridge::to_eigen(path->getState(0), D) - p.world.start()).norm() ==
+              0.0);
+        CHECK((pcaprm::ompl_bridge::to_eigen(path->getState(path->getStateCount() - 1), D) -
+               p.world.goal())
+                  .norm() == 0.0);
     }
     MESSAGE("RegionPRM through OMPL, 6-D slot, 20,000 samples, OMPL seed " << seed << ": " << solved
                                                                            << "/" << runs);
@@ -212,10 +213,10 @@ TEST_CASE("RegionPRM: the termination condition stops it; parameters; wrong spac
     (void)planner->params().setParam("delta_r", "-1");
     CHECK(planner->parameters().delta_r == delta_r);
     // A fixed-size planner on a space of another size.
-    CHECK_THROWS_WITH_AS((pcaprm::ompl_bridge::region_prm_planner<pcaprm::ball_regions<Eigen::Vector3d>,
-                                                           pcaprm::pca_sampling<3>, 3>(p.si)),
-                         doctest::Contains("OMPL bounds have dimension 6, expected 3"),
-                         pcaprm::error);
+    CHECK_THROWS_WITH_AS(
+        (pcaprm::ompl_bridge::region_prm_planner<pcaprm::ball_regions<Eigen::Vector3d>,
+                                                 pcaprm::pca_sampling<3>, 3>(p.si)),
+        doctest::Contains("OMPL bounds have dimension 6, expected 3"), pcaprm::error);
     // Only real-vector spaces.
     auto so2 = std::make_shared<ob::SpaceInformation>(std::make_shared<ob::SO2StateSpace>());
     CHECK_THROWS_WITH_AS(pcaprm::ompl_bridge::make_region_prm(so2),
@@ -229,9 +230,10 @@ TEST_CASE("RegionPRM: an OMPL parameter for every registry key of region_prm_par
     std::vector<std::string> declared;
     planner->params().getParamNames(declared);
     std::set<std::string> expected;
-    pcaprm::apps::for_each_setting<pcaprm::apps::region_prm_options>([&](const auto& e) {
-        if (e.info.key != "resolution") expected.insert(std::string(e.info.key)); // OMPL's own
-    });
+    pcaprm::for_each_setting<pcaprm::region_prm_options>(
+        pcaprm::planner_settings, [&](const auto& e) {
+            if (e.info.key != "resolution") expected.insert(std::string(e.info.key)); // OMPL's own
+        });
     CHECK(std::set<std::string>(declared.begin(), declared.end()) == expected);
     CHECK(expected.size() == 20);
     // The registry's parsing and words: 1e1 is an integer, 1.5 is not; the old value stays.

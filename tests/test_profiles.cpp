@@ -25,6 +25,9 @@
 
 using namespace pcaprm::robots;
 using namespace pcaprm::apps;
+using pcaprm::region_prm_options;
+using pcaprm::setting_info;
+using pcaprm::setting_type;
 using configuration = tx90_sah::configuration;
 
 namespace {

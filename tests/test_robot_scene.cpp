@@ -169,9 +169,11 @@ TEST_CASE("allowed collisions: bad pairs are refused by their JSON pointer") {
             "/robot/allowed_collisions/1: two obstacles ('slot-back', 'hanging-block'): obstacles "
             "are never tested against each other");
     refused(pairs({{"link1", "link1"}}), "/robot/allowed_collisions/0: names 'link1' twice");
-    refused(nlohmann::json::array({nlohmann::json::array({"link1"})}), "/robot/allowed_collisions/0: expected a pair [name, name]");
+    refused(nlohmann::json::array({nlohmann::json::array({"link1"})}),
+            "/robot/allowed_collisions/0: expected a pair [name, name]");
     refused(pairs({{"link1", ""}}), "/robot/allowed_collisions/0/1: must not be empty");
-    refused(nlohmann::json::array({nlohmann::json::array({"link1", 3})}), "/robot/allowed_collisions/0/1: ");
+    refused(nlohmann::json::array({nlohmann::json::array({"link1", 3})}),
+            "/robot/allowed_collisions/0/1: ");
     refused("link1", "/robot/allowed_collisions: expected an array of [name, name] pairs");
     // A name that is both a link and an obstacle is ambiguous.
     auto j = planar_start_in_collision();
@@ -240,7 +242,7 @@ TEST_CASE("a URDF robot names the mesh files it read, each once (the inputs no o
     const auto task =
         apps::load_robot_task(scene_in(examples, json_of(examples / "panda-bookshelf.json")));
     const auto& files = task.robot->mesh_files();
-    std::set<const pcaprm::collision::triangle_mesh*> meshes;
+    std::set<const pcaprm::geometry::triangle_mesh*> meshes;
     for (const auto& b : task.robot->collision_bodies())
         if (b.shape.mesh) meshes.insert(b.shape.mesh.get());
     CHECK(files.size() == meshes.size()); // the fingers share one mesh

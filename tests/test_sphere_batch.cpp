@@ -29,7 +29,7 @@
 #include <vector>
 
 using namespace pcaprm;
-using collision::primitive;
+using geometry::primitive;
 
 namespace {
 
@@ -231,8 +231,8 @@ TEST_CASE("bad batches: 0 or more than batch_lanes configurations refused by nam
 
 TEST_CASE("sphere_batch_model refuses bad input by name") {
     using collision::sphere_batch_model;
-    const auto cover = std::make_shared<const collision::sphere_cover>(
-        collision::cover(primitive::sphere(0.1, Eigen::Vector3d::Zero(), "s")));
+    const auto cover = std::make_shared<const geometry::sphere_cover>(
+        geometry::cover(primitive::sphere(0.1, Eigen::Vector3d::Zero(), "s")));
     sphere_batch_model::body b;
     b.cover = cover;
     b.obstacles = {0};
@@ -249,7 +249,7 @@ TEST_CASE("sphere_batch_model refuses bad input by name") {
     CHECK_THROWS_WITH_AS(sphere_batch_model({empty}, {}, {}),
                          doctest::Contains("sphere batch: a body without a cover"), error);
     sphere_batch_model::obstacle mesh;
-    mesh.kind = collision::shape_kind::mesh;
+    mesh.kind = geometry::shape_kind::mesh;
     CHECK_THROWS_WITH_AS(sphere_batch_model({}, {mesh}, {}),
                          doctest::Contains("a mesh obstacle without a cover"), error);
 }

@@ -156,10 +156,10 @@ TEST_CASE("urdf: planar arm bodies and self pairs without SRDF: adjacent and rig
     const auto& bodies = arm.collision_bodies();
     REQUIRE(bodies.size() == 4);
     CHECK(bodies[0].shape.name == "base");
-    CHECK(bodies[0].shape.kind == collision::shape_kind::cylinder);
+    CHECK(bodies[0].shape.kind == geometry::shape_kind::cylinder);
     CHECK(bodies[0].shape.size.head<2>().isApprox(Eigen::Vector2d(0.05, 0.02)));
     CHECK(bodies[1].link == 1);
-    CHECK(bodies[1].shape.kind == collision::shape_kind::box);
+    CHECK(bodies[1].shape.kind == geometry::shape_kind::box);
     CHECK(bodies[1].shape.size.isApprox(Eigen::Vector3d(1.0, 0.02, 0.02)));
     CHECK(bodies[1].shape.pose.translation().isApprox(Eigen::Vector3d(0.5, 0, 0)));
     // 4 links with bodies, 6 pairs; base-link1, link1-link2, link2-link3 adjacent.
@@ -255,7 +255,7 @@ TEST_CASE("urdf: continuous, prismatic, mimic joints; several bodies per link; m
     REQUIRE(b[2].shape.mesh);
     CHECK(b[2].shape.mesh == b[3].shape.mesh); // one file, one scale: read once
     CHECK(b[2].shape.mesh->scale.isApprox(Eigen::Vector3d::Constant(0.1)));
-    REQUIRE(b[4].shape.kind == collision::shape_kind::mesh);
+    REQUIRE(b[4].shape.kind == geometry::shape_kind::mesh);
     CHECK(b[4].shape.mesh->scale.isApprox(Eigen::Vector3d(0.1, 0.2, 0.3)));
     CHECK(b[4].shape.size.isApprox(Eigen::Vector3d(0.1, 0.2, 0.3)));
 
@@ -280,9 +280,9 @@ TEST_CASE("urdf: the planar arm in the world of examples/custom_sampler.cpp (FCL
                                  {1.35, 0.30, 1.9, 0.72},
                                  {1.9, 0.30, 2.0, 1.2},
                                  {0.45, 1.45, 0.85, 1.95}};
-    std::vector<collision::primitive> scene;
+    std::vector<geometry::primitive> scene;
     for (const auto& b : blocks)
-        scene.push_back(collision::primitive::box(
+        scene.push_back(geometry::primitive::box(
             {b[2] - b[0], b[3] - b[1], 0.5}, tf({0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3]), 0.0})));
     auto checker = collision::make_robot_checker(arm, scene);
     // The example's start (straight up) and goal (wrist at (1.2, 0.75) elbow up, tool level in the
@@ -319,9 +319,9 @@ TEST_CASE("urdf: the shipped Panda: joints, hard limits, bodies, 21 self pairs")
     CHECK(p.lower() == lo);
     CHECK(p.upper() == hi);
     CHECK(p.collision_bodies().size() == 11);
-    std::set<const collision::triangle_mesh*> distinct;
+    std::set<const geometry::triangle_mesh*> distinct;
     for (const auto& b : p.collision_bodies()) {
-        CHECK(b.shape.kind == collision::shape_kind::mesh);
+        CHECK(b.shape.kind == geometry::shape_kind::mesh);
         distinct.insert(b.shape.mesh.get());
     }
     CHECK(distinct.size() == 10); // the two fingers share finger.obj
@@ -393,7 +393,7 @@ TEST_CASE("urdf: a Panda mesh's bounding capsule holds every vertex, no larger t
     };
     int tighter = 0;
     for (const auto& b : p.collision_bodies()) {
-        if (b.shape.kind != collision::shape_kind::mesh) continue;
+        if (b.shape.kind != geometry::shape_kind::mesh) continue;
         CAPTURE(b.shape.name);
         collision::fcl_detail::placed box_only, fitted;
         for (auto* s : {&box_only, &fitted}) {
@@ -408,7 +408,7 @@ TEST_CASE("urdf: a Panda mesh's bounding capsule holds every vertex, no larger t
         // In the shape's frame (tf identity): every vertex within r of the segment.
         fitted.update_bounds();
         for (const auto& v : b.shape.mesh->vertices)
-            REQUIRE(collision::narrow::segment_distance2(v, v, fitted.p0, fitted.p1) <=
+            REQUIRE(geometry::narrow::segment_distance2(v, v, fitted.p0, fitted.p1) <=
                     fitted.r * fitted.r);
     }
     CHECK(tighter >= 8); // of 11: the links are rounder than their boxes
@@ -418,15 +418,15 @@ TEST_CASE("urdf: the analytic narrow phase gives the Panda FCL's verdicts with f
     const auto p = panda();
     // A table, a post, a ball and a shelf board around the arm (MotionBenchMaker's primitives).
     Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-    std::vector<collision::primitive> scene;
+    std::vector<geometry::primitive> scene;
     t.translation() = Eigen::Vector3d(0.55, 0.0, 0.2);
-    scene.push_back(collision::primitive::box(Eigen::Vector3d(0.4, 0.8, 0.05), t, "table"));
+    scene.push_back(geometry::primitive::box(Eigen::Vector3d(0.4, 0.8, 0.05), t, "table"));
     t.translation() = Eigen::Vector3d(0.0, 0.45, 0.4);
-    scene.push_back(collision::primitive::cylinder(0.05, 0.8, t, "post"));
-    scene.push_back(collision::primitive::sphere(0.1, Eigen::Vector3d(0.3, -0.35, 0.6), "ball"));
+    scene.push_back(geometry::primitive::cylinder(0.05, 0.8, t, "post"));
+    scene.push_back(geometry::primitive::sphere(0.1, Eigen::Vector3d(0.3, -0.35, 0.6), "ball"));
     t = Eigen::Isometry3d(Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()));
     t.translation() = Eigen::Vector3d(-0.2, -0.4, 0.7);
-    scene.push_back(collision::primitive::box(Eigen::Vector3d(0.3, 0.5, 0.02), t, "board"));
+    scene.push_back(geometry::primitive::box(Eigen::Vector3d(0.3, 0.5, 0.02), t, "board"));
     auto reference = collision::make_robot_checker(p, scene);
     auto analytic = collision::make_robot_checker(p, scene);
     analytic.set_narrow_phase(collision::narrow_phase::analytic);

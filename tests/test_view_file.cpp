@@ -255,7 +255,7 @@ Eigen::Vector3d file_vertex(const nlohmann::json& mesh, std::size_t k) {
 
 // The pcaprm-view/1 encoding of a mesh shape (every shape's triangles inline, [[x, y, z], ...]),
 // to compare sizes with.
-nlohmann::json inline_mesh(const collision::triangle_mesh& m) {
+nlohmann::json inline_mesh(const geometry::triangle_mesh& m) {
     nlohmann::json v = nlohmann::json::array(), t = nlohmann::json::array();
     for (const auto& x : m.vertices)
         v.push_back({std::round(x.x() * 1e6) / 1e6, std::round(x.y() * 1e6) / 1e6,
@@ -265,7 +265,7 @@ nlohmann::json inline_mesh(const collision::triangle_mesh& m) {
     return {{"vertices", std::move(v)}, {"triangles", std::move(t)}};
 }
 
-tasks::obstacle mesh_obstacle(std::shared_ptr<const collision::triangle_mesh> m, double x,
+tasks::obstacle mesh_obstacle(std::shared_ptr<const geometry::triangle_mesh> m, double x,
                               const char* name) {
     tasks::obstacle o;
     o.kind = tasks::obstacle_kind::mesh;
@@ -278,13 +278,13 @@ tasks::obstacle mesh_obstacle(std::shared_ptr<const collision::triangle_mesh> m,
 
 TEST_CASE("view_json: each mesh once, vertices welded, the same triangles, a smaller file") {
     // The Panda's link4 collision mesh: 900 vertices for 300 triangles, nothing shared.
-    const auto link4 = std::make_shared<const collision::triangle_mesh>(
-        collision::load_mesh(PCAPRM_SOURCE_DIR "/data/robots/panda/meshes/collision/link4.obj"));
+    const auto link4 = std::make_shared<const geometry::triangle_mesh>(
+        geometry::load_mesh(PCAPRM_SOURCE_DIR "/data/robots/panda/meshes/collision/link4.obj"));
     REQUIRE(link4->vertices.size() == 3 * link4->triangles.size());
-    const auto link4_copy = std::make_shared<const collision::triangle_mesh>(*link4);
+    const auto link4_copy = std::make_shared<const geometry::triangle_mesh>(*link4);
     // A tetrahedron as soup (4 corners, 12 vertices), one triangle smaller than the rounding (two
     // corners 1e-8 m apart: degenerate once welded) and one vertex no triangle uses.
-    collision::triangle_mesh tetra;
+    geometry::triangle_mesh tetra;
     const std::array<Eigen::Vector3d, 4> corner{
         Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.1, 0, 0), Eigen::Vector3d(0, 0.1, 0),
         Eigen::Vector3d(0, 0, 0.1)};
@@ -301,7 +301,7 @@ TEST_CASE("view_json: each mesh once, vertices welded, the same triangles, a sma
     tetra.vertices.push_back(corner[2]);
     tetra.triangles.push_back({k, k + 1, k + 2});
     tetra.vertices.push_back(Eigen::Vector3d(5, 5, 5)); // unused
-    const auto tetra_ptr = std::make_shared<const collision::triangle_mesh>(tetra);
+    const auto tetra_ptr = std::make_shared<const geometry::triangle_mesh>(tetra);
 
     auto t = apps::load_task("t-object");
     const std::size_t first = t.obstacles.size(); // then ours, then the TX90's fixed base
@@ -381,7 +381,7 @@ TEST_CASE("view_json: each mesh once, vertices welded, the same triangles, a sma
 }
 
 TEST_CASE("mesh_table: a mesh smaller than the rounding is an empty entry, the same object once") {
-    collision::triangle_mesh tiny;
+    geometry::triangle_mesh tiny;
     tiny.vertices = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(2e-7, 0, 0),
                      Eigen::Vector3d(0, 2e-7, 0)};
     tiny.triangles = {{0, 1, 2}};

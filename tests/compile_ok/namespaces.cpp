@@ -11,6 +11,7 @@
 using namespace pcaprm;
 using namespace pcaprm::apps;
 using namespace pcaprm::collision;
+using namespace pcaprm::geometry;
 using namespace pcaprm::io;
 using namespace pcaprm::robots;
 using namespace pcaprm::ompl_bridge;

@@ -1,4 +1,4 @@
-// Fuzz target: the analytic narrow phase (include/pcaprm/collision/narrow_phase.hpp) against FCL
+// Fuzz target: the analytic narrow phase (include/pcaprm/geometry/narrow_phase.hpp) against FCL
 // 0.7 on one pair of placed primitives (box, capsule, cylinder, sphere), kinds, sizes, rotations
 // and positions from the bytes: the long version of test_narrow_phase's pair test (issue 18).
 //
@@ -25,14 +25,14 @@
 
 #include <memory>
 
-#include <pcaprm/collision/narrow_phase.hpp>
+#include <pcaprm/geometry/narrow_phase.hpp>
 
 #include "fuzz_input.hpp"
 
 namespace {
 
-using pcaprm::collision::shape_kind;
-namespace narrow = pcaprm::collision::narrow;
+using pcaprm::geometry::shape_kind;
+namespace narrow = pcaprm::geometry::narrow;
 
 struct shape {
     shape_kind kind = shape_kind::sphere;

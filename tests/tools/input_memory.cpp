@@ -1,14 +1,14 @@
 // Peak memory of reading one input file, as a multiple of its size (issue 19, item 2):
 //
 //   input_memory scene FILE [MAX_RATIO]   apps::load_scene (read, duplicate-key check, parse)
-//   input_memory mesh FILE [MAX_RATIO]    collision::load_mesh (OBJ or STL)
+//   input_memory mesh FILE [MAX_RATIO]    geometry::load_mesh (OBJ or STL)
 //
 // Prints "scene FILE: N bytes, peak RSS +M bytes over the start: R x the file" (getrusage's
 // ru_maxrss, the process's high-water mark, minus its value before reading). Exit code 1 if R is
 // above MAX_RATIO, 2 if the file is refused. docs/benchmarks.md, "Reading inputs", has the
 // numbers measured near the size limits; the CTests input_memory_* run it on generated files.
 #include <pcaprm/apps/scene_file.hpp>
-#include <pcaprm/collision/triangle_mesh.hpp>
+#include <pcaprm/geometry/triangle_mesh.hpp>
 
 #include <cstdio>
 #include <cstdlib>
@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
         if (kind == "scene") {
             items = pcaprm::apps::load_scene(file).task.obstacles.size();
         } else if (kind == "mesh") {
-            items = pcaprm::collision::load_mesh(file).triangles.size();
+            items = pcaprm::geometry::load_mesh(file).triangles.size();
         } else {
             std::fprintf(stderr, "unknown kind '%s' (scene or mesh)\n", kind.c_str());
             return 2;

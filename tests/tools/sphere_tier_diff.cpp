@@ -1,4 +1,4 @@
-// sphere_tier_diff: the checker with its sphere tier (collision/covering_spheres.hpp) against the
+// sphere_tier_diff: the checker with its sphere tier (geometry/covering_spheres.hpp) against the
 // same checker without it, on many configurations of the shipped scenes (docs/benchmarks.md,
 // "Covering spheres"). Built on demand:
 //

@@ -41,8 +41,8 @@
 
 #include "pcaprm/apps/impl/config.hpp"
 #include "pcaprm/apps/scene_file.hpp"
-#include "pcaprm/collision/shapes.hpp"
 #include "pcaprm/error.hpp"
+#include "pcaprm/geometry/shapes.hpp"
 #include "pcaprm/tasks/task.hpp"
 #include "pcaprm/urdf/tip_ik.hpp"
 #include "pcaprm/urdf/urdf_robot.hpp"
@@ -58,19 +58,19 @@ struct robot_task {
     Eigen::VectorXd init, goal;
     // The scene's "allowed_collisions": the robot's self pairs not tested, and the (link,
     // obstacle index) pairs not tested (checked_self_pairs, make_robot_task_checker).
-    std::vector<collision::link_pair> allowed_self_pairs;
-    std::vector<collision::obstacle_exclusion> allowed_obstacles;
+    std::vector<geometry::link_pair> allowed_self_pairs;
+    std::vector<geometry::obstacle_exclusion> allowed_obstacles;
     // One line each, for the program to print: the robot's (robots::urdf_robot::warnings) and
     // the query's (a joint value within robots::joint_limit_tolerance outside a limit, clamped).
     std::vector<std::string> warnings;
 };
 
 // The self pairs the task's checker tests: the robot's, in its order, but the allowed ones.
-[[nodiscard]] inline std::vector<collision::link_pair> checked_self_pairs(const robot_task& t) {
+[[nodiscard]] inline std::vector<geometry::link_pair> checked_self_pairs(const robot_task& t) {
     std::set<std::pair<std::size_t, std::size_t>> allowed;
     for (const auto& a : t.allowed_self_pairs)
         allowed.insert(std::minmax(a.a, a.b));
-    std::vector<collision::link_pair> out;
+    std::vector<geometry::link_pair> out;
     for (const auto& p : t.robot->self_collision_pairs())
         if (!allowed.count(std::minmax(p.a, p.b))) out.push_back(p);
     return out;

@@ -21,7 +21,7 @@ using tx90_sah_checker = collision::fcl_checker<robots::tx90_sah>;
 }
 
 // World obstacles of a task as checker primitives, plus the fixed TX90 base (the last one).
-[[nodiscard]] inline std::vector<collision::primitive> task_scene(const tasks::task& t) {
+[[nodiscard]] inline std::vector<geometry::primitive> task_scene(const tasks::task& t) {
     return collision::checked_scene(make_tx90_sah(t), tasks::scene_primitives(t.obstacles));
 }
 

@@ -193,17 +193,17 @@ template <class Vector>
     return a;
 }
 
-[[nodiscard]] inline const char* shape_name(collision::shape_kind k) noexcept {
+[[nodiscard]] inline const char* shape_name(geometry::shape_kind k) noexcept {
     switch (k) {
-    case collision::shape_kind::box:
+    case geometry::shape_kind::box:
         return "box";
-    case collision::shape_kind::capsule:
+    case geometry::shape_kind::capsule:
         return "capsule";
-    case collision::shape_kind::cylinder:
+    case geometry::shape_kind::cylinder:
         return "cylinder";
-    case collision::shape_kind::sphere:
+    case geometry::shape_kind::sphere:
         return "sphere";
-    case collision::shape_kind::mesh:
+    case geometry::shape_kind::mesh:
         return "mesh";
     }
     return "unknown";
@@ -221,7 +221,7 @@ struct welded_mesh {
 };
 
 [[nodiscard]] inline std::array<std::int64_t, 3> micrometres(const Eigen::Vector3d& p) {
-    // |p| is within the geometry bound (collision/geometry_bounds.hpp): far inside int64 range.
+    // |p| is within the geometry bound (geometry/bounds.hpp): far inside int64 range.
     return {std::llround(p.x() * 1e6), std::llround(p.y() * 1e6), std::llround(p.z() * 1e6)};
 }
 
@@ -234,7 +234,7 @@ struct vertex_hash {
     }
 };
 
-[[nodiscard]] inline welded_mesh weld(const collision::triangle_mesh& m) {
+[[nodiscard]] inline welded_mesh weld(const geometry::triangle_mesh& m) {
     welded_mesh w;
     std::unordered_map<std::array<std::int64_t, 3>, std::uint32_t, vertex_hash> index;
     index.reserve(m.triangles.size());
@@ -261,7 +261,7 @@ struct vertex_hash {
 class mesh_table {
 public:
     // The index in `meshes` of m's geometry, added if new.
-    [[nodiscard]] std::size_t index_of(const collision::triangle_mesh& m) {
+    [[nodiscard]] std::size_t index_of(const geometry::triangle_mesh& m) {
         if (const auto it = by_object_.find(&m); it != by_object_.end()) return it->second;
         welded_mesh w = weld(m);
         const std::size_t h = content_hash(w);
@@ -309,29 +309,29 @@ private:
         return h;
     }
 
-    std::unordered_map<const collision::triangle_mesh*, std::size_t> by_object_;
+    std::unordered_map<const geometry::triangle_mesh*, std::size_t> by_object_;
     std::unordered_multimap<std::size_t, std::size_t> by_content_;
     std::vector<welded_mesh> entries_;
 };
 
 // The shape's fields without its pose; a mesh's geometry goes to `meshes`, the shape names it.
-[[nodiscard]] inline nlohmann::json shape(const collision::primitive& p, mesh_table& meshes) {
+[[nodiscard]] inline nlohmann::json shape(const geometry::primitive& p, mesh_table& meshes) {
     nlohmann::json j;
     j["name"] = std::string(p.name);
     j["shape"] = shape_name(p.kind);
     switch (p.kind) {
-    case collision::shape_kind::box:
+    case geometry::shape_kind::box:
         j["size"] = position(p.size);
         break;
-    case collision::shape_kind::capsule:
-    case collision::shape_kind::cylinder:
+    case geometry::shape_kind::capsule:
+    case geometry::shape_kind::cylinder:
         j["radius"] = rounded(p.size.x(), 1e6);
         j["height"] = rounded(p.size.y(), 1e6); // along local z; a capsule's excludes the caps
         break;
-    case collision::shape_kind::sphere:
+    case geometry::shape_kind::sphere:
         j["radius"] = rounded(p.size.x(), 1e6);
         break;
-    case collision::shape_kind::mesh:
+    case geometry::shape_kind::mesh:
         j["mesh"] = meshes.index_of(*p.mesh);
         break;
     }
@@ -341,7 +341,7 @@ private:
 // World poses of every robot shape at c.
 template <robots::robot Robot>
 [[nodiscard]] nlohmann::json
-robot_poses(const Robot& model, const std::vector<collision::link_shape>& shapes,
+robot_poses(const Robot& model, const std::vector<geometry::link_shape>& shapes,
             typename Robot::frames_type& frames, const typename Robot::configuration& c) {
     model.link_frames(c, frames);
     nlohmann::json a = nlohmann::json::array();
@@ -352,7 +352,7 @@ robot_poses(const Robot& model, const std::vector<collision::link_shape>& shapes
 
 template <robots::robot Robot>
 [[nodiscard]] nlohmann::json
-configuration_view(const Robot& model, const std::vector<collision::link_shape>& shapes,
+configuration_view(const Robot& model, const std::vector<geometry::link_shape>& shapes,
                    typename Robot::frames_type& frames, const typename Robot::configuration& c) {
     return {{"controls", numbers(c)},
             {"poses", robot_poses(model, shapes, frames, c)},
@@ -383,7 +383,7 @@ struct view_robot_info {
 template <robots::robot Robot, int Dim>
 [[nodiscard]] nlohmann::json
 robot_view_json(const Robot& model, const view_robot_info& info,
-                const std::vector<collision::primitive>& scene_shapes, const view_run& run,
+                const std::vector<geometry::primitive>& scene_shapes, const view_run& run,
                 const typename Robot::configuration& init,
                 const typename Robot::configuration& goal,
                 const std::vector<typename Robot::configuration>& path,

@@ -50,11 +50,11 @@
 #include <vector>
 
 #include "../error.hpp"
+#include "../geometry/clearance.hpp"
+#include "../geometry/narrow_phase.hpp"
 #include "../planner/path_tools.hpp"
 #include "../robots/motion_bound.hpp"
-#include "clearance.hpp"
 #include "fcl_checker.hpp"
-#include "narrow_phase.hpp"
 
 namespace pcaprm::collision {
 
@@ -438,28 +438,31 @@ private:
         if (lb > need) return lb;
         // Containing capsules; a box against the exact box.
         double cap;
-        if (B.kind == shape_kind::box) {
+        if (B.kind == geometry::shape_kind::box) {
             const Eigen::Matrix3d rt = B.tf.linear().transpose();
-            cap = std::sqrt(narrow::segment_box_distance2(rt * (A.p0 - B.tf.translation()),
-                                                          rt * (A.p1 - B.tf.translation()),
-                                                          0.5 * B.size)) -
+            cap = std::sqrt(geometry::narrow::segment_box_distance2(
+                      rt * (A.p0 - B.tf.translation()), rt * (A.p1 - B.tf.translation()),
+                      0.5 * B.size)) -
                   A.r;
         } else {
-            cap = std::sqrt(narrow::segment_distance2(A.p0, A.p1, B.p0, B.p1)) - A.r - B.r;
+            cap =
+                std::sqrt(geometry::narrow::segment_distance2(A.p0, A.p1, B.p0, B.p1)) - A.r - B.r;
         }
         cap -= 1e-12 * (1.0 + std::abs(cap)); // rounding
         lb = std::max(lb, cap);
         if (lb > need) return lb;
         // Within 2 % of the distance is enough: intervals are halved, and a sharper bound saves
         // fewer halvings than its iterations cost.
-        const auto g = narrow::clearance_lower_bound(solid(A), solid(B), need, 1e-7, 48, 0.02);
+        const auto g =
+            geometry::narrow::clearance_lower_bound(solid(A), solid(B), need, 1e-7, 48, 0.02);
         lb = std::max(lb, g.lower);
         stopped_early_ = lb > need;
         if (lb > 0.0) return lb;
         // No gap between the hulls. A pair with a mesh: its covering spheres grown by `need`,
         // then by a quarter and a sixteenth of it (covering_spheres.hpp); none touching proves
         // the distance above that gap, and spares FCL's two calls.
-        const bool ma = A.kind == shape_kind::mesh, mb = B.kind == shape_kind::mesh;
+        const bool ma = A.kind == geometry::shape_kind::mesh,
+                   mb = B.kind == geometry::shape_kind::mesh;
         if (c_.spheres_ && (ma || mb) && need > 0.0)
             for (const double gap : {need, 0.25 * need, 0.0625 * need}) {
                 if (fcl_detail::spheres_apart(A, B, gap)) {
@@ -478,12 +481,12 @@ private:
         return std::max(lb, d - o_.distance_margin - 1e-6 * std::abs(d));
     }
 
-    [[nodiscard]] static narrow::convex solid(const fcl_detail::placed& s) noexcept {
-        narrow::convex c;
+    [[nodiscard]] static geometry::narrow::convex solid(const fcl_detail::placed& s) noexcept {
+        geometry::narrow::convex c;
         c.kind = s.kind;
         c.size = &s.size;
         c.tf = &s.tf;
-        if (s.kind == shape_kind::mesh && s.points) {
+        if (s.kind == geometry::shape_kind::mesh && s.points) {
             c.points = s.points->data();
             c.count = s.points->size();
         }

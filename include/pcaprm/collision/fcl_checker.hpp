@@ -35,12 +35,12 @@
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 
+#include "../geometry/bounds.hpp"
+#include "../geometry/covering_spheres.hpp"
+#include "../geometry/narrow_phase.hpp"
+#include "../geometry/shapes.hpp"
 #include "../robots/motion_bound.hpp"
 #include "../robots/robot.hpp"
-#include "covering_spheres.hpp"
-#include "geometry_bounds.hpp"
-#include "narrow_phase.hpp"
-#include "shapes.hpp"
 #include "sphere_batch.hpp"
 
 #include <Eigen/Core>
@@ -71,7 +71,8 @@ using robots::link_model;
 
 namespace fcl_detail {
 
-[[nodiscard]] inline std::shared_ptr<fcl::CollisionGeometryd> make_geometry(const primitive& p) {
+[[nodiscard]] inline std::shared_ptr<fcl::CollisionGeometryd>
+make_geometry(const geometry::primitive& p) {
     const auto& s = p.size;
     if (!s.allFinite())
         throw error(errc::not_finite,
@@ -85,23 +86,23 @@ namespace fcl_detail {
                     "collision shape '" + std::string(p.name) + "' has a NaN or Inf rotation");
     // The readers' bound (geometry_bounds.hpp): beyond it the filters' squares lose meaning. A
     // mesh: its vertices, as the mesh readers check them.
-    const bool sized = p.kind == shape_kind::mesh
-                           ? !p.mesh || (within_geometry_bounds(p.mesh->lower()) &&
-                                         within_geometry_bounds(p.mesh->upper()))
-                           : within_geometry_bounds(s);
-    if (!sized || !within_geometry_bounds(p.pose.translation()))
+    const bool sized = p.kind == geometry::shape_kind::mesh
+                           ? !p.mesh || (geometry::within_geometry_bounds(p.mesh->lower()) &&
+                                         geometry::within_geometry_bounds(p.mesh->upper()))
+                           : geometry::within_geometry_bounds(s);
+    if (!sized || !geometry::within_geometry_bounds(p.pose.translation()))
         throw error(errc::out_of_bounds, "collision shape '" + std::string(p.name) +
                                              "' has a size or position above 1e6 m");
     switch (p.kind) {
-    case shape_kind::box:
+    case geometry::shape_kind::box:
         return std::make_shared<fcl::Boxd>(s.x(), s.y(), s.z());
-    case shape_kind::capsule:
+    case geometry::shape_kind::capsule:
         return std::make_shared<fcl::Capsuled>(s.x(), s.y());
-    case shape_kind::cylinder:
+    case geometry::shape_kind::cylinder:
         return std::make_shared<fcl::Cylinderd>(s.x(), s.y());
-    case shape_kind::sphere:
+    case geometry::shape_kind::sphere:
         return std::make_shared<fcl::Sphered>(s.x());
-    case shape_kind::mesh: {
+    case geometry::shape_kind::mesh: {
         if (!p.mesh)
             throw error(errc::invalid_parameter,
                         "collision shape '" + std::string(p.name) + "' has no triangles");
@@ -124,7 +125,7 @@ namespace fcl_detail {
 // radius r) that contains the shape.
 struct placed {
     std::shared_ptr<fcl::CollisionGeometryd> geometry;
-    shape_kind kind = shape_kind::sphere;
+    geometry::shape_kind kind = geometry::shape_kind::sphere;
     Eigen::Vector3d size = Eigen::Vector3d::Zero();
     Eigen::Isometry3d tf = Eigen::Isometry3d::Identity();
     Eigen::Vector3d lo = Eigen::Vector3d::Zero(), hi = Eigen::Vector3d::Zero();
@@ -139,13 +140,13 @@ struct placed {
     // A mesh: its distinct vertices (shape frame), whose hull the clearance bounds use.
     std::shared_ptr<const std::vector<Eigen::Vector3d>> points;
     // Its covering spheres (covering_spheres.hpp), placed lazily at tf.
-    placed_cover spheres;
+    geometry::placed_cover spheres;
 
     void init_bounds() noexcept {
         const auto& s = size;
         switch (kind) {
-        case shape_kind::box:
-        case shape_kind::mesh: { // a mesh: its local bounding box
+        case geometry::shape_kind::box:
+        case geometry::shape_kind::mesh: { // a mesh: its local bounding box
             const Eigen::Vector3d h = 0.5 * s;
             Eigen::Index i = 0;
             h.maxCoeff(&i);
@@ -155,13 +156,13 @@ struct placed {
             r = std::sqrt(a * a + b * b);
             break;
         }
-        case shape_kind::capsule:
-        case shape_kind::cylinder:
+        case geometry::shape_kind::capsule:
+        case geometry::shape_kind::cylinder:
             axis = 2;
             half = 0.5 * s.y();
             r = s.x();
             break;
-        case shape_kind::sphere:
+        case geometry::shape_kind::sphere:
             axis = 2;
             half = 0.0;
             r = s.x();
@@ -206,24 +207,25 @@ struct placed {
 
     void update_bounds() noexcept {
         const Eigen::Matrix3d& R = tf.linear();
-        const Eigen::Vector3d c = kind == shape_kind::mesh ? tf * offset : tf.translation();
+        const Eigen::Vector3d c =
+            kind == geometry::shape_kind::mesh ? tf * offset : tf.translation();
         Eigen::Vector3d e = Eigen::Vector3d::Zero();
         switch (kind) {
-        case shape_kind::box:
-        case shape_kind::mesh:
+        case geometry::shape_kind::box:
+        case geometry::shape_kind::mesh:
             e = R.cwiseAbs() * (0.5 * size);
             break;
-        case shape_kind::capsule:
+        case geometry::shape_kind::capsule:
             e = R.col(2).cwiseAbs() * (0.5 * size.y()) + Eigen::Vector3d::Constant(size.x());
             break;
-        case shape_kind::cylinder: {
+        case geometry::shape_kind::cylinder: {
             const Eigen::Vector3d a = R.col(2);
             for (int k = 0; k < 3; ++k)
                 e(k) = std::abs(a(k)) * 0.5 * size.y() +
                        size.x() * std::sqrt(std::max(0.0, 1.0 - a(k) * a(k)));
             break;
         }
-        case shape_kind::sphere:
+        case geometry::shape_kind::sphere:
             e = Eigen::Vector3d::Constant(size.x());
             break;
         }
@@ -232,7 +234,7 @@ struct placed {
         const Eigen::Vector3d d = R.col(axis) * half;
         p0 = c - d;
         p1 = c + d;
-        if (kind == shape_kind::mesh) {
+        if (kind == geometry::shape_kind::mesh) {
             box_tf.linear() = R;
             box_tf.translation() = c;
         }
@@ -250,16 +252,18 @@ struct placed {
 }
 
 // Squared distance between segments (narrow_phase.hpp).
-using narrow::segment_distance2;
+using geometry::narrow::segment_distance2;
 
 // The sphere tier of a pair with a mesh (covering_spheres.hpp): true when the covering spheres,
 // grown by gap, prove a and b more than gap apart (a primitive other side as its exact solid).
 [[nodiscard]] inline bool spheres_apart(placed& a, placed& b, double gap = 0.0) {
-    if (a.kind != shape_kind::mesh)
-        return collision::spheres_apart(b.spheres, b.tf, narrow::solid{a.kind, a.size, a.tf}, gap);
-    if (b.kind != shape_kind::mesh)
-        return collision::spheres_apart(a.spheres, a.tf, narrow::solid{b.kind, b.size, b.tf}, gap);
-    return collision::spheres_apart(a.spheres, a.tf, b.spheres, b.tf, gap);
+    if (a.kind != geometry::shape_kind::mesh)
+        return geometry::spheres_apart(b.spheres, b.tf,
+                                       geometry::narrow::solid{a.kind, a.size, a.tf}, gap);
+    if (b.kind != geometry::shape_kind::mesh)
+        return geometry::spheres_apart(a.spheres, a.tf,
+                                       geometry::narrow::solid{b.kind, b.size, b.tf}, gap);
+    return geometry::spheres_apart(a.spheres, a.tf, b.spheres, b.tf, gap);
 }
 
 // The cheap, conservative part of a pair test: false means "certainly apart".
@@ -467,9 +471,10 @@ public:
 
     // Throws std::invalid_argument on a link or obstacle index out of range, a self pair of a link
     // with itself or a bad shape size.
-    fcl_checker(Model model, const std::vector<link_shape>& robot,
-                const std::vector<primitive>& scene, const std::vector<link_pair>& self_pairs,
-                const std::vector<obstacle_exclusion>& exclusions = {})
+    fcl_checker(Model model, const std::vector<geometry::link_shape>& robot,
+                const std::vector<geometry::primitive>& scene,
+                const std::vector<geometry::link_pair>& self_pairs,
+                const std::vector<geometry::obstacle_exclusion>& exclusions = {})
         : model_(std::move(model)), link_count_(link_count_of(model_)) {
         if constexpr (requires { frames_.resize(link_count_); }) {
             frames_.resize(link_count_);
@@ -477,9 +482,11 @@ public:
                 f.resize(link_count_);
         }
         // Robot shapes, most distal link first: the order of the obstacle tests.
-        std::vector<link_shape> sorted = robot;
+        std::vector<geometry::link_shape> sorted = robot;
         std::stable_sort(sorted.begin(), sorted.end(),
-                         [](const link_shape& x, const link_shape& y) { return x.link > y.link; });
+                         [](const geometry::link_shape& x, const geometry::link_shape& y) {
+                             return x.link > y.link;
+                         });
         for (const auto& ls : sorted) {
             if (ls.link >= link_count_)
                 throw error(errc::invalid_parameter, "collision shape '" +
@@ -536,7 +543,7 @@ public:
             b.link = robot_link_[i];
             b.offset = robot_offset_[i];
             b.cover = robot_[i].spheres.shared();
-            b.mesh = robot_[i].kind == shape_kind::mesh;
+            b.mesh = robot_[i].kind == geometry::shape_kind::mesh;
             lanes_on_ = lanes_on_ || b.mesh;
             for (std::uint32_t k = 0; k < scene_.size(); ++k)
                 if (!excluded(i, k)) b.obstacles.push_back(k);
@@ -797,14 +804,14 @@ private:
         bool any = false;
     };
 
-    [[nodiscard]] static fcl_detail::placed make_placed(const primitive& p) {
+    [[nodiscard]] static fcl_detail::placed make_placed(const geometry::primitive& p) {
         fcl_detail::placed s;
         s.geometry = fcl_detail::make_geometry(p);
         s.kind = p.kind;
         s.size = p.size;
         s.offset = p.offset;
         s.init_bounds();
-        if (p.kind == shape_kind::mesh && p.mesh) {
+        if (p.kind == geometry::shape_kind::mesh && p.mesh) {
             s.fit_mesh_capsule(p.mesh->vertices);
             auto pts = p.mesh->vertices;
             std::sort(pts.begin(), pts.end(),
@@ -815,7 +822,7 @@ private:
             pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
             s.points = std::make_shared<const std::vector<Eigen::Vector3d>>(std::move(pts));
         }
-        s.spheres = placed_cover(shared_cover(p));
+        s.spheres = geometry::placed_cover(geometry::shared_cover(p));
         return s;
     }
 
@@ -851,15 +858,16 @@ private:
     // spheres: whether the sphere tier may decide (the lanes tier has descended the same trees).
     [[nodiscard]] bool collides(fcl_detail::placed& a, fcl_detail::placed& b, bool spheres = true) {
         if (!fcl_detail::may_touch(a, b)) return false;
-        const bool ma = a.kind == shape_kind::mesh, mb = b.kind == shape_kind::mesh;
+        const bool ma = a.kind == geometry::shape_kind::mesh,
+                   mb = b.kind == geometry::shape_kind::mesh;
         if (narrow_ == narrow_phase::analytic) {
             // A mesh is tested as its bounding box first: apart means apart; else the spheres,
             // then FCL decide.
-            const auto v =
-                narrow::intersect({ma ? shape_kind::box : a.kind, a.size, ma ? a.box_tf : a.tf},
-                                  {mb ? shape_kind::box : b.kind, b.size, mb ? b.box_tf : b.tf});
-            if (v == narrow::verdict::apart) return false;
-            if (v == narrow::verdict::touching && !ma && !mb) return true;
+            const auto v = geometry::narrow::intersect(
+                {ma ? geometry::shape_kind::box : a.kind, a.size, ma ? a.box_tf : a.tf},
+                {mb ? geometry::shape_kind::box : b.kind, b.size, mb ? b.box_tf : b.tf});
+            if (v == geometry::narrow::verdict::apart) return false;
+            if (v == geometry::narrow::verdict::touching && !ma && !mb) return true;
         }
         // A mesh: its covering spheres (covering_spheres.hpp: they contain its triangles; none
         // touching the other shape, or the other's spheres, proves the pair apart).
@@ -908,7 +916,8 @@ private:
     std::size_t link_count_ = 0;
     frames_type frames_{};
     std::vector<fcl_detail::placed> robot_;
-    std::vector<link_shape> robot_shapes_; // as given, in robot_'s order (displacement bounds)
+    std::vector<geometry::link_shape>
+        robot_shapes_; // as given, in robot_'s order (displacement bounds)
     std::vector<std::size_t> robot_link_;
     std::vector<Eigen::Isometry3d> robot_offset_;
     std::vector<std::string> robot_name_;

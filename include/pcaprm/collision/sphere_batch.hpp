@@ -21,9 +21,9 @@
 // No collision library here; no allocation after construction. tests/test_sphere_batch.cpp checks
 // the verdicts against the scalar checker's.
 #include "../error.hpp"
+#include "../geometry/covering_spheres.hpp"
+#include "../geometry/shapes.hpp"
 #include "../robots/frame_lanes.hpp"
-#include "covering_spheres.hpp"
-#include "shapes.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -56,15 +56,16 @@ public:
     struct body {
         std::size_t link = 0;
         Eigen::Isometry3d offset = Eigen::Isometry3d::Identity(); // link frame -> body frame
-        std::shared_ptr<const sphere_cover> cover;
+        std::shared_ptr<const geometry::sphere_cover> cover;
         std::vector<std::uint32_t> obstacles; // the obstacles tested against it
         bool mesh = true;                     // false: a primitive, tested by its root sphere only
     };
     struct obstacle {
-        shape_kind kind = shape_kind::box;
+        geometry::shape_kind kind = geometry::shape_kind::box;
         Eigen::Vector3d size = Eigen::Vector3d::Zero();
         Eigen::Isometry3d tf = Eigen::Isometry3d::Identity();
-        std::shared_ptr<const sphere_cover> cover; // a mesh's (its bound is what is tested)
+        std::shared_ptr<const geometry::sphere_cover>
+            cover; // a mesh's (its bound is what is tested)
     };
 
     // depth: how deep the lanes descend each body's tree (1 .. 16; nodes at that depth are the
@@ -121,7 +122,7 @@ private:
         std::vector<std::uint32_t> obstacles;
     };
     struct obstacle_data {
-        shape_kind kind = shape_kind::box;
+        geometry::shape_kind kind = geometry::shape_kind::box;
         Eigen::Vector3d h = Eigen::Vector3d::Zero();      // box: half sizes; z: half length
         Eigen::Matrix3d rt = Eigen::Matrix3d::Identity(); // world -> obstacle rotation
         Eigen::Vector3d t = Eigen::Vector3d::Zero();
@@ -130,13 +131,13 @@ private:
     };
 
     [[nodiscard]] static Eigen::Vector4d link_sphere(const Eigen::Isometry3d& offset,
-                                                     const sphere& s) {
+                                                     const geometry::sphere& s) {
         const Eigen::Vector3d c = offset * s.centre;
         return {c.x(), c.y(), c.z(), s.radius};
     }
 
     // Copies the children of cover node n (already copied at nodes_[at]) down to depth d.
-    void copy(const sphere_cover& c, const Eigen::Isometry3d& offset, std::uint32_t n,
+    void copy(const geometry::sphere_cover& c, const Eigen::Isometry3d& offset, std::uint32_t n,
               std::uint32_t at, std::size_t d) {
         const std::uint32_t ch = c.nodes[n].child;
         if (d == 0 || ch == 0) return;
@@ -156,25 +157,25 @@ private:
         d.t = o.tf.translation();
         Eigen::Vector3d e = Eigen::Vector3d::Zero();
         switch (o.kind) {
-        case shape_kind::box:
+        case geometry::shape_kind::box:
             d.h = 0.5 * o.size;
             e = R.cwiseAbs() * d.h;
             break;
-        case shape_kind::sphere:
+        case geometry::shape_kind::sphere:
             d.radius = o.size.x();
             e.setConstant(d.radius);
             break;
-        case shape_kind::capsule:
-        case shape_kind::cylinder:
+        case geometry::shape_kind::capsule:
+        case geometry::shape_kind::cylinder:
             d.radius = o.size.x();
             d.h = Eigen::Vector3d(0.0, 0.0, 0.5 * o.size.y());
             e = R.col(2).cwiseAbs() * d.h.z() + Eigen::Vector3d::Constant(d.radius);
             break;
-        case shape_kind::mesh: {
+        case geometry::shape_kind::mesh: {
             if (!o.cover || o.cover->nodes.empty())
                 throw error(errc::invalid_parameter,
                             "sphere batch: a mesh obstacle without a cover");
-            const sphere& s = o.cover->bound();
+            const geometry::sphere& s = o.cover->bound();
             d.t = o.tf * s.centre;
             d.radius = s.radius;
             e.setConstant(d.radius);
@@ -382,8 +383,8 @@ private:
         alignas(32) double d2[K] = {}; // (0: touching, for a kind not listed below)
         double lim = r * r;
         switch (o.kind) {
-        case shape_kind::sphere:
-        case shape_kind::mesh: {
+        case geometry::shape_kind::sphere:
+        case geometry::shape_kind::mesh: {
             const double rr = r + o.radius;
             lim = rr * rr;
             for (std::size_t l = 0; l < K; ++l) {
@@ -392,9 +393,9 @@ private:
             }
             break;
         }
-        case shape_kind::box:
-        case shape_kind::capsule:
-        case shape_kind::cylinder: {
+        case geometry::shape_kind::box:
+        case geometry::shape_kind::capsule:
+        case geometry::shape_kind::cylinder: {
             const Eigen::Matrix3d& R = o.rt;
             alignas(32) double lx[K], ly[K], lz[K];
             for (std::size_t l = 0; l < K; ++l) {
@@ -403,14 +404,14 @@ private:
                 ly[l] = R(1, 0) * dx + R(1, 1) * dy + R(1, 2) * dz;
                 lz[l] = R(2, 0) * dx + R(2, 1) * dy + R(2, 2) * dz;
             }
-            if (o.kind == shape_kind::box) {
+            if (o.kind == geometry::shape_kind::box) {
                 for (std::size_t l = 0; l < K; ++l) {
                     const double ex = std::max(std::abs(lx[l]) - o.h.x(), 0.0);
                     const double ey = std::max(std::abs(ly[l]) - o.h.y(), 0.0);
                     const double ez = std::max(std::abs(lz[l]) - o.h.z(), 0.0);
                     d2[l] = ex * ex + ey * ey + ez * ez;
                 }
-            } else if (o.kind == shape_kind::capsule) {
+            } else if (o.kind == geometry::shape_kind::capsule) {
                 const double rr = r + o.radius;
                 lim = rr * rr;
                 for (std::size_t l = 0; l < K; ++l) {

@@ -21,7 +21,7 @@
 #include <sstream>
 #include <string>
 
-namespace pcaprm::collision {
+namespace pcaprm::geometry {
 
 // Largest absolute value of a length [m] or a scale factor.
 inline constexpr double max_geometry_value = 1e6;
@@ -62,4 +62,4 @@ normalized_direction(const Eigen::Matrix<double, N, 1>& v) {
     return u / u.norm();
 }
 
-} // namespace pcaprm::collision
+} // namespace pcaprm::geometry

@@ -25,7 +25,7 @@
 
 #include "shapes.hpp"
 
-namespace pcaprm::collision::narrow {
+namespace pcaprm::geometry::narrow {
 
 // A placed convex solid: a primitive (kind, size, world pose: shapes.hpp's conventions) or, with
 // kind mesh, the convex hull of `points` (in the pose's frame).
@@ -274,4 +274,4 @@ clearance_lower_bound(const convex& a, const convex& b,
     return out;
 }
 
-} // namespace pcaprm::collision::narrow
+} // namespace pcaprm::geometry::narrow

@@ -47,7 +47,7 @@
 
 #include "../error.hpp"
 
-namespace pcaprm::collision {
+namespace pcaprm::geometry {
 
 struct sphere {
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
@@ -522,4 +522,4 @@ inline constexpr std::size_t stack_size = 160;
     return true;
 }
 
-} // namespace pcaprm::collision
+} // namespace pcaprm::geometry

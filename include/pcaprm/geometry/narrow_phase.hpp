@@ -32,7 +32,7 @@
 #include <limits>
 #include <utility>
 
-namespace pcaprm::collision::narrow {
+namespace pcaprm::geometry::narrow {
 
 enum class verdict : std::uint8_t { apart, touching, undecided };
 
@@ -437,4 +437,4 @@ private:
                                                         : detail::ordered(b, a);
 }
 
-} // namespace pcaprm::collision::narrow
+} // namespace pcaprm::geometry::narrow

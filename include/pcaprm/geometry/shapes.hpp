@@ -16,7 +16,7 @@
 #include "../error.hpp"
 #include "triangle_mesh.hpp"
 
-namespace pcaprm::collision {
+namespace pcaprm::geometry {
 
 // ---------------------------------------------------------------------------------------------
 // Shapes
@@ -103,4 +103,4 @@ struct obstacle_exclusion {
     return "unknown";
 }
 
-} // namespace pcaprm::collision
+} // namespace pcaprm::geometry

@@ -22,9 +22,9 @@
 
 #include "../error.hpp"
 #include "../io/input_file.hpp"
-#include "geometry_bounds.hpp"
+#include "bounds.hpp"
 
-namespace pcaprm::collision {
+namespace pcaprm::geometry {
 
 struct triangle_mesh {
     std::vector<Eigen::Vector3d> vertices; // in the shape's frame, scale applied [m]
@@ -58,7 +58,7 @@ namespace mesh_detail {
     throw error(errc::invalid_parameter, where + ": " + what);
 }
 
-// A vertex of the file times the scale, within the geometry bound (collision/geometry_bounds.hpp).
+// A vertex of the file times the scale, within the geometry bound (geometry/bounds.hpp).
 [[nodiscard]] inline Eigen::Vector3d
 scaled_vertex(const Eigen::Vector3d& v, const Eigen::Vector3d& scale, const std::string& where) {
     if (!v.allFinite()) fail(where, "a vertex is not finite");
@@ -229,4 +229,4 @@ load_mesh(const std::filesystem::path& path,
     return read_obj(in, path.string(), scale);
 }
 
-} // namespace pcaprm::collision
+} // namespace pcaprm::geometry

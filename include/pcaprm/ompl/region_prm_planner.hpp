@@ -15,7 +15,7 @@
 // (default here: no sample budget, the termination condition decides). getPlannerData() exports
 // the last query's roadmap, start and goal tagged. The PRM's draws come from an engine seeded from
 // ompl::RNG, so ompl::RNG::setSeed makes runs repeat. Its OMPL parameters (params()) are the
-// settings registry's keys of region_prm_parameters (apps/settings.hpp, docs/settings.md), but
+// settings registry's keys of region_prm_parameters (planner/settings.hpp, docs/settings.md), but
 // resolution, which is OMPL's: setParam("neighbours", "20"), as `--set neighbours=20`.
 #include <cmath>
 #include <cstddef>
@@ -34,12 +34,12 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
 
-#include "../apps/settings.hpp" // core types only: the settings registry
 #include "../planner/goal_sampling.hpp"
 #include "../planner/parameters.hpp"
 #include "../planner/region_family.hpp"
 #include "../planner/region_prm.hpp"
 #include "../planner/result.hpp"
+#include "../planner/settings.hpp"
 #include "pca_sampler.hpp"
 
 namespace pcaprm::ompl_bridge {
@@ -191,25 +191,26 @@ public:
     region_prm_planner& operator=(const region_prm_planner&) = delete;
 
 private:
-    // One OMPL parameter per registry key of region_prm_parameters (apps/settings.hpp), as text
+    // One OMPL parameter per registry key of region_prm_parameters (planner/settings.hpp), as text
     // parsed by the registry: setParam("k_vs", "1e1") sets 10, as --set k_vs=1e1 does. A value
     // refused by the registry or by validate() keeps the old one; setParam returns false and
     // OMPL warns with the reason. `resolution` is not one: it is OMPL's state validity checking
     // resolution times the space's extent (setup()).
     void declare_parameters() {
-        apps::for_each_setting<apps::region_prm_options>([this](const auto& e) {
+        pcaprm::for_each_setting<region_prm_options>(planner_settings, [this](const auto& e) {
             if (e.info.key == "resolution") return;
             const std::string key(e.info.key);
             ob::Planner::params().declareParam<std::string>(
                 key,
                 [this, &e](const std::string& text) {
-                    apps::region_prm_options o{settings_};
-                    apps::write_setting(e, o, apps::parse_setting_value(e.info, e.info.key, text));
+                    pcaprm::region_prm_options o{settings_};
+                    pcaprm::write_setting(e, o,
+                                          pcaprm::parse_setting_value(e.info, e.info.key, text));
                     o.prm.validate(); // throws pcaprm::error, a std::invalid_argument for OMPL
                     settings_ = o.prm;
                 },
                 [this, &e] {
-                    return apps::format_setting(e, apps::region_prm_options{settings_});
+                    return pcaprm::format_setting(e, pcaprm::region_prm_options{settings_});
                 });
             ob::Planner::params().getParam(key)->setRangeSuggestion(range_suggestion(e.info));
         });
@@ -217,11 +218,11 @@ private:
 
     // OMPL's range hint: "0,1" for booleans, the names for named values, "lo:hi" for bounded
     // numbers (reals with a decimal point), nothing for unbounded ones.
-    [[nodiscard]] static std::string range_suggestion(const apps::setting_info& s) {
+    [[nodiscard]] static std::string range_suggestion(const pcaprm::setting_info& s) {
         switch (s.type) {
-        case apps::setting_type::boolean:
+        case pcaprm::setting_type::boolean:
             return "0,1";
-        case apps::setting_type::named: {
+        case pcaprm::setting_type::named: {
             std::string out;
             for (const auto n : s.names) {    // appended, not "," + string: GCC 12's -Wrestrict
                 if (!out.empty()) out += ','; // misfires on operator+(const char*, string&&)
@@ -229,15 +230,15 @@ private:
             }
             return out;
         }
-        case apps::setting_type::integer:
-            return apps::setting_value_text(s, s.range.lo) + ":" +
-                   apps::setting_value_text(s, s.range.hi);
-        case apps::setting_type::number:
+        case pcaprm::setting_type::integer:
+            return pcaprm::setting_value_text(s, s.range.lo) + ":" +
+                   pcaprm::setting_value_text(s, s.range.hi);
+        case pcaprm::setting_type::number:
             break;
         }
         if (!std::isfinite(s.range.lo) || !std::isfinite(s.range.hi)) return {};
         const auto real = [](double x) {
-            std::string t = apps::settings_detail::shortest(x);
+            std::string t = pcaprm::settings_detail::shortest(x);
             return t.find_first_of(".e") == std::string::npos ? t + ".0" : t;
         };
         return real(s.range.lo) + ":" + real(s.range.hi);

@@ -43,8 +43,8 @@
 #include <string>
 #include <vector>
 
-#include "../collision/shapes.hpp"
 #include "../error.hpp"
+#include "../geometry/shapes.hpp"
 
 namespace pcaprm::robots {
 
@@ -88,8 +88,8 @@ struct ball {
     double r = 0.0;
 };
 
-[[nodiscard]] inline ball bounding_ball(const collision::primitive& p) {
-    using collision::shape_kind;
+[[nodiscard]] inline ball bounding_ball(const geometry::primitive& p) {
+    using geometry::shape_kind;
     ball b;
     b.c = p.pose.translation();
     const Eigen::Vector3d& s = p.size;
@@ -120,9 +120,9 @@ struct ball {
 }
 
 // The farthest point of the shape (link frame) from the line through the origin along a.
-[[nodiscard]] inline double farthest_from_axis(const collision::primitive& p,
+[[nodiscard]] inline double farthest_from_axis(const geometry::primitive& p,
                                                const Eigen::Vector3d& a) {
-    using collision::shape_kind;
+    using geometry::shape_kind;
     const auto& s = p.size;
     switch (p.kind) {
     case shape_kind::box: { // the distance from a line is convex: a corner is farthest
@@ -162,7 +162,7 @@ public:
     // tree: one entry per link; dof: the configuration's size; shapes: the bodies (link, shape in
     // the link frame), in the order the rows are wanted. Throws on a malformed tree.
     displacement_bound(const std::vector<tree_link>& tree, std::size_t dof,
-                       const std::vector<collision::link_shape>& shapes)
+                       const std::vector<geometry::link_shape>& shapes)
         : dof_(dof), tree_(tree) {
         for (std::size_t i = 0; i < tree_.size(); ++i) {
             const auto& l = tree_[i];
@@ -231,7 +231,7 @@ public:
     }
     [[nodiscard]] const std::vector<tree_link>& tree() const noexcept { return tree_; }
     // A ball around shape s in its link's frame.
-    [[nodiscard]] static motion_detail::ball shape_ball(const collision::primitive& p) {
+    [[nodiscard]] static motion_detail::ball shape_ball(const geometry::primitive& p) {
         return motion_detail::bounding_ball(p);
     }
 
@@ -250,7 +250,7 @@ private:
         double radius;    // R_j (revolute), 1 (prismatic), 0 (fixed)
     };
 
-    [[nodiscard]] std::vector<contribution> contributions(const collision::link_shape& s) const {
+    [[nodiscard]] std::vector<contribution> contributions(const geometry::link_shape& s) const {
         std::vector<contribution> out;
         motion_detail::ball b = motion_detail::bounding_ball(s.shape);
         bool own = true;

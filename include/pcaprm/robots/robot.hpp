@@ -13,7 +13,7 @@
 // robots::urdf_robot (pcaprm/urdf/, read from URDF + SRDF files, joint values in rad or m). A
 // robot is plain data plus const member functions: copy it for each thread.
 //
-// No collision library here: the bodies are collision/shapes.hpp data.
+// No collision library here: the bodies are geometry/shapes.hpp data.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -22,7 +22,7 @@
 #include <string>
 #include <vector>
 
-#include "../collision/shapes.hpp"
+#include "../geometry/shapes.hpp"
 
 namespace pcaprm::robots {
 
@@ -80,7 +80,7 @@ concept link_model = has_configuration_type<M> && has_link_count<M> && frames_ar
 // A body fixed in the world that belongs to the robot (e.g. an arm's base that is not one of its
 // links), with the links not to test against it (they touch it by design).
 struct fixed_body {
-    collision::primitive shape; // world pose
+    geometry::primitive shape; // world pose
     std::vector<std::size_t> excluded_links;
 };
 
@@ -94,8 +94,8 @@ concept has_configuration_bounds = has_configuration_type<R> && requires(const R
 
 template <class R>
 concept has_collision_bodies = requires(const R& r) {
-    { r.collision_bodies() } -> std::convertible_to<std::vector<collision::link_shape>>;
-    { r.self_collision_pairs() } -> std::convertible_to<std::vector<collision::link_pair>>;
+    { r.collision_bodies() } -> std::convertible_to<std::vector<geometry::link_shape>>;
+    { r.self_collision_pairs() } -> std::convertible_to<std::vector<geometry::link_pair>>;
     { r.fixed_bodies() } -> std::convertible_to<std::vector<fixed_body>>;
 };
 

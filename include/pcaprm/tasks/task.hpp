@@ -8,8 +8,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "../collision/shapes.hpp"
-#include "../collision/triangle_mesh.hpp"
+#include "../geometry/shapes.hpp"
+#include "../geometry/triangle_mesh.hpp"
 
 #include <cmath>
 #include <memory>
@@ -49,7 +49,7 @@ struct obstacle {
     std::string name;
     Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
     // Mesh: the triangles in the obstacle's frame (shared by copies of the task; dims unused).
-    std::shared_ptr<const collision::triangle_mesh> mesh;
+    std::shared_ptr<const geometry::triangle_mesh> mesh;
 
     [[nodiscard]] Eigen::Matrix3d rotation() const {
         return Eigen::AngleAxisd(angle, axis).matrix();
@@ -109,23 +109,23 @@ struct task {
 };
 
 // A scene's obstacles as collision primitives (world poses), in order.
-[[nodiscard]] inline std::vector<collision::primitive>
+[[nodiscard]] inline std::vector<geometry::primitive>
 scene_primitives(const std::vector<obstacle>& obstacles) {
-    std::vector<collision::primitive> out;
+    std::vector<geometry::primitive> out;
     out.reserve(obstacles.size());
     for (const auto& o : obstacles) {
         switch (o.kind) {
         case obstacle_kind::box:
-            out.push_back(collision::primitive::box(o.dims, o.pose(), o.name));
+            out.push_back(geometry::primitive::box(o.dims, o.pose(), o.name));
             break;
         case obstacle_kind::cylinder:
-            out.push_back(collision::primitive::cylinder(o.dims.x(), o.dims.z(), o.pose(), o.name));
+            out.push_back(geometry::primitive::cylinder(o.dims.x(), o.dims.z(), o.pose(), o.name));
             break;
         case obstacle_kind::sphere:
-            out.push_back(collision::primitive::sphere(o.dims.x(), o.centre, o.name));
+            out.push_back(geometry::primitive::sphere(o.dims.x(), o.centre, o.name));
             break;
         case obstacle_kind::mesh:
-            out.push_back(collision::primitive::triangles(o.mesh, o.pose(), o.name));
+            out.push_back(geometry::primitive::triangles(o.mesh, o.pose(), o.name));
             break;
         }
     }

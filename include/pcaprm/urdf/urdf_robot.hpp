@@ -1,7 +1,7 @@
 #pragma once
 // Any robot from URDF (+ optional SRDF) files, as a robots::robot (robots/robot.hpp): the
 // kinematics through urdfdom, the XML checked first with tinyxml2 (so every message names the file
-// and the line), the collision geometry as collision::primitive data (no FCL here).
+// and the line), the collision geometry as geometry::primitive data (no FCL here).
 //
 //   robots::urdf_robot_options o;
 //   o.urdf = "data/robots/panda/panda.urdf";
@@ -36,7 +36,7 @@
 //  * Collision bodies: every <collision> of a link (box, cylinder, sphere, mesh; the origin
 //  applied),
 //    named "link" for the first and "link#1", "link#2", ... for the next. Meshes (OBJ, STL) through
-//    collision::load_mesh, scale 1 or 3 numbers > 0; each distinct file and scale read once.
+//    geometry::load_mesh, scale 1 or 3 numbers > 0; each distinct file and scale read once.
 //    Mesh file names: see resolve_mesh_candidates. <visual> is ignored.
 //  * FK (link_frames, tip_pose) allocates nothing once the frames vector has link_count() entries:
 //    the joints are flat arrays in link order.
@@ -64,10 +64,10 @@
 #include <utility>
 #include <vector>
 
-#include "../collision/geometry_bounds.hpp"
-#include "../collision/shapes.hpp"
-#include "../collision/triangle_mesh.hpp"
 #include "../error.hpp"
+#include "../geometry/bounds.hpp"
+#include "../geometry/shapes.hpp"
+#include "../geometry/triangle_mesh.hpp"
 #include "../robots/frame_lanes.hpp"
 #include "../robots/motion_bound.hpp"
 #include "../robots/robot.hpp"
@@ -238,10 +238,10 @@ public:
     }
 
     // --- collision (robot) ---------------------------------------------------------------------
-    [[nodiscard]] const std::vector<collision::link_shape>& collision_bodies() const noexcept {
+    [[nodiscard]] const std::vector<geometry::link_shape>& collision_bodies() const noexcept {
         return bodies_;
     }
-    [[nodiscard]] const std::vector<collision::link_pair>& self_collision_pairs() const noexcept {
+    [[nodiscard]] const std::vector<geometry::link_pair>& self_collision_pairs() const noexcept {
         return self_pairs_;
     }
     [[nodiscard]] std::vector<fixed_body> fixed_bodies() const { return {}; }
@@ -366,8 +366,8 @@ private:
     std::vector<std::size_t> tip_path_; // links from the root's child down to the tip
     Eigen::Isometry3d base_ = Eigen::Isometry3d::Identity();
     // Collision.
-    std::vector<collision::link_shape> bodies_;
-    std::vector<collision::link_pair> self_pairs_;
+    std::vector<geometry::link_shape> bodies_;
+    std::vector<geometry::link_pair> self_pairs_;
     std::string notes_;
     std::vector<std::string> warnings_;
     std::vector<std::filesystem::path> mesh_files_;
@@ -596,11 +596,11 @@ inline void check_link_geometry(const std::string& file, tinyxml2::XMLElement* l
                     fail(where(F, e) + ": <limit lower=\"" + attribute(lim, "lower") +
                          "\" upper=\"" + attribute(lim, "upper") +
                          "\">: the limits must be finite numbers, lower <= upper");
-                if (j.type == "prismatic" && !(collision::within_geometry_bounds(lo) &&
-                                               collision::within_geometry_bounds(hi)))
+                if (j.type == "prismatic" &&
+                    !(geometry::within_geometry_bounds(lo) && geometry::within_geometry_bounds(hi)))
                     fail(where(F, e) + ": <limit lower=\"" + attribute(lim, "lower") +
                          "\" upper=\"" + attribute(lim, "upper") + "\">: " +
-                         collision::geometry_bound_problem(std::max(std::abs(lo), std::abs(hi))));
+                         geometry::geometry_bound_problem(std::max(std::abs(lo), std::abs(hi))));
             }
             if (const auto* m = e->FirstChildElement("mimic"))
                 j.mimic = required_attribute(F, m, "joint");
@@ -729,10 +729,10 @@ inline void check_link_geometry(const std::string& file, tinyxml2::XMLElement* l
         r.origin_[i] = to_eigen(j->parent_to_joint_origin_transform);
         if (!r.origin_[i].matrix().allFinite())
             fail(where(F, xj.e) + ": the joint <origin> is not finite");
-        if (!collision::within_geometry_bounds(r.origin_[i].translation()))
-            fail(where(F, xj.e) + ": the joint <origin xyz>: " +
-                 collision::geometry_bound_problem(
-                     r.origin_[i].translation().cwiseAbs().maxCoeff()));
+        if (!geometry::within_geometry_bounds(r.origin_[i].translation()))
+            fail(
+                where(F, xj.e) + ": the joint <origin xyz>: " +
+                geometry::geometry_bound_problem(r.origin_[i].translation().cwiseAbs().maxCoeff()));
         if (j->type == urdf::Joint::FIXED) continue;
         movable[i] = true;
         mimic[i] = j->mimic != nullptr;
@@ -921,7 +921,7 @@ inline void check_link_geometry(const std::string& file, tinyxml2::XMLElement* l
 
     // --- 7. collision bodies -------------------------------------------------------------------
     const fs::path dir = o.urdf.has_parent_path() ? o.urdf.parent_path() : fs::path(".");
-    std::map<std::string, std::shared_ptr<const collision::triangle_mesh>> meshes;
+    std::map<std::string, std::shared_ptr<const geometry::triangle_mesh>> meshes;
     for (std::size_t i = 0; i < n; ++i) {
         const auto& xl = links[order[i]];
         const urdf::LinkConstSharedPtr ul = model->getLink(xl.name);
@@ -938,36 +938,36 @@ inline void check_link_geometry(const std::string& file, tinyxml2::XMLElement* l
             if (!pose.matrix().allFinite()) fail(w + ": the <origin> is not finite");
             const urdf::Geometry* g = col.geometry.get();
             if (!g) fail(w + ": no <geometry>");
-            if (!collision::within_geometry_bounds(pose.translation()))
+            if (!geometry::within_geometry_bounds(pose.translation()))
                 fail(w + ": <origin xyz>: " +
-                     collision::geometry_bound_problem(pose.translation().cwiseAbs().maxCoeff()));
-            // Sizes and scales: > 0 and within the geometry bound (collision/geometry_bounds.hpp).
+                     geometry::geometry_bound_problem(pose.translation().cwiseAbs().maxCoeff()));
+            // Sizes and scales: > 0 and within the geometry bound (geometry/bounds.hpp).
             const auto positive = [&](std::initializer_list<double> v, const char* what) {
                 for (const double x : v) {
                     if (!(std::isfinite(x) && x > 0.0))
                         fail(w + ": " + what + " must be finite and > 0, got " + number(x));
-                    if (!collision::within_geometry_bounds(x))
-                        fail(w + ": " + what + ": " + collision::geometry_bound_problem(x));
+                    if (!geometry::within_geometry_bounds(x))
+                        fail(w + ": " + what + ": " + geometry::geometry_bound_problem(x));
                 }
             };
-            collision::primitive p;
+            geometry::primitive p;
             switch (g->type) {
             case urdf::Geometry::BOX: {
                 const auto& b = static_cast<const urdf::Box&>(*g);
                 positive({b.dim.x, b.dim.y, b.dim.z}, "<box size>");
-                p = collision::primitive::box({b.dim.x, b.dim.y, b.dim.z}, pose, shape_name);
+                p = geometry::primitive::box({b.dim.x, b.dim.y, b.dim.z}, pose, shape_name);
                 break;
             }
             case urdf::Geometry::CYLINDER: {
                 const auto& c = static_cast<const urdf::Cylinder&>(*g);
                 positive({c.radius, c.length}, "<cylinder radius length>");
-                p = collision::primitive::cylinder(c.radius, c.length, pose, shape_name);
+                p = geometry::primitive::cylinder(c.radius, c.length, pose, shape_name);
                 break;
             }
             case urdf::Geometry::SPHERE: {
                 const auto& s = static_cast<const urdf::Sphere&>(*g);
                 positive({s.radius}, "<sphere radius>");
-                p = collision::primitive::sphere(s.radius, Eigen::Vector3d::Zero(), shape_name);
+                p = geometry::primitive::sphere(s.radius, Eigen::Vector3d::Zero(), shape_name);
                 p.pose = pose;
                 break;
             }
@@ -1001,14 +1001,14 @@ inline void check_link_geometry(const std::string& file, tinyxml2::XMLElement* l
                 if (!mesh) {
                     r.mesh_files_.push_back(*found);
                     try {
-                        mesh = std::make_shared<const collision::triangle_mesh>(
-                            collision::load_mesh(*found, scale));
+                        mesh = std::make_shared<const geometry::triangle_mesh>(
+                            geometry::load_mesh(*found, scale));
                     } catch (const error& e) {
                         throw error(e.code(),
                                     w + ": mesh '" + m.filename + "': " + bare_message(e));
                     }
                 }
-                p = collision::primitive::triangles(mesh, pose, shape_name);
+                p = geometry::primitive::triangles(mesh, pose, shape_name);
                 break;
             }
             }

@@ -195,9 +195,9 @@ template <int N>
                                                ? std::filesystem::path(file)
                                                : r.folder() / file;
         try {
-            auto mesh = collision::load_mesh(path, scale);
+            auto mesh = geometry::load_mesh(path, scale);
             mesh.file = file;
-            o.mesh = std::make_shared<const collision::triangle_mesh>(std::move(mesh));
+            o.mesh = std::make_shared<const geometry::triangle_mesh>(std::move(mesh));
         } catch (const error& e) {
             const std::string what = e.what(), prefix = "pcaprm: ";
             const auto colon = what.find(": ", prefix.size()); // after "pcaprm: <code>"

@@ -61,10 +61,10 @@ public:
         return x;
     }
     // A length [m], a position's coordinate or a scale: finite and within the geometry bound
-    // (collision::max_geometry_value, 1e6).
+    // (geometry::max_geometry_value, 1e6).
     [[nodiscard]] double bounded(const json& v, const std::string& at) const {
         const double x = number(v, at);
-        if (!collision::within_geometry_bounds(x)) fail(at, collision::geometry_bound_problem(x));
+        if (!geometry::within_geometry_bounds(x)) fail(at, geometry::geometry_bound_problem(x));
         return x;
     }
     // A size, radius, height or scale: > 0 and within the bound.
@@ -100,8 +100,8 @@ public:
         if (v.contains("quaternion_xyzw")) {
             if (v.size() != 1) fail(at, "give either quaternion_xyzw or axis with angle");
             // Scaled by the largest component before the norm: 1e200 * q is q, not inf then
-            // "no rotation" (collision/geometry_bounds.hpp).
-            const auto q = collision::normalized_direction<4>(
+            // "no rotation" (geometry/bounds.hpp).
+            const auto q = geometry::normalized_direction<4>(
                 vector<4>(v["quaternion_xyzw"], at + "/quaternion_xyzw"));
             if (!q) fail(at + "/quaternion_xyzw", "must not be zero");
             return Eigen::AngleAxisd(Eigen::Quaterniond((*q)(3), (*q)(0), (*q)(1), (*q)(2)));
@@ -112,7 +112,7 @@ public:
         const auto axis =
             std::abs(written.norm() - 1.0) <= 8 * std::numeric_limits<double>::epsilon()
                 ? std::optional<Eigen::Vector3d>(written)
-                : collision::normalized_direction<3>(written);
+                : geometry::normalized_direction<3>(written);
         if (!axis) fail(at + "/axis", "must not be zero");
         if (v.contains("angle") == v.contains("angle_deg"))
             fail(at, "give exactly one of angle [rad] and angle_deg");

@@ -26,7 +26,7 @@
 //    1.2-2 mm of clearance.
 // Units: the tables are in millimetres (as the sources); the builders convert to metres.
 
-#include "pcaprm/collision/shapes.hpp"
+#include "pcaprm/geometry/shapes.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -161,39 +161,39 @@ inline constexpr std::array<std::array<std::string_view, 3>, 4> phalanx_names{{
     return q.toRotationMatrix();
 }
 
-[[nodiscard]] inline collision::link_shape to_link_shape(const shape_mm& s) {
+[[nodiscard]] inline geometry::link_shape to_link_shape(const shape_mm& s) {
     constexpr double mm = 1e-3;
     const Eigen::Vector3d a(s.a[0] * mm, s.a[1] * mm, s.a[2] * mm);
     const Eigen::Vector3d b(s.b[0] * mm, s.b[1] * mm, s.b[2] * mm);
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     if (s.k == kind::box) {
         pose.translation() = a;
-        return {s.link, collision::primitive::box(b, pose, s.name)};
+        return {s.link, geometry::primitive::box(b, pose, s.name)};
     }
     const Eigen::Vector3d d = b - a;
     pose.translation() = 0.5 * (a + b);
     pose.linear() = z_to(d);
     if (s.k == kind::cylinder)
-        return {s.link, collision::primitive::cylinder(s.r * mm, d.norm(), pose, s.name)};
-    return {s.link, collision::primitive::capsule(s.r * mm, d.norm(), pose, s.name)};
+        return {s.link, geometry::primitive::cylinder(s.r * mm, d.norm(), pose, s.name)};
+    return {s.link, geometry::primitive::capsule(s.r * mm, d.norm(), pose, s.name)};
 }
 
 // The TX90 base (URDF base_link x -118..162, y +-130, z 0..245), fixed in the world, so it is a
 // scene obstacle of each task (the last one); the shoulder turning on it is excluded.
-[[nodiscard]] inline collision::primitive base_obstacle(const Eigen::Isometry3d& base) {
+[[nodiscard]] inline geometry::primitive base_obstacle(const Eigen::Isometry3d& base) {
     constexpr double mm = 1e-3;
     Eigen::Isometry3d local = Eigen::Isometry3d::Identity();
     local.translation() = Eigen::Vector3d(22.0, 0.0, 122.5) * mm;
-    return collision::primitive::box(Eigen::Vector3d(280.0, 260.0, 245.0) * mm, base * local,
-                                     "tx90-base");
+    return geometry::primitive::box(Eigen::Vector3d(280.0, 260.0, 245.0) * mm, base * local,
+                                    "tx90-base");
 }
 
 } // namespace geometry_detail
 
 // All primitives of the robot, in link frames (metres).
-[[nodiscard]] inline std::vector<collision::link_shape> tx90_sah_shapes() {
+[[nodiscard]] inline std::vector<geometry::link_shape> tx90_sah_shapes() {
     using namespace geometry_detail;
-    std::vector<collision::link_shape> out;
+    std::vector<geometry::link_shape> out;
     for (const auto& s : body_shapes)
         out.push_back(to_link_shape(s));
     out.push_back(to_link_shape(ring_base));
@@ -226,9 +226,9 @@ enum class self_collision { full, arm_only, none };
 // construction).
 // The hand's own pairs (the part of `full` that arm_only leaves out): fingers vs fingers and
 // middle / distal phalanges vs the palm. Independent of the arm's pose.
-[[nodiscard]] inline std::vector<collision::link_pair> tx90_sah_hand_self_pairs() {
+[[nodiscard]] inline std::vector<geometry::link_pair> tx90_sah_hand_self_pairs() {
     using namespace tx90_sah_links;
-    std::vector<collision::link_pair> out;
+    std::vector<geometry::link_pair> out;
     // Fingers first: they are where self-collisions happen.
     for (std::size_t p = 1; p <= 3; ++p)
         for (std::size_t f = 1; f <= 3; ++f)
@@ -245,10 +245,10 @@ enum class self_collision { full, arm_only, none };
     return out;
 }
 
-[[nodiscard]] inline std::vector<collision::link_pair>
+[[nodiscard]] inline std::vector<geometry::link_pair>
 tx90_sah_self_pairs(self_collision level = self_collision::full) {
     using namespace tx90_sah_links;
-    std::vector<collision::link_pair> out;
+    std::vector<geometry::link_pair> out;
     if (level == self_collision::none) return out;
     if (level == self_collision::full) out = tx90_sah_hand_self_pairs();
     for (std::size_t l = thumb_module; l < tx90_sah_links::count; ++l)

@@ -49,11 +49,11 @@ struct tx90_sah {
     [[nodiscard]] static std::vector<std::string> coordinate_names() {
         return {"a1", "a2", "a3", "a4", "a5", "a6", "thumb", "pmd1", "pmd2", "pmd3", "pmd4"};
     }
-    [[nodiscard]] static std::vector<collision::link_shape> collision_bodies() {
+    [[nodiscard]] static std::vector<geometry::link_shape> collision_bodies() {
         return tx90_sah_shapes();
     }
     // Every pair of tx90_sah_self_pairs(self_collision::full); fewer with that function's levels.
-    [[nodiscard]] static std::vector<collision::link_pair> self_collision_pairs() {
+    [[nodiscard]] static std::vector<geometry::link_pair> self_collision_pairs() {
         return tx90_sah_self_pairs(self_collision::full);
     }
     // The TX90's base is not a link: a world body the shoulder turns on (excluded).
