@@ -13,7 +13,8 @@ schema = json.loads(pathlib.Path(sys.argv[1]).read_text())
 validator = jsonschema.Draft202012Validator(schema)
 data = pathlib.Path(sys.argv[2])
 files = (sorted(data.glob("tasks/*.json")) + sorted(data.glob("examples/*.json")) +
-         sorted(data.glob("mbm/*/*.json")))
+         sorted(data.glob("mbm/*/*.json")) +
+         sorted((data.parent / "tests" / "data" / "scenes").glob("*.json")))
 assert files, "no task files"
 docs = pathlib.Path(sys.argv[3]).read_text()
 example = json.loads(re.search(r"```json\n(.*?)```", docs, re.S).group(1))
@@ -43,6 +44,10 @@ s = copy.deepcopy(panda); s["robot"]["joints"] = ["panda_joint1"]; bad.append(("
 s = copy.deepcopy(panda); s["query"]["goal"] = {"pose": [1, 2, 3]}; bad.append(("unknown query form", s))
 s = copy.deepcopy(panda); s["query"]["goal"] = {"tip": {"rotation": {"axis": [0, 0, 1], "angle": 0}}}
 bad.append(("tip without a position", s))
+s = copy.deepcopy(panda); s["robot"]["allowed_collisions"] = [["panda_hand"]]
+bad.append(("allowed pair of one name", s))
+s = copy.deepcopy(panda); s["robot"]["allowed_collisions"] = {"panda_hand": "Can1"}
+bad.append(("allowed pairs as an object", s))
 for name, scene in bad:
     assert list(validator.iter_errors(scene)), f"the schema accepts a scene with a {name}"
 print(f"{len(good)} scene files follow the schema; {len(bad)} bad ones are refused")

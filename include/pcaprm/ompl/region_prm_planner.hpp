@@ -200,7 +200,7 @@ private:
         pcaprm::for_each_setting<region_prm_options>(planner_settings, [this](const auto& e) {
             if (e.info.key == "resolution") return;
             const std::string key(e.info.key);
-            ob::Planner::params().declareParam<std::string>(
+            ob::Planner::params().template declareParam<std::string>(
                 key,
                 [this, &e](const std::string& text) {
                     pcaprm::region_prm_options o{settings_};
