@@ -217,7 +217,7 @@ TEST_CASE("a goal given as a wrist pose: the TX90 IK on the given branch or the 
               {"rotation", {{"quaternion_xyzw", {qi.x(), qi.y(), qi.z(), qi.w()}}}},
               {"branch", 3}}},
             {"hand", {0.5, 0.5, 0.5, 0.5, 0.5}}};
-        CHECK_THROWS_WITH_AS(apps::parse_scene(nlohmann::json::parse(k.dump()), "b3.json"),
+        CHECK_THROWS_WITH_AS((void)apps::parse_scene(nlohmann::json::parse(k.dump()), "b3.json"),
                              "pcaprm: invalid parameter: b3.json: /query/goal/wrist/branch: branch "
                              "3 (shoulder front, q3 < 0, q5 < 0) has no solution within the joint "
                              "limits; valid branches: 0, 1, 2, 4, 5, 6, 7",
@@ -226,14 +226,14 @@ TEST_CASE("a goal given as a wrist pose: the TX90 IK on the given branch or the 
     // Errors: out of reach, a branch out of limits, "nearest" for init.
     j["query"]["goal"] = {{"wrist", {{"position", {5.0, 0.0, 0.5}}}},
                           {"hand", {0.5, 0.5, 0.5, 0.5, 0.5}}};
-    CHECK_THROWS_WITH_AS(apps::parse_scene(nlohmann::json::parse(j.dump()), "far.json"),
+    CHECK_THROWS_WITH_AS((void)apps::parse_scene(nlohmann::json::parse(j.dump()), "far.json"),
                          "pcaprm: invalid parameter: far.json: /query/goal/wrist: pose "
                          "unreachable by the TX90 IK: the wrist centre is out of the arm's reach",
                          error);
     j["query"]["init"] = j["query"]["goal"];
     j["query"]["init"]["wrist"]["position"] = {-0.4, 0.9, 0.7};
     CHECK_THROWS_WITH_AS(
-        apps::parse_scene(nlohmann::json::parse(j.dump()), "init.json"),
+        (void)apps::parse_scene(nlohmann::json::parse(j.dump()), "init.json"),
         doctest::Contains("init.json: /query/init/wrist/branch: \"nearest\" means nearest init"),
         error);
 }

@@ -71,9 +71,9 @@ TEST_CASE("interpolate: frames at most `step` apart, every waypoint kept, arc le
     CHECK(ip.s.back() == doctest::Approx(apps::path_length(path)).epsilon(1e-12));
     CHECK(ip.segment.back() == 3);
     CHECK(apps::interpolate(std::vector{path[0]}, step).frames.size() == 1);
-    CHECK_THROWS_WITH_AS(apps::interpolate(path, 0.0),
+    CHECK_THROWS_WITH_AS((void)apps::interpolate(path, 0.0),
                          doctest::Contains("viewer step must be a finite number > 0"), error);
-    CHECK_THROWS_AS(apps::interpolate(path, std::nan("")), error);
+    CHECK_THROWS_AS((void)apps::interpolate(path, std::nan("")), error);
 }
 
 TEST_CASE("view_json: every shape, the checker's world poses along the path, init and goal") {
@@ -222,7 +222,7 @@ TEST_CASE("interpolate: at most max_view_frames frames, refused with the number 
     CHECK(apps::interpolate(path, at_cap).frames.size() == 100'000);
     const double over = length / 99'999.5;
     CHECK(apps::view_frame_count(path, over) == 100'001);
-    CHECK_THROWS_WITH_AS(apps::interpolate(path, over),
+    CHECK_THROWS_WITH_AS((void)apps::interpolate(path, over),
                          doctest::Contains("viewer step 9.9"
                                            "4992e-06: the path would need 100001 frames, at most "
                                            "100000 (give a larger step)"),
