@@ -8,8 +8,9 @@
 //   bench_mbm --problems /tmp/mbm-all --shard 0/2 --json a.json   (then --merge a.json b.json)
 //
 // --problems: a folder of pcaprm scene files (the converter's output, data/tools/mbm_to_scene.py),
-// or what the converter reads (VAMP's problems.tar.bz2, a folder of <class>_panda folders, one
-// <class>_panda folder), converted into a temporary folder first (python3 + python3-yaml).
+// or what the converter reads (VAMP's problems.tar.bz2, a folder of <class>_<robot> folders, one
+// such folder), converted into a temporary folder first (python3 + python3-yaml; --robot-dir
+// names another robot than the Panda).
 //
 // Planners (--planners, comma-separated, or all):
 //   <strategy>-<regions>  pcaprm's region PRM: strategy pca, gaussian, bridge or growth-region in
@@ -602,6 +603,7 @@ struct problem_options {
     std::string classes;
     std::size_t first = 0;
     std::string converter = PCAPRM_MBM_CONVERTER;
+    std::string robot_dir; // the converter's --robot-dir (another robot than the Panda)
 };
 
 // The selected problems; what is not a folder of scene files is converted into `tmp` first.
@@ -617,21 +619,28 @@ std::vector<problem> find_problems(const problem_options& o, std::optional<tempo
         conv_args = {"--problems", o.problems};
     } else if (fs::is_directory(st)) {
         if (has_files(in, std::regex(".*\\.json"))) {
+            if (!o.robot_dir.empty())
+                throw std::invalid_argument(
+                    "--robot-dir: " + o.problems +
+                    " holds scene files, which name their robot; --robot-dir is for "
+                    "MotionBenchMaker problems to convert");
             folder = in;
         } else if (has_files(in, std::regex("scene[0-9]+\\.yaml"))) {
             conv_args = {o.problems};
         } else {
             std::vector<std::string> classes;
+            // <class>_<robot> folders of sceneNNNN.yaml files (the converter's class folders).
             for (const auto& e : fs::directory_iterator(in))
                 if (e.is_directory() &&
-                    std::regex_match(e.path().filename().string(), std::regex(".+_panda")))
+                    std::regex_match(e.path().filename().string(), std::regex(".+_.+")) &&
+                    has_files(e.path(), std::regex("scene[0-9]+\\.yaml")))
                     classes.push_back(e.path().string());
             std::sort(classes.begin(), classes.end());
             if (classes.empty())
                 throw std::invalid_argument(
                     "--problems " + o.problems +
                     ": no problems (no scene files *.json, no MotionBenchMaker sceneNNNN.yaml, no "
-                    "<class>_panda folders)");
+                    "<class>_<robot> folders)");
             conv_args = classes;
         }
     } else {
@@ -644,6 +653,7 @@ std::vector<problem> find_problems(const problem_options& o, std::optional<tempo
         conv_args.insert(conv_args.end(), {"--out", folder.string()});
         if (!o.classes.empty()) conv_args.insert(conv_args.end(), {"--classes", o.classes});
         if (o.first > 0) conv_args.insert(conv_args.end(), {"--first", std::to_string(o.first)});
+        if (!o.robot_dir.empty()) conv_args.insert(conv_args.end(), {"--robot-dir", o.robot_dir});
         std::fprintf(stderr, "converting %s with %s\n", o.problems.c_str(), o.converter.c_str());
         convert(o.converter, conv_args);
     }
@@ -829,6 +839,9 @@ int main(int argc, char** argv) {
         ->check(pcaprm::apps::count_in(0, 1'000'000));
     app.add_option("--converter", po.converter, "The MotionBenchMaker converter")
         ->capture_default_str();
+    app.add_option("--robot-dir", po.robot_dir,
+                   "The robot of the MotionBenchMaker problems to convert: a folder with one "
+                   ".urdf and one .srdf (the converter's --robot-dir; default: the Panda)");
     app.add_option("--planners", planners_arg, "Comma-separated planners, or all")
         ->capture_default_str();
     app.add_option("--time", bs.time_budget, "Time budget per run [s]")

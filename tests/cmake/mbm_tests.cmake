@@ -223,6 +223,13 @@ if(TARGET bench_mbm)
            COMMAND bench_mbm --problems ${_src}/tests/data/bad_scenes --planners pca-joint --quiet)
   set_tests_properties(bench_mbm_refused_problems_are_counted PROPERTIES PASS_REGULAR_EXPRESSION
     "pca-joint +0/[1-9][0-9]* .*[1-9][0-9]* runs refused.*urdf_start_in_collision: [^\n]*urdf_start_in_collision.json: /query/init: in collision: robot body '[^']+' with obstacle '[^']+'")
+  # Another robot's MotionBenchMaker problems, converted with --robot-dir (the renamed Panda's
+  # class folder joints_arm: no <class>_panda folder).
+  add_test(NAME bench_mbm_another_robot
+           COMMAND bench_mbm --problems ${_src}/tests/data/mbm/renamed
+                   --robot-dir ${_src}/tests/data/urdf/renamed_panda --planners pca-joint --quiet)
+  set_tests_properties(bench_mbm_another_robot PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION
+    "\njoints +pca-joint +2/2 .*2 of 2 solved and verified")
   file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/mbm/empty)
   foreach(case
       "empty_folder|--problems^${CMAKE_BINARY_DIR}/mbm/empty|error: --problems [^\n]*/mbm/empty: no problems \\(no scene files"
@@ -232,7 +239,8 @@ if(TARGET bench_mbm)
       "bad_setting|--set^k_vs=-1|error: [^\n]*k_vs"
       "verify_coarser|--verify-resolution^0.1|error: --verify-resolution must not be coarser than --resolution"
       "bad_time|--time^0|--time: '0' must be > 0\nRun with --help for more information."
-      "bad_shard|--shard^2/2|error: --shard i/N needs 0 <= i < N")
+      "bad_shard|--shard^2/2|error: --shard i/N needs 0 <= i < N"
+      "robot_dir_with_scenes|--robot-dir^${_src}/tests/data/urdf/renamed_panda|error: --robot-dir: [^\n]* holds scene files, which name their robot; --robot-dir is for MotionBenchMaker problems to convert")
     string(REPLACE "|" ";" parts "${case}")
     list(GET parts 0 name)
     list(GET parts 1 args)
