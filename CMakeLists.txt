@@ -229,13 +229,13 @@ if(PCAPRM_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
 # The programs that use the apps layer (apps/grasp.hpp, robot_planning.hpp, scene_file.hpp).
-foreach(t tx90_sah_grasp ompl_pca_sampler bench_table1 bench_fig6 bench_ompl_peer test_hand_arm
+foreach(t ompl_pca_sampler bench_table1 bench_fig6 bench_ompl_peer test_hand_arm
           test_profiles test_ompl test_collision test_urdf input_memory)
   if(TARGET ${t})
     pcaprm_use_apps_compiled(${t})
   endif()
 endforeach()
-foreach(t pcaprm_plan bench_mbm bench_micro bench_certify certify_edges) # + the URDF robot's planning
+foreach(t pcaprm_plan tx90_sah_grasp bench_mbm bench_micro bench_certify certify_edges) # + the URDF robot's
   if(TARGET ${t})
     pcaprm_use_apps_compiled(${t} URDF)
   endif()

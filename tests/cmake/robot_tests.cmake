@@ -85,7 +85,22 @@ foreach(case
                    --out ${CMAKE_BINARY_DIR}/${name}-never-written.json)
   set_tests_properties(cli_${name} PROPERTIES FAIL_REGULAR_EXPRESSION "status:|path written")
 endforeach()
-pcaprm_cli_error(plan_scene_tx90 pcaprm_plan "/robot: the TX90 \\+ SAH \\(model tx90-sah\\) is planned by tx90_sah_grasp"
-                 --scene ${_src}/data/tasks/t-object.json)
-pcaprm_cli_error(demo_scene_urdf tx90_sah_grasp "/robot: a URDF robot is planned by pcaprm_plan --scene"
-                 --scene ${_src}/data/examples/panda-bookshelf.json)
+# One program for every robot (apps/program.hpp over apps/packages.hpp): pcaprm_plan plans a
+# TX90 + SAH task and tx90_sah_grasp a URDF robot's scene, each the other's run exactly.
+if(TARGET tx90_sah_grasp)
+  add_test(NAME program_plans_tx90_scene_like_the_demo
+           COMMAND ${CMAKE_COMMAND} -DDEMO=${_plan} -DOTHER=$<TARGET_FILE:tx90_sah_grasp>
+                   "-DARGS=--scene;${_src}/data/tasks/t-object.json;--seed;2"
+                   -P ${_src}/tests/cmake/same_program_run.cmake)
+  add_test(NAME demo_plans_urdf_scene_like_pcaprm_plan
+           COMMAND ${CMAKE_COMMAND} -DDEMO=$<TARGET_FILE:tx90_sah_grasp> -DOTHER=${_plan}
+                   "-DARGS=--scene;${_src}/data/examples/panda-bookshelf.json;--seed;1"
+                   -P ${_src}/tests/cmake/same_program_run.cmake)
+endif()
+# What one robot package takes and another refuses, by name (docs/errors.md r14, r15).
+pcaprm_cli_error(plan_urdf_tx90_profile pcaprm_plan "--profile: 'paper' is not a profile of a URDF robot \\(defaults"
+                 --scene ${_src}/data/examples/panda-bookshelf.json --profile paper)
+pcaprm_cli_error(plan_urdf_self_collision pcaprm_plan "--self-collision: a TX90 \\+ SAH flag; a URDF robot checks every self pair"
+                 --scene ${_src}/data/examples/panda-bookshelf.json --self-collision none)
+pcaprm_cli_error(demo_tx90_unknown_profile tx90_sah_grasp "--profile: 'defaults' is not a profile of the TX90 \\+ SAH \\(strict, paper, kautham-2013\\)"
+                 --task t-object --profile defaults)
