@@ -179,7 +179,8 @@ if(PCAPRM_SEPARATE_COMPILATION AND TARGET pcaprm_apps AND NOT PCAPRM_FUZZ)
     "robot_joint|robot_planning.hpp|${_runs}, ${_urdf}, ${_joint}, pcaprm::never_stop)&${_runs}, ${_urdf_timed}, ${_joint}, pcaprm::deadline_stop)"
     "robot_tip|robot_planning.hpp|${_runs}, ${_urdf}, ${_tip}, pcaprm::never_stop)&${_runs}, ${_urdf_timed}, ${_tip}, pcaprm::deadline_stop)"
     "scene_file|impl/scene_file.ipp|-"
-    "robot_scene|impl/robot_scene.ipp|-")
+    "robot_scene|impl/robot_scene.ipp|-"
+    "robot_program|program.hpp|PCAPRM_PROGRAM_INSTANCE(template)")
   # Two libraries, so that a TX90 program (the demo) builds only what it uses: the grasp
   # instances and the scene reader; the URDF robot's instances and robot_scene on top.
   set(_sources "")
@@ -250,10 +251,11 @@ foreach(t test_planner test_profiles test_ompl)
   endif()
 endforeach()
 # Separate compilation is real: the demo's object file defines no planner instance and no scene
-# reader (it refers to those of pcaprm_apps_compiled), and does refer to them (not vacuous).
+# reader, and refers to those of pcaprm_apps_compiled (the compiled program over the shipped
+# packages, apps/program.hpp's PCAPRM_PROGRAM_INSTANCE), so it is not vacuous.
 if(PCAPRM_BUILD_TESTS AND TARGET pcaprm_apps_compiled AND TARGET tx90_sah_grasp)
   add_test(NAME separate_compilation_demo_compiles_no_planner
-           COMMAND sh -c "o='$<TARGET_OBJECTS:tx90_sah_grasp>'; d=$(nm -C --defined-only \"$o\" | grep -cE 'strategy_run<|apps::parse_scene\\(|apps::load_scene\\('); u=$(nm -C --undefined-only \"$o\" | grep -cE 'strategy_run<|apps::load_scene\\('); echo defined=$d undefined=$u")
+           COMMAND sh -c "o='$<TARGET_OBJECTS:tx90_sah_grasp>'; d=$(nm -C --defined-only \"$o\" | grep -cE 'strategy_run<|apps::parse_scene\\(|apps::load_scene\\('); u=$(nm -C --undefined-only \"$o\" | grep -cE 'strategy_run<|apps::load_scene\\(|apps::plan_program<'); echo defined=$d undefined=$u")
   set_tests_properties(separate_compilation_demo_compiles_no_planner PROPERTIES
     PASS_REGULAR_EXPRESSION "defined=0 undefined=[1-9]")
 endif()

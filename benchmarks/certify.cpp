@@ -14,6 +14,7 @@
 
 #include <pcaprm/apps/grasp.hpp>
 #include <pcaprm/apps/grasp_profiles.hpp>
+#include <pcaprm/apps/packages/urdf/package.hpp>
 #include <pcaprm/apps/robot_planning.hpp>
 #include <pcaprm/apps/settings.hpp>
 #include <pcaprm/apps/task_files.hpp>
@@ -207,12 +208,7 @@ int main(int argc, char** argv) {
         const auto scene = load_scene(file);
         if (!scene.urdf) continue;
         const auto task = load_robot_task(scene);
-        robot_plan_options scratch;
-        for (const auto& s : scene.settings)
-            apply_setting(s, scratch);
-        auto opt = default_robot_options(scratch.region_kind);
-        for (const auto& s : scene.settings)
-            apply_setting(s, opt);
+        const auto opt = urdf_package::options_for(scene, {}); // the one merge
         const auto space = robot_space(*task.robot);
         std::string group = std::filesystem::path(file).stem().string();
         if (const auto dash = group.rfind('-'); dash != std::string::npos)

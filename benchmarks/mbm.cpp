@@ -54,11 +54,6 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
-#include <ompl/geometric/planners/kpiece/KPIECE1.h>
-#include <ompl/geometric/planners/prm/LazyPRM.h>
-#include <ompl/geometric/planners/prm/PRM.h>
-#include <ompl/geometric/planners/rrt/BiTRRT.h>
-#include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
@@ -69,6 +64,7 @@
 #include <pcaprm/ompl/batched_motion_validator.hpp>
 #include <pcaprm/ompl/certified_motion_validator.hpp>
 #include <pcaprm/ompl/pca_sampler.hpp>
+#include <pcaprm/ompl/planners.hpp>
 
 #include "bench_runner.hpp"
 
@@ -390,20 +386,10 @@ void run_ompl(const planner_spec& p, const loaded_problem& lp, const bench_setti
                 si, timed_robot_checker{&motion_checker});
         si->setMotionValidator(batched);
     }
-    if (p.name == "ompl-rrtconnect" || p.name == "ompl-rrtconnect-pca" ||
-        p.name == "ompl-rrtconnect-certified" || p.name == "ompl-rrtconnect-nospheres" ||
-        p.name == "ompl-rrtconnect-nolanes")
-        ss.setPlanner(std::make_shared<og::RRTConnect>(si));
-    else if (p.name == "ompl-prm")
-        ss.setPlanner(std::make_shared<og::PRM>(si));
-    else if (p.name == "ompl-lazyprm")
-        ss.setPlanner(std::make_shared<og::LazyPRM>(si));
-    else if (p.name == "ompl-bitrrt")
-        ss.setPlanner(std::make_shared<og::BiTRRT>(si));
-    else if (p.name == "ompl-kpiece1")
-        ss.setPlanner(std::make_shared<og::KPIECE1>(si));
-    else
-        throw std::invalid_argument("unknown OMPL planner " + p.name);
+    // "ompl-NAME[-variant]": OMPL's planner NAME (ompl/planners.hpp, the list bench_ompl_peer
+    // shares), OMPL's defaults.
+    const std::string base = p.name.substr(5, p.name.find('-', 5) - 5);
+    ss.setPlanner(pcaprm::ompl_bridge::make_planner(base, si));
     if (p.name == "ompl-rrtconnect-pca") {
         // V_S seeded with free samples near the goal (the valid sampler's set), then half of
         // RRTConnect's targets drawn from it. Seeding is part of the run's time and checks.

@@ -22,13 +22,9 @@
 #include <ompl/base/samplers/UniformValidStateSampler.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
-#include <ompl/geometric/planners/kpiece/KPIECE1.h>
-#include <ompl/geometric/planners/prm/LazyPRM.h>
-#include <ompl/geometric/planners/prm/PRM.h>
-#include <ompl/geometric/planners/rrt/BiTRRT.h>
-#include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
 
+#include <pcaprm/ompl/planners.hpp>
 #include <pcaprm/ompl/region_prm_planner.hpp>
 
 #include "bench_common.hpp"
@@ -89,15 +85,11 @@ struct ompl_tuning {
     double stddev = 0.0; // 0: OMPL's default
 };
 
-template <class Planner>
-std::shared_ptr<Planner> with_range(std::shared_ptr<Planner> p, double range) {
-    if (range > 0) p->setRange(range);
-    return p;
-}
+// The planners themselves come from the list bench_mbm shares (ompl/planners.hpp).
 
 std::vector<ompl_planner> ompl_planners(const ompl_tuning& tu) {
     const auto prm = [](const ob::SpaceInformationPtr& si, const pcaprm::tasks::task&) {
-        return std::make_shared<og::PRM>(si);
+        return pcaprm::ompl_bridge::make_planner("prm", si);
     };
     const auto with_stddev = [tu](auto sampler) {
         if (tu.stddev > 0) sampler->setStdDev(tu.stddev);
@@ -119,21 +111,19 @@ std::vector<ompl_planner> ompl_planners(const ompl_tuning& tu) {
         // LazyPRM: setRange before anything calls setMaxNearestNeighbors (that binds range 0).
         {"ompl_lazyprm",
          [tu](const ob::SpaceInformationPtr& si, const pcaprm::tasks::task&) {
-             return with_range(std::make_shared<og::LazyPRM>(si), tu.range);
+             return pcaprm::ompl_bridge::make_planner("lazyprm", si, tu.range);
          },
          {}},
         {"ompl_rrtconnect",
          [tu](const ob::SpaceInformationPtr& si, const pcaprm::tasks::task&) {
-             return with_range(std::make_shared<og::RRTConnect>(si), tu.range);
+             return pcaprm::ompl_bridge::make_planner("rrtconnect", si, tu.range);
          },
          {}},
         // BiTRRT rejects "non-frontier" nodes (closer than the frontier threshold) once they
         // exceed a share of the frontier ones: with a range below the threshold it adds no node.
         {"ompl_bitrrt",
          [tu](const ob::SpaceInformationPtr& si, const pcaprm::tasks::task&) {
-             auto p = with_range(std::make_shared<og::BiTRRT>(si), tu.range);
-             if (tu.range > 0) p->setFrontierThreshold(0.5 * tu.range);
-             return p;
+             return pcaprm::ompl_bridge::make_planner("bitrrt", si, tu.range);
          },
          {}},
         {"ompl_regionprm", // pcaprm's region PRM through OMPL's Planner interface (identity pos)
@@ -161,7 +151,7 @@ std::vector<ompl_planner> ompl_planners(const ompl_tuning& tu) {
          {}},
         {"ompl_kpiece1",
          [tu](const ob::SpaceInformationPtr& si, const pcaprm::tasks::task&) {
-             return with_range(std::make_shared<og::KPIECE1>(si), tu.range);
+             return pcaprm::ompl_bridge::make_planner("kpiece1", si, tu.range);
          },
          {}},
     };

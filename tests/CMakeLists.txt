@@ -66,6 +66,15 @@ if(TARGET pcaprm::urdf AND PCAPRM_WITH_FCL)
   pcaprm_use_apps_compiled(test_urdf URDF)
 endif()
 
+# Robot #3 (docs/robots.md, "A third robot"): the one planning program with one more robot
+# package, a sphere in a box (tests/robot3/sphere_package.hpp); CTests robot3_* in
+# tests/cmake/robot_tests.cmake.
+if(TARGET pcaprm::apps)
+  add_executable(plan_with_sphere robot3/plan_with_sphere.cpp)
+  target_link_libraries(plan_with_sphere PRIVATE pcaprm::apps pcaprm_warnings)
+  pcaprm_use_apps_compiled(plan_with_sphere URDF)
+endif()
+
 if(TARGET pcaprm::ompl)
   if(PCAPRM_WITH_FCL) # + RegionPRM with the flagship's wrist regions behind OMPL
     pcaprm_add_test(test_ompl SOURCES test_ompl.cpp test_ompl_grasp.cpp LIBS pcaprm::ompl pcaprm::pcaprm)

@@ -586,5 +586,61 @@ TEST_CASE("data/scene.schema.json knows the settings the registry knows") {
             lines += "        \"" + k + "\": " + v.dump() + ",\n";
         MESSAGE("expected $defs/settings/properties:\n" << lines);
     }
-    CHECK_MESSAGE(same, "data/scene.schema.json's $defs/settings is out of date with the registry");
+    if (!same && std::getenv("PCAPRM_WRITE_DOCS")) { // generated like docs/settings.md
+        const auto file = std::filesystem::path(PCAPRM_SOURCE_DIR) / "data/scene.schema.json";
+        std::string text;
+        {
+            std::ifstream f(file);
+            text.assign(std::istreambuf_iterator<char>(f), {});
+        }
+        const auto start = text.find("\"properties\": {\n", text.find("\"Planner settings, key"));
+        const auto body = start + std::string("\"properties\": {\n").size();
+        const auto end = text.find("\n      }", body);
+        REQUIRE(start != std::string::npos);
+        REQUIRE(end != std::string::npos);
+        std::string lines;
+        for (const auto& [k, v] : expected.items())
+            lines +=
+                (lines.empty() ? "" : ",\n") + std::string("        \"") + k + "\": " + v.dump();
+        text = text.substr(0, body) + lines + text.substr(end);
+        std::ofstream(file) << text;
+        MESSAGE("rewrote " << file.string());
+        return;
+    }
+    CHECK_MESSAGE(same, "data/scene.schema.json's $defs/settings is out of date with the registry "
+                        "(PCAPRM_WRITE_DOCS=1 test_profiles -tc='data/scene.schema.json*' "
+                        "rewrites it)");
+}
+
+// validate_options checks every setting against the range its entry declares (the range is
+// written once, for parsing and checking alike): a value just outside it, set directly, is
+// refused naming the key; the value at the bound of a closed range is taken.
+TEST_CASE("validate_options refuses any value outside its registered range, by key") {
+    std::size_t checked = 0;
+    for_each_setting<grasp_options>([&](const auto& e) {
+        const setting_info& info = e.info;
+        std::vector<double> outside;
+        if (info.type == setting_type::boolean) return;
+        if (info.type == setting_type::named) {
+            outside.push_back(static_cast<double>(info.names.size()));
+        } else {
+            if (std::isfinite(info.range.lo))
+                outside.push_back(info.range.lo_open ? info.range.lo : info.range.lo - 1.0);
+            if (std::isfinite(info.range.hi))
+                outside.push_back(info.range.hi_open ? info.range.hi : info.range.hi + 1.0);
+        }
+        for (const double v : outside) {
+            if (v < 0.0 && info.type == setting_type::integer) continue; // unsigned members
+            auto o = grasp_options_for(load_task("t-object"));
+            validate_options(o); // the task's options are valid
+            write_setting(e, o, v);
+            CAPTURE(info.key);
+            CAPTURE(v);
+            const std::string want = "setting " + std::string(info.key) + ":";
+            CHECK_THROWS_WITH_AS(validate_options(o), doctest::Contains(want.c_str()),
+                                 pcaprm::error);
+            ++checked;
+        }
+    });
+    CHECK(checked >= 20);
 }

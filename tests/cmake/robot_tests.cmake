@@ -104,3 +104,42 @@ pcaprm_cli_error(plan_urdf_self_collision pcaprm_plan "--self-collision: a TX90 
                  --scene ${_src}/data/examples/panda-bookshelf.json --self-collision none)
 pcaprm_cli_error(demo_tx90_unknown_profile tx90_sah_grasp "--profile: 'defaults' is not a profile of the TX90 \\+ SAH \\(strict, paper, kautham-2013\\)"
                  --task t-object --profile defaults)
+
+# Robot #3 (docs/robots.md, "A third robot"): one more package in the program's list, a sphere
+# in a box (tests/robot3/sphere_package.hpp), plans its own scene files, and the program plans
+# the shipped robots' exactly as pcaprm_plan does.
+if(TARGET plan_with_sphere)
+  set(_s3 $<TARGET_FILE:plan_with_sphere>)
+  set(_r3 ${_src}/tests/data/scenes/robot3)
+  add_test(NAME robot3_sphere_plans
+           COMMAND ${_s3} --scene ${_r3}/sphere-hole.json --seed 1)
+  set_tests_properties(robot3_sphere_plans PROPERTIES
+    PASS_REGULAR_EXPRESSION "sphere of radius 0.050000 m.*\"robot\":\"sphere\".*\"solved\":true.*\"verified\":true")
+  add_test(NAME robot3_program_plans_urdf_like_pcaprm_plan
+           COMMAND ${CMAKE_COMMAND} -DDEMO=${_s3} -DOTHER=${_plan}
+                   "-DARGS=--scene;${_src}/data/examples/panda-table-pick.json;--seed;1"
+                   -P ${_src}/tests/cmake/same_program_run.cmake)
+  if(TARGET tx90_sah_grasp)
+    add_test(NAME robot3_program_plans_tx90_like_the_demo
+             COMMAND ${CMAKE_COMMAND} -DDEMO=${_s3} -DOTHER=$<TARGET_FILE:tx90_sah_grasp>
+                     "-DARGS=--task;t-object;--seed;1"
+                     -P ${_src}/tests/cmake/same_program_run.cmake)
+  endif()
+  # Bad input of the third package, by its loader (exit 2, nothing written), and what it lacks.
+  pcaprm_cli_error(robot3_bad_radius plan_with_sphere "bad-radius.json: /robot/radius: must be a finite number > 0"
+                   --scene ${_r3}/bad-radius.json --out ${CMAKE_BINARY_DIR}/robot3-never-written.json)
+  pcaprm_cli_error(robot3_init_in_wall plan_with_sphere "init-in-wall.json: /query/init: in collision: robot 'sphere' with obstacle 'wall-low'"
+                   --scene ${_r3}/init-in-wall.json)
+  pcaprm_cli_error(robot3_no_view_file plan_with_sphere "--viewer-out: the robot package sphere has no view file"
+                   --scene ${_r3}/sphere-hole.json --viewer-out ${CMAKE_BINARY_DIR}/robot3-never-written-view.json)
+  # A program without the package refuses the model by name.
+  pcaprm_cli_error(plan_unknown_robot_model pcaprm_plan "sphere-hole.json: /robot/model: unknown robot \\(tx90-sah, or give \"urdf\": a URDF file\\)"
+                   --scene ${_r3}/sphere-hole.json)
+endif()
+
+# The side-by-side check of two benchmark runs (benchmarks/compare_records.py, docs/benchmarks.md
+# "One stack") finds a changed field and a missing run, and ignores times.
+add_test(NAME compare_records_self_test
+         COMMAND python3 ${_src}/tests/cmake/check_compare_records.py
+                 ${_src}/benchmarks/compare_records.py ${CMAKE_BINARY_DIR}/compare-records)
+set_tests_properties(compare_records_self_test PROPERTIES PASS_REGULAR_EXPRESSION "compare-records-ok")

@@ -20,6 +20,7 @@
 #include <utility>
 #include <vector>
 
+#include "pcaprm/apps/packages/tx90_sah/settings.hpp"
 #include "pcaprm/apps/plan.hpp"
 #include "pcaprm/apps/tx90_sah_checker.hpp"
 #include "pcaprm/neighbors/nanoflann_index.hpp"
@@ -45,35 +46,14 @@ using configuration = tx90_sah::configuration;
 inline constexpr int dimension = tx90_sah::dimension;
 
 [[nodiscard]] constexpr const char* to_string(self_collision l) noexcept {
-    switch (l) {
-    case self_collision::full:
-        return "full";
-    case self_collision::arm_only:
-        return "arm_only";
-    case self_collision::none:
-        return "none";
-    }
-    return "unknown";
+    return name_of(l).data();
 }
 
 [[nodiscard]] inline std::optional<self_collision> self_collision_from_name(std::string_view n) {
-    if (n == "full") return self_collision::full;
-    if (n == "arm_only") return self_collision::arm_only;
-    if (n == "none") return self_collision::none;
-    return std::nullopt;
+    return enum_from_name<self_collision>(n);
 }
 
-// The distance an edge is cut into checked points by (region_prm's EdgeMetric):
-//  * controls:      Euclidean distance in the 11-D control space (pcaprm's planner);
-//  * joint_radians: Euclidean distance over the 23 joint values in radians (6 arm + 17 hand,
-//                   Med and Dist counted separately), as Kautham's linear local planner measures
-//                   it (libplanner/linearlocplan.cpp, 2013).
-// A runtime choice with one branch per edge (not per check): edges cost tens of checks.
-enum class edge_metric { controls, joint_radians };
-
-[[nodiscard]] constexpr const char* to_string(edge_metric m) noexcept {
-    return m == edge_metric::controls ? "controls" : "joint_radians";
-}
+// The edge metric (edge_metric, setting metric): apps/packages/tx90_sah/settings.hpp.
 
 // Joint-space distance of two configurations [rad].
 [[nodiscard]] inline double joint_distance(const configuration& a,

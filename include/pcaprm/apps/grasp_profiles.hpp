@@ -205,22 +205,13 @@ inline const std::vector<profile_row> grasp_profile_table{
     grasp_options o = profile_options(p, t, k, tuned);
     for (const auto& s : settings)
         apply_setting(s, o);
-    o.prm.validate();
+    validate_options(o);
     return o;
 }
 
-// The registry's view of the hand-arm configuration and names agrees with the model's.
-static_assert(settings_detail::tx90_sah_arm == tx90_sah::arm_dimension);
-static_assert(settings_detail::tx90_sah_hand == tx90_sah::hand_dimension);
-static_assert(
-    settings_detail::narrow_phase_names[static_cast<int>(collision::narrow_phase::analytic)] ==
-    std::string_view(to_string(collision::narrow_phase::analytic)));
-static_assert(settings_detail::metric_names[static_cast<int>(edge_metric::joint_radians)] ==
-              std::string_view(to_string(edge_metric::joint_radians)));
-static_assert(settings_detail::baseline_names[static_cast<int>(baseline_region::authors_2013)] ==
-              std::string_view(to_string(baseline_region::authors_2013)));
-static_assert(settings_detail::baseline_names[static_cast<int>(baseline_region::fixed_goal_ball)] ==
-              std::string_view(to_string(baseline_region::fixed_goal_ball)));
+// The registry's view of the hand-arm configuration agrees with the model's.
+static_assert(tx90_sah_settings_detail::arm == tx90_sah::arm_dimension);
+static_assert(tx90_sah_settings_detail::hand == tx90_sah::hand_dimension);
 
 // ---------------------------------------------------------------------------------------------
 // docs/settings.md, from the registry and the profile table (test_profiles fails when the file

@@ -62,8 +62,9 @@ struct run_info {
     bool verified = false; // the returned path passed the strict check (the view file says so)
 };
 
-// A robot package P. Its types: task, options, configuration, checker (its planner's FCL
-// checker), trace (what a query leaves for a viewer). Its static members:
+// A robot package P. Its types: task (with name, init, goal and obstacles members), options
+// (with prm and verification members), configuration, checker (its planner's checker, with
+// is_valid and closest), trace (what a query leaves for a viewer). Its static members:
 //   name                                 the package's name ("tx90-sah", "urdf")
 //   reads(scene)                         whether a scene file's robot is this package's
 //   load(scene, flags, kind, settings)   the problem, settings merged and validated
@@ -72,15 +73,21 @@ struct run_info {
 //   check(problem, path)                 the strict check of a returned path, on a fresh checker
 //   shortcut(problem, path, tries, rng)  random shortcutting (returns the shortcuts applied)
 //   length(problem, path)                the path's length in the planner's metric
-// and what the programs print and write: robot_name, describe (lines before planning),
-// warnings, run_line, json_fields, check_words, body_word, read_path, inputs, path_file, view.
+// and what the programs print and write: run_line (the run, one line), check_words (how check
+// checks, for the lines), body_word ("robot body"), read_path (a --verify file), path_file
+// (--out). A package may also have (package_* below fill in what it lacks):
+//   model        the scene files' "robot": {"model": ...} it reads (the reader keeps that robot
+//                object and query as written in scene_file::robot and ::query)
+//   robot_name(problem), describe(problem) (lines before planning), warnings(problem),
+//   json_fields(problem, j) (its fields of the JSON line), inputs(scene, problem) (the files its
+//   robot pulls in, which no output may name), view(problem, run, result, path, trace, step)
+//   (the viewer file; without it --viewer-out is refused).
 template <class P>
 concept robot_package = requires(const scene_file& s, const program_flags& f, sampler_kind k,
                                  const std::vector<std::string>& settings, const problem<P>& p,
                                  typename P::checker& checker,
                                  std::vector<typename P::configuration>& path, std::mt19937_64& rng,
-                                 typename P::trace* trace, nlohmann::json& j, const run_info& run,
-                                 const plan_result<typename P::configuration>& result) {
+                                 typename P::trace* trace, const run_info& run) {
     { P::name } -> std::convertible_to<std::string_view>;
     { P::reads(s) } -> std::same_as<bool>;
     { P::load(s, f, k, settings) } -> std::same_as<problem<P>>;
@@ -89,22 +96,73 @@ concept robot_package = requires(const scene_file& s, const program_flags& f, sa
     { P::check(p, std::as_const(path)) } -> std::same_as<path_verification>;
     { P::shortcut(p, path, std::size_t{}, rng) } -> std::same_as<std::size_t>;
     { P::length(p, std::as_const(path)) } -> std::same_as<double>;
-    { P::robot_name(p) } -> std::convertible_to<std::string>;
-    { P::describe(p) } -> std::convertible_to<std::string>;
-    { P::warnings(p) } -> std::convertible_to<std::vector<std::string>>;
     { P::run_line(p, run) } -> std::convertible_to<std::string>;
-    {P::json_fields(p, j)};
     { P::check_words(p) } -> std::convertible_to<std::string>;
     { P::body_word } -> std::convertible_to<std::string_view>;
     { P::read_path(std::string{}, p) } -> std::same_as<std::vector<typename P::configuration>>;
-    { P::inputs(s, p) } -> std::same_as<std::vector<file_argument>>;
     {
         P::path_file(p, std::as_const(path), run, path_verification{}, 0.0)
         } -> std::same_as<nlohmann::json>;
-    {
-        P::view(p, run, result, std::as_const(path), std::as_const(trace), 0.01)
-        } -> std::same_as<nlohmann::json>;
+    { checker.is_valid(p.task.init) } -> std::convertible_to<bool>;
+    { p.task.name } -> std::convertible_to<std::string>;
+    { p.options.verification } -> std::convertible_to<path_check>;
 };
+
+// A package with a view file.
+template <class P>
+concept viewable_package = robot_package<P> &&
+    requires(const problem<P>& p, const run_info& run,
+             const plan_result<typename P::configuration>& result,
+             const std::vector<typename P::configuration>& path, const typename P::trace* trace) {
+    { P::view(p, run, result, path, trace, 0.01) } -> std::same_as<nlohmann::json>;
+};
+
+// What a package may leave out, filled in.
+template <robot_package P>
+[[nodiscard]] std::string package_robot_name(const problem<P>& p) {
+    if constexpr (requires { P::robot_name(p); })
+        return P::robot_name(p);
+    else
+        return std::string(P::name);
+}
+template <robot_package P>
+[[nodiscard]] std::string package_describe(const problem<P>& p) {
+    if constexpr (requires { P::describe(p); })
+        return P::describe(p);
+    else
+        return {};
+}
+template <robot_package P>
+[[nodiscard]] std::vector<std::string> package_warnings(const problem<P>& p) {
+    if constexpr (requires { P::warnings(p); })
+        return P::warnings(p);
+    else
+        return {};
+}
+template <robot_package P>
+void package_json_fields(const problem<P>& p, nlohmann::json& j) {
+    if constexpr (requires { P::json_fields(p, j); }) P::json_fields(p, j);
+}
+template <robot_package P>
+[[nodiscard]] std::vector<file_argument> package_inputs(const scene_file& s, const problem<P>& p) {
+    if constexpr (requires { P::inputs(s, p); })
+        return P::inputs(s, p);
+    else
+        return {};
+}
+
+// The "model" names of Ps that have one (what the scene reader accepts beside tx90-sah and
+// URDF robots: parse_scene's `models`).
+template <robot_package... Ps>
+[[nodiscard]] std::vector<std::string_view> package_models() {
+    std::vector<std::string_view> out;
+    (
+        [&] {
+            if constexpr (requires { Ps::model; }) out.push_back(Ps::model);
+        }(),
+        ...);
+    return out;
+}
 
 // The planner's checker of the problem's scene (its narrow phase and self-collision level).
 template <robot_package P>

@@ -13,10 +13,13 @@
 #include <algorithm>
 #include <cstddef>
 #include <optional>
+#include <span>
+#include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
 
+#include "pcaprm/error.hpp"
 #include "pcaprm/neighbors/nanoflann_index.hpp"
 #include "pcaprm/planner/goal_sampling.hpp"
 #include "pcaprm/planner/parameters.hpp"
@@ -24,37 +27,42 @@
 #include "pcaprm/planner/result.hpp"
 #include "pcaprm/random.hpp"
 #include "pcaprm/region/pca_box.hpp"
+#include "pcaprm/settings/enum_names.hpp"
 #include "pcaprm/validity/state_validity_checker.hpp"
 
 namespace pcaprm::apps {
 
-// The V_S slot's filler. growth_region: M_S only (growth_region_sampling; "uniform" is its old
-// name, still accepted by sampler_kind_from_name).
-enum class sampler_kind { pca, gaussian, bridge, growth_region };
+// The strategies in the V_S slot, one list: X(enumerator, name, ...) for each, in order. The
+// enum, its names (to_string, sampler_kind_from_name, the programs' --sampler choices), the
+// switch of plan_query and the planner instances (apps/impl/instances.hpp) are all made from it;
+// a fifth strategy is one line here and one strategy_of specialisation below. growth_region: M_S
+// only (growth_region_sampling; "uniform" is its old name, still accepted by
+// sampler_kind_from_name). Extra arguments are passed on to X.
+#define PCAPRM_STRATEGIES(X, ...)                                                                  \
+    X(pca, "pca", __VA_ARGS__)                                                                     \
+    X(gaussian, "gaussian", __VA_ARGS__)                                                           \
+    X(bridge, "bridge", __VA_ARGS__)                                                               \
+    X(growth_region, "growth-region", __VA_ARGS__)
 
-inline constexpr std::string_view sampler_kind_names[] = {"pca", "gaussian", "bridge",
-                                                          "growth-region"};
+#define PCAPRM_STRATEGY_ENUMERATOR(e, name, ...) e,
+#define PCAPRM_STRATEGY_NAME(e, name, ...) name,
+enum class sampler_kind { PCAPRM_STRATEGIES(PCAPRM_STRATEGY_ENUMERATOR) };
+
+inline constexpr std::string_view sampler_kind_names[] = {PCAPRM_STRATEGIES(PCAPRM_STRATEGY_NAME)};
+#undef PCAPRM_STRATEGY_ENUMERATOR
+#undef PCAPRM_STRATEGY_NAME
+
+[[nodiscard]] constexpr std::span<const std::string_view> enum_names(sampler_kind) noexcept {
+    return sampler_kind_names;
+}
 
 [[nodiscard]] constexpr const char* to_string(sampler_kind k) noexcept {
-    switch (k) {
-    case sampler_kind::pca:
-        return "pca";
-    case sampler_kind::gaussian:
-        return "gaussian";
-    case sampler_kind::bridge:
-        return "bridge";
-    case sampler_kind::growth_region:
-        return "growth-region";
-    }
-    return "unknown";
+    return name_of(k).data();
 }
 
 [[nodiscard]] inline std::optional<sampler_kind> sampler_kind_from_name(std::string_view n) {
-    if (n == "pca") return sampler_kind::pca;
-    if (n == "gaussian") return sampler_kind::gaussian;
-    if (n == "bridge") return sampler_kind::bridge;
-    if (n == "growth-region" || n == "uniform") return sampler_kind::growth_region;
-    return std::nullopt;
+    if (n == "uniform") return sampler_kind::growth_region;
+    return enum_from_name<sampler_kind>(n);
 }
 
 // What the strategies in the V_S slot are made with.
@@ -68,6 +76,37 @@ struct strategy_options {
     vector gaussian_sigma;                                      // per coordinate
     vector bridge_sigma;
     int bridge_points = 1;
+};
+
+// The strategy of each sampler_kind, as made from strategy_options (plan_query's switch and the
+// instances read it).
+template <sampler_kind K, int Dim>
+struct strategy_of;
+template <int Dim>
+struct strategy_of<sampler_kind::pca, Dim> {
+    using type = pca_sampling<Dim>;
+    [[nodiscard]] static type make(const strategy_options<Dim>& s) {
+        return type{pca_box_options{s.half_width_sigmas, s.min_half_width}, 0, s.pca_window};
+    }
+};
+template <int Dim>
+struct strategy_of<sampler_kind::gaussian, Dim> {
+    using type = gaussian_sampling<Dim>;
+    [[nodiscard]] static type make(const strategy_options<Dim>& s) {
+        return type{s.gaussian_sigma, s.baseline};
+    }
+};
+template <int Dim>
+struct strategy_of<sampler_kind::bridge, Dim> {
+    using type = bridge_sampling<Dim>;
+    [[nodiscard]] static type make(const strategy_options<Dim>& s) {
+        return type{s.bridge_sigma, s.bridge_points, s.baseline};
+    }
+};
+template <int Dim>
+struct strategy_of<sampler_kind::growth_region, Dim> {
+    using type = growth_region_sampling;
+    [[nodiscard]] static type make(const strategy_options<Dim>&) { return type{}; }
 };
 
 // What a query leaves besides its result, for a viewer (apps/view_file.hpp): the final roadmap
@@ -163,17 +202,14 @@ plan_query(const Space& space, Checker& checker, const Regions& regions,
                                                     stop);
     };
     switch (kind) {
-    case sampler_kind::gaussian:
-        return run(gaussian_sampling<Dim>{s.gaussian_sigma, s.baseline});
-    case sampler_kind::bridge:
-        return run(bridge_sampling<Dim>{s.bridge_sigma, s.bridge_points, s.baseline});
-    case sampler_kind::growth_region:
-        return run(growth_region_sampling{});
-    case sampler_kind::pca:
-        break;
+#define PCAPRM_STRATEGY_CASE(e, name, ...)                                                         \
+    case sampler_kind::e:                                                                          \
+        return run(strategy_of<sampler_kind::e, Dim>::make(s));
+        PCAPRM_STRATEGIES(PCAPRM_STRATEGY_CASE)
+#undef PCAPRM_STRATEGY_CASE
     }
-    return run(
-        pca_sampling<Dim>{pca_box_options{s.half_width_sigmas, s.min_half_width}, 0, s.pca_window});
+    throw error(errc::invalid_parameter,
+                "plan_query: unknown sampler_kind " + std::to_string(static_cast<int>(kind)));
 }
 
 } // namespace pcaprm::apps

@@ -9,31 +9,24 @@
 #include <string_view>
 #include <vector>
 
+#include "pcaprm/settings/enum_names.hpp"
+
 namespace pcaprm::apps {
 
 enum class grasp_profile { strict, paper, kautham_2013 };
+inline constexpr std::array<std::string_view, 3> grasp_profile_names{"strict", "paper",
+                                                                     "kautham-2013"};
+[[nodiscard]] constexpr std::span<const std::string_view> enum_names(grasp_profile) noexcept {
+    return grasp_profile_names;
+}
 
 [[nodiscard]] constexpr const char* to_string(grasp_profile p) noexcept {
-    switch (p) {
-    case grasp_profile::strict:
-        return "strict";
-    case grasp_profile::paper:
-        return "paper";
-    case grasp_profile::kautham_2013:
-        return "kautham-2013";
-    }
-    return "unknown";
+    return name_of(p).data();
 }
 
 [[nodiscard]] constexpr std::optional<grasp_profile> grasp_profile_from_name(std::string_view n) {
-    if (n == "strict") return grasp_profile::strict;
-    if (n == "paper") return grasp_profile::paper;
-    if (n == "kautham-2013") return grasp_profile::kautham_2013;
-    return std::nullopt;
+    return enum_from_name<grasp_profile>(n);
 }
-
-inline constexpr std::array<std::string_view, 3> grasp_profile_names{"strict", "paper",
-                                                                     "kautham-2013"};
 
 // What a task file says for one profile (its planner.profiles.<name>): `settings` for every
 // sampler, then `pca` (pca, growth-region) or `baseline` (gaussian, bridge) rows.

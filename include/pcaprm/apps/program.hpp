@@ -122,8 +122,8 @@ int run(const command_line& cl, const scene_file& scene) {
     std::optional<typename P::checker> checker; // built once: the start/goal check, then planning
     try {
         p = P::load(scene, cl.flags, kind, cl.settings);
-        std::cout << P::describe(p);
-        for (const auto& w : P::warnings(p))
+        std::cout << package_describe(p);
+        for (const auto& w : package_warnings(p))
             std::cerr << "pcaprm: warning: " << w << "\n";
         checker.emplace(make_checker(p));
         if (!cl.verify_file.empty()) {
@@ -152,6 +152,9 @@ int run(const command_line& cl, const scene_file& scene) {
         }
         // The viewer file's frames are bounded (max_view_frames): any path is at least as long
         // as the straight line, so a step that is too small for it is refused now.
+        if (!cl.viewer_file.empty() && !viewable_package<P>)
+            throw error(errc::invalid_parameter, "--viewer-out: the robot package " +
+                                                     std::string(P::name) + " has no view file");
         if (!cl.viewer_file.empty())
             check_view_frames(std::vector{p.task.init, p.task.goal}, cl.viewer_step,
                               "--viewer-step", "even the straight line from init to goal");
@@ -161,7 +164,7 @@ int run(const command_line& cl, const scene_file& scene) {
             inputs{{cl.scene_path.empty() ? "--task" : "--scene", scene.file}};
         if (cl.out) outputs.push_back({"--out", cl.out_file});
         if (cl.viewer_out) outputs.push_back({"--viewer-out", cl.viewer_file});
-        for (auto& i : P::inputs(scene, p))
+        for (auto& i : package_inputs(scene, p))
             inputs.push_back(std::move(i));
         for (const auto& o : p.task.obstacles)
             if (o.mesh) {
@@ -247,23 +250,24 @@ int run(const command_line& cl, const scene_file& scene) {
             std::printf("path written to %s\n", cl.out_file.c_str());
         }
     }
-    if (!cl.viewer_file.empty()) {
-        std::size_t frames = 0;
-        try {
-            const auto view =
-                P::view(p, info, r, r.solved() ? path : path_type{}, &trace, cl.viewer_step);
-            frames = view["path"]["frames"].template get<std::size_t>();
-            write_file_atomically(cl.viewer_file, view.dump() + "\n");
-        } catch (const std::exception& e) {
-            return fail(e);
+    if constexpr (viewable_package<P>)
+        if (!cl.viewer_file.empty()) {
+            std::size_t frames = 0;
+            try {
+                const auto view =
+                    P::view(p, info, r, r.solved() ? path : path_type{}, &trace, cl.viewer_step);
+                frames = view["path"]["frames"].template get<std::size_t>();
+                write_file_atomically(cl.viewer_file, view.dump() + "\n");
+            } catch (const std::exception& e) {
+                return fail(e);
+            }
+            std::printf("viewer file written to %s (%zu frames)\n", cl.viewer_file.c_str(), frames);
         }
-        std::printf("viewer file written to %s (%zu frames)\n", cl.viewer_file.c_str(), frames);
-    }
 
     const bool verified = r.solved() && v.valid;
     nlohmann::json j;
     j["task"] = p.task.name;
-    j["robot"] = P::robot_name(p);
+    j["robot"] = package_robot_name(p);
     j["sampler"] = cl.sampler_name;
     j["profile"] = p.profile;
     j["seed"] = cl.seed;
@@ -285,7 +289,7 @@ int run(const command_line& cl, const scene_file& scene) {
     j["path_length"] = r.solved() ? P::length(p, path) : 0.0; // after --smooth
     j["path_length_raw"] = r.solved() ? raw_length : 0.0;     // before it
     j["path_waypoints"] = path.size();
-    P::json_fields(p, j);
+    package_json_fields(p, j);
     std::cout << j.dump() << std::endl;
     return verified ? 0 : 1;
 }
@@ -356,7 +360,8 @@ int plan_program(int argc, char** argv, const program_info& info) {
             if (info.default_task.empty()) throw CLI::RequiredError("--scene or --task");
             cl.task_name = info.default_task;
         }
-        scene = cl.scene_path.empty() ? load_task_scene(cl.task_name) : load_scene(cl.scene_path);
+        scene = cl.scene_path.empty() ? load_task_scene(cl.task_name)
+                                      : load_scene(cl.scene_path, package_models<Ps...>());
     } catch (const CLI::CallForHelp& e) {
         return app.exit(e);
     } catch (const CLI::Success&) { // --list-settings
@@ -376,3 +381,15 @@ int plan_program(int argc, char** argv, const program_info& info) {
 }
 
 } // namespace pcaprm::apps
+
+// The program over the shipped packages. EXTERN: `extern template` (a declaration) or `template`
+// (the definition): with PCAPRM_SEPARATE_COMPILATION it is compiled once (CMakeLists.txt's
+// instance units, pcaprm_apps_compiled_urdf), and pcaprm_plan and tx90_sah_grasp compile their
+// main only.
+#define PCAPRM_PROGRAM_INSTANCE(EXTERN)                                                            \
+    EXTERN int ::pcaprm::apps::plan_program<PCAPRM_ROBOT_PACKAGES>(                                \
+        int, char**, const ::pcaprm::apps::program_info&);
+#ifdef PCAPRM_SEPARATE_COMPILATION
+#include "pcaprm/apps/packages.hpp"
+PCAPRM_PROGRAM_INSTANCE(extern template)
+#endif

@@ -13,9 +13,11 @@
 #include <cstddef>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string_view>
 #include <vector>
 
+#include "pcaprm/apps/packages/urdf/settings.hpp"
 #include "pcaprm/apps/plan.hpp"
 #include "pcaprm/apps/robot_scene.hpp"
 #include "pcaprm/collision/robot_checker.hpp"
@@ -25,21 +27,7 @@
 
 namespace pcaprm::apps {
 
-// Where the regions I_S, R_S, M_S and the baselines' G_S are balls:
-//  * joint: of configurations (pos(c) = c; radii in rad, m for prismatic joints);
-//  * tip:   of tip positions (pos(c) = the tip link's origin; radii in m), a sampled position
-//           lifted to a configuration by the numeric IK from the ball's centre configuration.
-enum class region_space { joint, tip };
-
-[[nodiscard]] constexpr const char* to_string(region_space s) noexcept {
-    return s == region_space::joint ? "joint" : "tip";
-}
-
-[[nodiscard]] inline std::optional<region_space> region_space_from_name(std::string_view n) {
-    if (n == "joint") return region_space::joint;
-    if (n == "tip") return region_space::tip;
-    return std::nullopt;
-}
+// The region space (region_space, setting regions): apps/packages/urdf/settings.hpp.
 
 // The options of a URDF robot's planner; the settings registry (apps/settings.hpp) writes them
 // by key like grasp_options.

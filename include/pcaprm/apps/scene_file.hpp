@@ -14,8 +14,10 @@
 #include <numbers>
 #include <optional>
 #include <set>
+#include <span>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -68,20 +70,29 @@ struct scene_file {
     // The TX90 + SAH task ("model": "tx90-sah"); for a URDF robot, its name and obstacles only.
     tasks::task task;
     std::optional<urdf_robot_description> urdf; // "robot": {"urdf": ...}
-    bool has_reference = false;                 // the file has a "reference" section
+    // The robot's model: "tx90-sah", "urdf" (a URDF robot), or another robot package's name
+    // (apps/package.hpp), whose "robot" object and query ({"init", "goal"}) are kept as written
+    // for the package to read; the name and obstacles are read here for every robot.
+    std::string model = "tx90-sah";
+    nlohmann::json robot, query;
+    bool has_reference = false; // the file has a "reference" section
     std::optional<std::string> profile;
     std::vector<std::string> settings; // "key=value"
     tuned_profiles profiles;           // planner.profiles.<name>.{settings, pca, baseline}
 };
 
-// Reads a parsed scene file; `file` names it in errors.
-[[nodiscard]] PCAPRM_APPS_INLINE scene_file parse_scene(const nlohmann::json& j,
-                                                        const std::string& file);
+// Reads a parsed scene file; `file` names it in errors. `models`: the names of the robot
+// packages beside tx90-sah and urdf whose "model" the reader accepts and keeps as written
+// (apps/package.hpp; the programs pass their packages'); any other model is refused.
+[[nodiscard]] PCAPRM_APPS_INLINE scene_file
+parse_scene(const nlohmann::json& j, const std::string& file,
+            std::span<const std::string_view> models = {});
 
 // Reads a scene file from disk: a regular file of at most io::scene_input.max_bytes (64 MB;
 // a FIFO, a device or a directory is refused by name without being opened: io/input_file.hpp),
 // strict JSON with no key twice in an object.
-[[nodiscard]] PCAPRM_APPS_INLINE scene_file load_scene(const std::string& path);
+[[nodiscard]] PCAPRM_APPS_INLINE scene_file
+load_scene(const std::string& path, std::span<const std::string_view> models = {});
 
 // The "reference" section of a task (empty fields left out).
 [[nodiscard]] PCAPRM_APPS_INLINE nlohmann::ordered_json reference_json(const tasks::task& t);

@@ -194,19 +194,7 @@ template <class Vector>
 }
 
 [[nodiscard]] inline const char* shape_name(geometry::shape_kind k) noexcept {
-    switch (k) {
-    case geometry::shape_kind::box:
-        return "box";
-    case geometry::shape_kind::capsule:
-        return "capsule";
-    case geometry::shape_kind::cylinder:
-        return "cylinder";
-    case geometry::shape_kind::sphere:
-        return "sphere";
-    case geometry::shape_kind::mesh:
-        return "mesh";
-    }
-    return "unknown";
+    return name_of(k).data();
 }
 
 // A mesh as the view file holds it: the vertices rounded to 1e-6 m (the writer's rounding, as

@@ -41,6 +41,7 @@
 #include "../geometry/shapes.hpp"
 #include "../robots/motion_bound.hpp"
 #include "../robots/robot.hpp"
+#include "settings.hpp"
 #include "sphere_batch.hpp"
 
 #include <Eigen/Core>
@@ -428,15 +429,7 @@ private:
 // ---------------------------------------------------------------------------------------------
 // The checker
 
-// The pair test behind the filters: FCL's collide for every pair (the reference: the strict
-// re-check of paths uses it), or the analytic tests of narrow_phase.hpp, with FCL for the pairs
-// they leave undecided (meshes; a GJK without a decision). The two agree but within FCL's own
-// tolerance (libccd's GJK decides cylinder pairs to ~1e-6 m; test_narrow_phase).
-enum class narrow_phase : std::uint8_t { fcl, analytic };
-
-[[nodiscard]] constexpr const char* to_string(narrow_phase n) noexcept {
-    return n == narrow_phase::fcl ? "fcl" : "analytic";
-}
+// The pair test behind the filters (narrow_phase, setting narrow_phase): collision/settings.hpp.
 
 template <link_model Model>
 class motion_certifier;

@@ -6,14 +6,17 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <string_view>
 #include <utility>
 
 #include "../error.hpp"
+#include "../settings/enum_names.hpp"
 #include "triangle_mesh.hpp"
 
 namespace pcaprm::geometry {
@@ -21,7 +24,14 @@ namespace pcaprm::geometry {
 // ---------------------------------------------------------------------------------------------
 // Shapes
 
+// The one shape vocabulary: robot bodies, obstacles (tasks::obstacle_kind is this enum) and the
+// TX90 + SAH's tables alike.
 enum class shape_kind : std::uint8_t { box, capsule, cylinder, sphere, mesh };
+inline constexpr std::array<std::string_view, 5> shape_kind_names{"box", "capsule", "cylinder",
+                                                                  "sphere", "mesh"};
+[[nodiscard]] constexpr std::span<const std::string_view> enum_names(shape_kind) noexcept {
+    return shape_kind_names;
+}
 
 // A primitive with a pose: link-local for robot shapes, world for obstacles.
 // Box: size = full side lengths. Capsule, cylinder: size = (radius, length, -), axis along local z,
@@ -88,19 +98,7 @@ struct obstacle_exclusion {
 };
 
 [[nodiscard]] constexpr const char* to_string(shape_kind k) noexcept {
-    switch (k) {
-    case shape_kind::box:
-        return "box";
-    case shape_kind::capsule:
-        return "capsule";
-    case shape_kind::cylinder:
-        return "cylinder";
-    case shape_kind::sphere:
-        return "sphere";
-    case shape_kind::mesh:
-        return "mesh";
-    }
-    return "unknown";
+    return name_of(k).data();
 }
 
 } // namespace pcaprm::geometry

@@ -27,6 +27,7 @@
 #include "../sampling/bridge_sampler.hpp"
 #include "../sampling/gaussian_sampler.hpp"
 #include "../sampling/uniform_sampler.hpp"
+#include "../settings/enum_names.hpp"
 #include "../space/configuration_space.hpp"
 #include "../validity/state_validity_checker.hpp"
 #include "parameters.hpp"
@@ -101,17 +102,14 @@ private:
 //        the goal, lifted like I_S (hand near the goal's posture). Kept for comparison: it is what
 //        pcaprm used before eq. 7 was followed, and solves far less (docs/paper.md).
 enum class baseline_region { component_ball, authors_2013, fixed_goal_ball };
+inline constexpr std::array<std::string_view, 3> baseline_region_names{
+    "component_ball", "authors_2013", "fixed_goal_ball"};
+[[nodiscard]] constexpr std::span<const std::string_view> enum_names(baseline_region) noexcept {
+    return baseline_region_names;
+}
 
 [[nodiscard]] constexpr const char* to_string(baseline_region r) noexcept {
-    switch (r) {
-    case baseline_region::component_ball:
-        return "component_ball";
-    case baseline_region::authors_2013:
-        return "authors_2013";
-    case baseline_region::fixed_goal_ball:
-        return "fixed_goal_ball";
-    }
-    return "unknown";
+    return name_of(r).data();
 }
 
 // A baseline in the V_S slot: a region sampler (Gaussian or bridge test) drawing its first

@@ -11,6 +11,7 @@
 
 #include "../error.hpp"
 #include "../roadmap/roadmap_parameters.hpp"
+#include "../settings/enum_names.hpp"
 #include "../validity/motion_validator.hpp"
 
 namespace pcaprm {
@@ -24,6 +25,10 @@ enum class sample_source : unsigned { line = 1, vs = 2, ms = 4 };
 //              one per bridge test, one per PCA / uniform draw).
 // Both are reported in every result (plan_result::samples, plan_result::attempts).
 enum class sample_counting { checks, attempts };
+inline constexpr std::array<std::string_view, 2> sample_counting_names{"checks", "attempts"};
+[[nodiscard]] constexpr std::span<const std::string_view> enum_names(sample_counting) noexcept {
+    return sample_counting_names;
+}
 
 // When an edge's segment is motion-checked:
 //  * eager:    when the edge is made (PRM-ADD), as the paper's PRM does; the components are
@@ -38,6 +43,10 @@ enum class sample_counting { checks, attempts };
 // CONN-COMP(c_goal), S and the centres of M_S and G_S, count the unchecked edges (docs/paper.md,
 // "Lazy edges").
 enum class edge_evaluation { eager, screened, lazy };
+inline constexpr std::array<std::string_view, 3> edge_evaluation_names{"eager", "screened", "lazy"};
+[[nodiscard]] constexpr std::span<const std::string_view> enum_names(edge_evaluation) noexcept {
+    return edge_evaluation_names;
+}
 
 // How the edges of a found path are proved free before it is returned (the final-path check):
 //  * sampled:   every edge re-checked at resolution / verify_factor (points in bisection order);
@@ -46,11 +55,20 @@ enum class edge_evaluation { eager, screened, lazy };
 //               collision::fcl_checker of a robot with a kinematic tree); verify_factor is then
 //               not used. A query with another checker throws.
 enum class motion_checking { sampled, certified };
+inline constexpr std::array<std::string_view, 2> motion_checking_names{"sampled", "certified"};
+[[nodiscard]] constexpr std::span<const std::string_view> enum_names(motion_checking) noexcept {
+    return motion_checking_names;
+}
 
 enum class delta_m_restart {
     query_distance, // paper: restart when delta_M > dist(pos(c_ini), pos(c_goal))
     goal_region,    // authors' code: restart when delta_M > delta_R
 };
+inline constexpr std::array<std::string_view, 2> delta_m_restart_names{"query_distance",
+                                                                       "goal_region"};
+[[nodiscard]] constexpr std::span<const std::string_view> enum_names(delta_m_restart) noexcept {
+    return delta_m_restart_names;
+}
 
 struct region_prm_parameters {
     double delta_r = 0.150; // R_S radius: free samples within it (in the goal's component) form S

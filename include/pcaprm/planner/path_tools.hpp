@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "../random.hpp"
+#include "../settings/enum_names.hpp"
 #include "../space/configuration_space.hpp"
 #include "../validity/motion_validator.hpp"
 #include "../validity/state_validity_checker.hpp"
@@ -41,9 +42,13 @@ struct path_verification {
 //               sampled instead, and the result says so (certified false);
 //  * sampled:   every waypoint and every segment at a resolution (the paper's reproduction).
 enum class path_check { certified, sampled };
+inline constexpr std::array<std::string_view, 2> path_check_names{"certified", "sampled"};
+[[nodiscard]] constexpr std::span<const std::string_view> enum_names(path_check) noexcept {
+    return path_check_names;
+}
 
 [[nodiscard]] constexpr const char* to_string(path_check c) noexcept {
-    return c == path_check::certified ? "certified" : "sampled";
+    return name_of(c).data();
 }
 
 template <configuration_space Space, class Checker>

@@ -14,14 +14,6 @@
 
 namespace pcaprm {
 
-namespace settings_detail {
-inline constexpr std::array<std::string_view, 2> restart_names{"query_distance", "goal_region"};
-inline constexpr std::array<std::string_view, 2> subdivision_names{"resolution", "power_of_two"};
-inline constexpr std::array<std::string_view, 2> budget_names{"checks", "attempts"};
-inline constexpr std::array<std::string_view, 3> edge_evaluation_names{"eager", "screened", "lazy"};
-inline constexpr std::array<std::string_view, 2> motion_check_names{"sampled", "certified"};
-} // namespace settings_detail
-
 // The entries of region_prm_parameters, reached as `prm` of an options type, in the order
 // docs/settings.md and --list-settings show them.
 inline constexpr auto planner_settings = [] {
@@ -86,7 +78,7 @@ inline constexpr auto planner_settings = [] {
                 PCAPRM_SETTING_MEMBER(prm.max_samples)},
         setting{{.key = "budget",
                  .type = setting_type::named,
-                 .names = budget_names,
+                 .names = sample_counting_names,
                  .doc = "what max_samples counts: collision checks by the samplers or sampler "
                         "attempts (the authors' count)"},
                 PCAPRM_SETTING_MEMBER(prm.budget)},
@@ -113,7 +105,7 @@ inline constexpr auto planner_settings = [] {
                 PCAPRM_SETTING_MEMBER(prm.goal_bias)},
         setting{{.key = "restart",
                  .type = setting_type::named,
-                 .names = restart_names,
+                 .names = delta_m_restart_names,
                  .doc = "delta_M restarts above dist(pos(c_ini), pos(c_goal)) (paper) or above "
                         "delta_R (authors' code)"},
                 PCAPRM_SETTING_MEMBER(prm.restart)},
@@ -125,7 +117,7 @@ inline constexpr auto planner_settings = [] {
                 PCAPRM_SETTING_MEMBER(prm.resolution)},
         setting{{.key = "subdivision",
                  .type = setting_type::named,
-                 .names = subdivision_names,
+                 .names = motion_subdivision_names,
                  .doc = "edge points: at most resolution apart, or Kautham's "
                         "2^ceil(log2(d/resolution + 2))"},
                 PCAPRM_SETTING_MEMBER(prm.subdivision)},
@@ -142,7 +134,7 @@ inline constexpr auto planner_settings = [] {
                 PCAPRM_SETTING_MEMBER(prm.edges)},
         setting{{.key = "motion_check",
                  .type = setting_type::named,
-                 .names = motion_check_names,
+                 .names = motion_checking_names,
                  .doc = "how a found path's edges are proved free before it is returned: "
                         "re-checked at resolution / verify_factor (sampled) or certified by "
                         "clearance and displacement bounds (collision/certified_motion.hpp)"},
@@ -152,6 +144,49 @@ inline constexpr auto planner_settings = [] {
                  .unit = "resolutions",
                  .doc = "screened edges: the step of the check when an edge is made"},
                 PCAPRM_SETTING_MEMBER(prm.lazy_screen)}};
+}();
+
+// The entries of the strategies in the V_S slot (apps/plan.hpp's strategy_options), reached as
+// members of an options type: the PCA box of pca_sampling and the baselines' region and bridge
+// points. The baselines' sigmas are per robot (its package's settings: the TX90 + SAH's arm and
+// hand sigmas, a URDF robot's one sigma for every joint).
+inline constexpr auto strategy_settings = [] {
+    using namespace settings_detail;
+    return std::tuple{
+        setting{{.key = "half_width_sigmas",
+                 .range = positive(),
+                 .unit = "standard deviations",
+                 .doc = "PCA box V_S half-width",
+                 .flag = "--half-width-sigmas"},
+                PCAPRM_SETTING_MEMBER(half_width_sigmas)},
+        setting{{.key = "min_half_width",
+                 .range = positive(),
+                 .unit = "configuration units",
+                 .doc = "smallest half-width of V_S along any axis"},
+                PCAPRM_SETTING_MEMBER(min_half_width)},
+        setting{{.key = "pca_window",
+                 .type = setting_type::integer,
+                 .range = between(0, 1e6),
+                 .unit = "samples",
+                 .doc = "S forgets: effective size of an exponentially weighted S (0: the "
+                        "paper's S)",
+                 .refused = 1,
+                 .expect = "0 (no forgetting) or an integer in [2, 1000000]"},
+                PCAPRM_SETTING_MEMBER(pca_window)},
+        setting{{.key = "baseline",
+                 .type = setting_type::named,
+                 .names = baseline_region_names,
+                 .doc = "G_S of the Gaussian and bridge samplers: eq. 7, the authors' code, or a "
+                        "fixed ball around the goal",
+                 .flag = "--baseline"},
+                PCAPRM_SETTING_MEMBER(baseline)},
+        setting{{.key = "bridge_points",
+                 .type = setting_type::integer,
+                 .range = between(1, 1000),
+                 .unit = "points",
+                 .doc = "bridge test: points checked between the two colliding ends (1: Hsu's "
+                        "midpoint)"},
+                PCAPRM_SETTING_MEMBER(bridge_points)}};
 }();
 
 // The options of a bare region PRM (RegionPRM's, ompl/region_prm_planner.hpp): the prm.* entries

@@ -9,6 +9,7 @@
 //   format_setting(entry, options)               // a value as text ("20", "0.15", "goal_region")
 //   for_each_setting<Options>(registry, f)       // the entries that apply to Options
 //   settings_listing<Options>(registry)          // --list-settings
+//   check_settings(registry, o)                  // every value in its type and range
 //
 // An entry reads and writes the options through a generic accessor whose return type names the
 // member (`-> decltype((o.prm.delta_r))`), so the same entry serves every options type with that
@@ -343,6 +344,19 @@ void apply_setting(const Registry& registry, std::string_view setting, Options& 
         throw error(errc::invalid_parameter,
                     "setting '" + std::string(setting) + "' is not of the form key=value");
     set_setting(registry, setting.substr(0, eq), setting.substr(eq + 1), o);
+}
+
+// Checks every entry of `registry` that applies to o against its type and range: the values a
+// profile, a program or the caller's code set directly, not through parsing (a vector segment by
+// its first element). Throws what parsing the value's text would (pcaprm::error):
+//   setting k_vs: '1000001' is not an integer in [0, 1000000]
+// so that a range is written once, in the entry, for parsing and checking alike.
+template <class Registry, class Options>
+void check_settings(const Registry& registry, const Options& o) {
+    for_each_setting<Options>(registry, [&](const auto& e) {
+        const double v = read_setting(e, o);
+        (void)parse_setting_value(e.info, e.info.key, setting_value_text(e.info, v));
+    });
 }
 
 // The keys of Options, one line each: key, type and range, unit, description (the programs'

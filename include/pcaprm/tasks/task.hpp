@@ -21,21 +21,11 @@ namespace pcaprm::tasks {
 // ---------------------------------------------------------------------------------------------
 // Data types
 
-enum class obstacle_kind { box, cylinder, sphere, mesh };
+// An obstacle's shape: the one shape vocabulary (geometry/shapes.hpp). Scene files have boxes,
+// cylinders, spheres and meshes; a capsule obstacle made in code is placed like a cylinder.
+using obstacle_kind = geometry::shape_kind;
 
-[[nodiscard]] constexpr const char* to_string(obstacle_kind k) noexcept {
-    switch (k) {
-    case obstacle_kind::box:
-        return "box";
-    case obstacle_kind::cylinder:
-        return "cylinder";
-    case obstacle_kind::sphere:
-        return "sphere";
-    case obstacle_kind::mesh:
-        return "mesh";
-    }
-    return "unknown";
-}
+using geometry::to_string; // an obstacle's shape name: "box", "cylinder", ...
 
 // A world-placed primitive. Box: `dims` are the full side lengths along its local x, y, z.
 // Cylinder: dims.x() is the radius, dims.z() the height, axis along local z (dims.y() unused).
@@ -120,6 +110,9 @@ scene_primitives(const std::vector<obstacle>& obstacles) {
             break;
         case obstacle_kind::cylinder:
             out.push_back(geometry::primitive::cylinder(o.dims.x(), o.dims.z(), o.pose(), o.name));
+            break;
+        case obstacle_kind::capsule:
+            out.push_back(geometry::primitive::capsule(o.dims.x(), o.dims.z(), o.pose(), o.name));
             break;
         case obstacle_kind::sphere:
             out.push_back(geometry::primitive::sphere(o.dims.x(), o.centre, o.name));

@@ -18,6 +18,7 @@
 #include <utility>
 
 #include "../error.hpp"
+#include "../settings/enum_names.hpp"
 #include "../space/configuration_space.hpp"
 #include "state_validity_checker.hpp"
 
@@ -74,6 +75,11 @@ bool for_each_bisection_index(std::uint64_t n, F&& f) {
 //                  k = 0 .. N-1 (the start, a roadmap node here, and the N - 1 interior points;
 //                  never the end). Spacing d / N: between step / 2 and step for long edges.
 enum class motion_subdivision : std::uint8_t { resolution, power_of_two };
+inline constexpr std::array<std::string_view, 2> motion_subdivision_names{"resolution",
+                                                                          "power_of_two"};
+[[nodiscard]] constexpr std::span<const std::string_view> enum_names(motion_subdivision) noexcept {
+    return motion_subdivision_names;
+}
 
 // The distance the validator cuts a segment by: the space's own metric by default.
 struct space_distance {

@@ -14,17 +14,15 @@
 // header-only, as for any other type.
 #include <random>
 
-// The four strategies of sampler_kind for one checker and region family. EXTERN: `extern
-// template` (declarations) or `template` (definitions).
+// The strategies of sampler_kind (PCAPRM_STRATEGIES, apps/plan.hpp) for one checker and region
+// family. EXTERN: `extern template` (declarations) or `template` (definitions).
+#define PCAPRM_APPS_STRATEGY_RUN(e, name, EXTERN, DIM, SPACE, CHECKER, REGIONS, METRIC, STOP)      \
+    EXTERN struct ::pcaprm::apps::plan_detail::strategy_run<                                       \
+        SPACE, CHECKER, REGIONS,                                                                   \
+        ::pcaprm::apps::strategy_of<::pcaprm::apps::sampler_kind::e, DIM>::type, METRIC,           \
+        std::mt19937_64, STOP>;
 #define PCAPRM_APPS_STRATEGY_RUNS(EXTERN, DIM, SPACE, CHECKER, REGIONS, METRIC, STOP)              \
-    EXTERN struct ::pcaprm::apps::plan_detail::strategy_run<                                       \
-        SPACE, CHECKER, REGIONS, ::pcaprm::pca_sampling<DIM>, METRIC, std::mt19937_64, STOP>;      \
-    EXTERN struct ::pcaprm::apps::plan_detail::strategy_run<                                       \
-        SPACE, CHECKER, REGIONS, ::pcaprm::gaussian_sampling<DIM>, METRIC, std::mt19937_64, STOP>; \
-    EXTERN struct ::pcaprm::apps::plan_detail::strategy_run<                                       \
-        SPACE, CHECKER, REGIONS, ::pcaprm::bridge_sampling<DIM>, METRIC, std::mt19937_64, STOP>;   \
-    EXTERN struct ::pcaprm::apps::plan_detail::strategy_run<                                       \
-        SPACE, CHECKER, REGIONS, ::pcaprm::growth_region_sampling, METRIC, std::mt19937_64, STOP>;
+    PCAPRM_STRATEGIES(PCAPRM_APPS_STRATEGY_RUN, EXTERN, DIM, SPACE, CHECKER, REGIONS, METRIC, STOP)
 
 // plan_grasp(checker, task, kind, rng, options, trace) with std::mt19937_64, for CHECKER.
 #define PCAPRM_GRASP_INSTANCES(EXTERN, CHECKER)                                                    \

@@ -340,7 +340,8 @@ template <int N>
 } // namespace scene_detail
 
 [[nodiscard]] PCAPRM_APPS_INLINE scene_file parse_scene(const nlohmann::json& j,
-                                                        const std::string& file) {
+                                                        const std::string& file,
+                                                        std::span<const std::string_view> models) {
     using namespace scene_detail;
     const reader r(file);
     r.only(j, "", {"format", "name", "robot", "obstacles", "query", "planner", "reference"});
@@ -355,10 +356,22 @@ template <int N>
     const bool urdf_robot = robot.is_object() && robot.contains("urdf");
     if (urdf_robot) {
         s.urdf = urdf_description(r, robot);
+        s.model = "urdf";
+    } else if (s.model = r.text(r.field(robot, "/robot", "model"), "/robot/model");
+               s.model != "tx90-sah") {
+        // Another robot package's model (robot_package::name): its robot and query as written,
+        // for the package to read (apps/package.hpp); the rest of the file is read here.
+        std::string known = "tx90-sah";
+        bool found = false;
+        for (const auto m : models) {
+            found = found || m == s.model;
+            if (m != "tx90-sah") known += ", " + std::string(m);
+        }
+        if (!found)
+            r.fail("/robot/model", "unknown robot (" + known + ", or give \"urdf\": a URDF file)");
+        s.robot = robot;
     } else {
         r.only(robot, "/robot", {"model", "base"});
-        if (r.text(r.field(robot, "/robot", "model"), "/robot/model") != "tx90-sah")
-            r.fail("/robot/model", "unknown robot (tx90-sah, or give \"urdf\": a URDF file)");
         const json& base = r.field(robot, "/robot", "base");
         r.only(base, "/robot/base", {"position", "yaw", "yaw_deg"});
         s.task.base.position =
@@ -385,6 +398,9 @@ template <int N>
     if (s.urdf) {
         s.urdf->init = r.field(query, "/query", "init");
         s.urdf->goal = r.field(query, "/query", "goal");
+    } else if (s.model != "tx90-sah") {
+        s.query = {{"init", r.field(query, "/query", "init")},
+                   {"goal", r.field(query, "/query", "goal")}};
     } else {
         const Eigen::Isometry3d base_pose = s.task.base.isometry();
         s.task.init = query_configuration(r, r.field(query, "/query", "init"), "/query/init",
@@ -398,7 +414,7 @@ template <int N>
         r.only(p, "/planner", {"profile", "profiles", "settings"});
         if (p.contains("profile")) {
             s.profile = r.text(p["profile"], "/planner/profile");
-            if (!grasp_profile_from_name(*s.profile))
+            if (s.model == "tx90-sah" && !grasp_profile_from_name(*s.profile))
                 r.fail("/planner/profile",
                        "unknown profile '" + *s.profile + "' (strict, paper, kautham-2013)");
         }
@@ -518,10 +534,11 @@ private:
 
 } // namespace scene_detail
 
-[[nodiscard]] PCAPRM_APPS_INLINE scene_file load_scene(const std::string& path) {
+[[nodiscard]] PCAPRM_APPS_INLINE scene_file load_scene(const std::string& path,
+                                                       std::span<const std::string_view> models) {
     const nlohmann::json j =
         scene_detail::parse_scene_text(io::read_input_file(path, io::scene_input), path);
-    auto s = parse_scene(j, path);
+    auto s = parse_scene(j, path, models);
     s.file = path;
     return s;
 }
@@ -568,6 +585,9 @@ namespace scene_detail {
         case tasks::obstacle_kind::sphere:
             x["radius"] = o.dims.x();
             break;
+        case tasks::obstacle_kind::capsule: // made in code only
+            throw error(errc::invalid_parameter,
+                        "obstacle '" + o.name + "': a capsule has no scene-file form");
         case tasks::obstacle_kind::mesh:
             x["file"] = o.mesh->file;
             if (o.mesh->scale != Eigen::Vector3d::Ones()) x["scale"] = vec(o.mesh->scale);
@@ -594,6 +614,16 @@ namespace scene_detail {
               {"obstacles", obstacles_json(s.task)},
               {"query", {{"init", json(s.urdf->init)}, {"goal", json(s.urdf->goal)}}}};
     return j;
+}
+
+// Another package's robot: its robot object and query as written.
+[[nodiscard]] inline nlohmann::ordered_json package_scene_json(const scene_file& s) {
+    using json = nlohmann::ordered_json;
+    return {{"format", scene_format},
+            {"name", s.task.name},
+            {"robot", json(s.robot)},
+            {"obstacles", obstacles_json(s.task)},
+            {"query", {{"init", json(s.query["init"])}, {"goal", json(s.query["goal"])}}}};
 }
 
 } // namespace scene_detail
@@ -663,9 +693,12 @@ namespace scene_detail {
 }
 
 [[nodiscard]] PCAPRM_APPS_INLINE nlohmann::ordered_json to_scene_json(const scene_file& s) {
-    auto j = s.urdf ? scene_detail::urdf_scene_json(s) : to_scene_json(s.task);
+    const bool tx90 = !s.urdf && s.model == "tx90-sah";
+    auto j = s.urdf ? scene_detail::urdf_scene_json(s)
+             : tx90 ? to_scene_json(s.task)
+                    : scene_detail::package_scene_json(s);
     const auto planner = planner_json(s);
-    const bool reference = !s.urdf || s.has_reference;
+    const bool reference = tx90 || s.has_reference;
     const nlohmann::ordered_json ref =
         reference ? reference_json(s.task) : nlohmann::ordered_json{};
     j.erase("reference");

@@ -27,6 +27,7 @@
 // Units: the tables are in millimetres (as the sources); the builders convert to metres.
 
 #include "pcaprm/geometry/shapes.hpp"
+#include "pcaprm/settings/enum_names.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -54,7 +55,8 @@ inline constexpr std::size_t thumb_module = 6;
 
 namespace geometry_detail {
 
-enum class kind { box, capsule, cylinder };
+// The tables' shapes: boxes, capsules and a cylinder of the one vocabulary.
+using kind = ::pcaprm::geometry::shape_kind;
 
 // Box: `a` = centre, `b` = full sides, axis-aligned in the link frame.
 // Capsule, cylinder: axis segment `a` -> `b`, radius `r`.
@@ -214,6 +216,10 @@ inline constexpr std::array<std::array<std::string_view, 3>, 4> phalanx_names{{
 // the palm (robot.cpp, 2013), so finger-finger contacts count there as well: `full` is the
 // faithful level. The reference queries are free under every level.
 enum class self_collision { full, arm_only, none };
+inline constexpr std::array<std::string_view, 3> self_collision_names{"full", "arm_only", "none"};
+[[nodiscard]] constexpr std::span<const std::string_view> enum_names(self_collision) noexcept {
+    return self_collision_names;
+}
 
 // Self-collision pairs: links that are not neighbours in the chain and can meet.
 //  - hand vs arm: every hand link vs the upper arm, the elbow and the shoulder; fingers and thumb

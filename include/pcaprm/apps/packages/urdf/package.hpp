@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "pcaprm/apps/package.hpp"
+#include "pcaprm/apps/packages/urdf/settings.hpp"
 #include "pcaprm/apps/path_file.hpp"
 #include "pcaprm/apps/robot_planning.hpp"
 #include "pcaprm/apps/robot_scene.hpp"
@@ -41,9 +42,8 @@ struct urdf_package {
 
     [[nodiscard]] static bool reads(const scene_file& s) { return s.urdf.has_value(); }
 
-    // The robot loaded and the query resolved (load_robot_task); the settings: the region space's
-    // defaults (the scene's and the command line's `regions` first, since the defaults depend on
-    // it: robot_plan_options::default_prm), then the scene's planner.settings, then `settings`.
+    // The robot loaded and the query resolved (load_robot_task), the settings merged
+    // (options_for).
     [[nodiscard]] static problem_type load(const scene_file& s, const program_flags& f,
                                            sampler_kind, const std::vector<std::string>& settings) {
         if (f.profile && *f.profile != profile_name)
@@ -58,16 +58,26 @@ struct urdf_package {
         problem_type p;
         p.profile = std::string(profile_name);
         p.task = load_robot_task(s);
+        p.options = options_for(s, settings);
+        return p;
+    }
+
+    // The one merge of a URDF robot's settings: the region space's defaults (the scene's and
+    // `settings`' `regions` first, since the defaults depend on it:
+    // robot_plan_options::default_prm), then the scene's planner.settings, then `settings`;
+    // validated (validate_options).
+    [[nodiscard]] static options options_for(const scene_file& s,
+                                             const std::vector<std::string>& settings) {
         std::vector<std::string> all = s.settings;
         all.insert(all.end(), settings.begin(), settings.end());
         robot_plan_options scratch;
         for (const auto& row : all)
             apply_setting(row, scratch);
-        p.options = default_robot_options(scratch.region_kind);
+        options o = default_robot_options(scratch.region_kind);
         for (const auto& row : all)
-            apply_setting(row, p.options);
-        p.options.prm.validate();
-        return p;
+            apply_setting(row, o);
+        validate_options(o);
+        return o;
     }
 
     [[nodiscard]] static checker make_checker(const problem_type& p) {

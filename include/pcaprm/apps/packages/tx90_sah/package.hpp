@@ -21,6 +21,7 @@
 #include "pcaprm/apps/grasp.hpp"
 #include "pcaprm/apps/grasp_profiles.hpp"
 #include "pcaprm/apps/package.hpp"
+#include "pcaprm/apps/packages/tx90_sah/settings.hpp"
 #include "pcaprm/apps/path_file.hpp"
 #include "pcaprm/apps/scene_file.hpp"
 #include "pcaprm/apps/view_file.hpp"
@@ -36,9 +37,10 @@ struct tx90_sah_package {
     using problem_type = problem<tx90_sah_package>;
 
     static constexpr std::string_view name = "tx90-sah";
+    static constexpr std::string_view model = "tx90-sah"; // "robot": {"model": "tx90-sah", ...}
     static constexpr std::string_view body_word = "robot shape";
 
-    [[nodiscard]] static bool reads(const scene_file& s) { return !s.urdf; }
+    [[nodiscard]] static bool reads(const scene_file& s) { return !s.urdf && s.model == model; }
 
     // The profile (--profile, else the file's planner.profile, else strict), the file's rows for
     // it, its planner.settings, then `settings` (--set and the shortcut flags), validated.
@@ -156,7 +158,7 @@ struct tx90_sah_package {
             return a;
         };
         const auto& t = p.task;
-        const tx90_sah model = make_tx90_sah(t);
+        const tx90_sah robot = make_tx90_sah(t);
         nlohmann::json j;
         j["task"] = std::string(t.name);
         j["certified"] = v.certified; // every segment proved free (collision/certified_motion.hpp)
@@ -184,12 +186,12 @@ struct tx90_sah_package {
             for (const auto& x : vec(tx90_sah::hand_joints(c), rad2deg))
                 joints.push_back(x);
             // The flange pose: what a scene file's "wrist" goal takes (docs/scene-format.md).
-            const Eigen::Quaterniond q(model.flange_pose(c).linear());
+            const Eigen::Quaterniond q(robot.flange_pose(c).linear());
             wps.push_back({{"controls", vec(c)},
                            {"joints_deg", joints},
-                           {"flange_position", vec(model.flange_position(c))},
+                           {"flange_position", vec(robot.flange_position(c))},
                            {"flange_quaternion_xyzw", {q.x(), q.y(), q.z(), q.w()}},
-                           {"branch", model.branch_of(c).index()}});
+                           {"branch", robot.branch_of(c).index()}});
         }
         j["path"] = wps;
         return j;
