@@ -382,13 +382,18 @@ int plan_program(int argc, char** argv, const program_info& info) {
 
 } // namespace pcaprm::apps
 
-// The program over the shipped packages. EXTERN: `extern template` (a declaration) or `template`
-// (the definition): with PCAPRM_SEPARATE_COMPILATION it is compiled once (CMakeLists.txt's
-// instance units, pcaprm_apps_compiled_urdf), and pcaprm_plan and tx90_sah_grasp compile their
-// main only.
+// The program over the shipped packages and its run for each of them. EXTERN: `extern template`
+// (declarations) or `template` (the definitions): with PCAPRM_SEPARATE_COMPILATION they are
+// compiled once (CMakeLists.txt's instance units, pcaprm_apps_compiled_urdf), pcaprm_plan and
+// tx90_sah_grasp compile their main only, and a program with a third package (tests/robot3)
+// compiles only that package's run.
 #define PCAPRM_PROGRAM_INSTANCE(EXTERN)                                                            \
     EXTERN int ::pcaprm::apps::plan_program<PCAPRM_ROBOT_PACKAGES>(                                \
-        int, char**, const ::pcaprm::apps::program_info&);
+        int, char**, const ::pcaprm::apps::program_info&);                                         \
+    EXTERN int ::pcaprm::apps::program_detail::run<::pcaprm::apps::urdf_package>(                  \
+        const ::pcaprm::apps::program_detail::command_line&, const ::pcaprm::apps::scene_file&);   \
+    EXTERN int ::pcaprm::apps::program_detail::run<::pcaprm::apps::tx90_sah_package>(              \
+        const ::pcaprm::apps::program_detail::command_line&, const ::pcaprm::apps::scene_file&);
 #ifdef PCAPRM_SEPARATE_COMPILATION
 #include "pcaprm/apps/packages.hpp"
 PCAPRM_PROGRAM_INSTANCE(extern template)
