@@ -63,8 +63,46 @@ if(ompl_FOUND OR OMPL_FOUND)
       PCAPRM_MBM_DEFAULT_PROBLEMS="${PROJECT_SOURCE_DIR}/data/mbm/panda"
       PCAPRM_MBM_CONVERTER="${PROJECT_SOURCE_DIR}/data/tools/mbm_to_scene.py")
   endif()
+  # Narrowness sweeps on the synthetic oblique slot (docs/narrowness.md; ~31 s of CPU to compile).
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/narrowness.cpp)
+    add_executable(bench_narrowness narrowness.cpp)
+    target_include_directories(bench_narrowness SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+    target_link_libraries(bench_narrowness PRIVATE pcaprm::pcaprm CLI11::CLI11
+                          nlohmann_json::nlohmann_json ${_pcaprm_ompl_library} Threads::Threads
+                          pcaprm_warnings)
+  endif()
 else()
   message(STATUS "pcaprm benchmarks: OMPL not found, bench_ompl_peer and bench_mbm skipped")
+endif()
+
+# The narrowness sweep: the shards' merge equal to one run (pcaprm's planners are deterministic
+# given the seed), the statistics made from it, and bad arguments refused by name
+# (docs/errors.md n1-n4).
+if(PCAPRM_BUILD_TESTS AND TARGET bench_narrowness)
+  set(_n ${CMAKE_BINARY_DIR}/narrowness)
+  file(MAKE_DIRECTORY ${_n})
+  # The sample budget binds long before the time budget: the records do not depend on time.
+  set(_nargs --dims 2,6 --widths 0.03 --narrow all --runs 2 --time 120 --max-samples 20000 --planners pca,gaussian,growth-region --quiet)
+  string(REPLACE ";" " " _nargs_text "${_nargs}")
+  add_test(NAME bench_narrowness_shards_merge_to_one_run
+           COMMAND sh -c "rm -f ${_n}/*.json && $0 $1 --json ${_n}/one.json --threads 2 && $0 $1 --shard 0/2 --json ${_n}/s0.json && $0 $1 --shard 1/2 --json ${_n}/s1.json && $0 --merge ${_n}/s0.json ${_n}/s1.json --json ${_n}/merged.json && python3 ${PROJECT_SOURCE_DIR}/benchmarks/compare_records.py ${_n}/one.json ${_n}/merged.json && python3 ${PROJECT_SOURCE_DIR}/benchmarks/narrowness_stats.py ${_n}/one.json"
+                   $<TARGET_FILE:bench_narrowness> "${_nargs_text}")
+  set_tests_properties(bench_narrowness_shards_merge_to_one_run PROPERTIES
+    PASS_REGULAR_EXPRESSION "runs, [0-9]+ fields compared \\(times aside\\): the same.*every solved path verified: True.*\\| 6 \\| 0.03 \\| pca \\| [0-2]/2 \\|")
+  foreach(case
+      "dims_one|--dims 1|--dims: 1 is outside 2 .. 64"
+      "width_zero|--widths 0|--widths: 0.000000 is outside \\(0, 0.2\\]"
+      "narrow_too_many|--dims 4 --narrow 4|--narrow: 4 directions in dimension 4 \\(at most d - 1\\)"
+      "unknown_planner|--planners rrt|--planners: unknown planner 'rrt' \\(pca, ")
+    string(REPLACE "|" ";" parts "${case}")
+    list(GET parts 0 name)
+    list(GET parts 1 args)
+    list(GET parts 2 regex)
+    separate_arguments(args)
+    add_test(NAME bench_narrowness_bad_${name}
+             COMMAND sh -c "\"$0\" \"$@\" 2>&1; echo \"exit=$?\"" $<TARGET_FILE:bench_narrowness> ${args})
+    set_tests_properties(bench_narrowness_bad_${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}[^\n]*\n(.*\n)?exit=2\n")
+  endforeach()
 endif()
 
 # Smoke runs in CTest (a few seconds): the benchmarks keep compiling *and* running.

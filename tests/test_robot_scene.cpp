@@ -6,6 +6,7 @@
 #include "pcaprm/apps/robot_planning.hpp"
 #include "pcaprm/apps/robot_scene.hpp"
 #include "pcaprm/apps/scene_file.hpp"
+#include "scene_compare.hpp"
 
 #include <algorithm>
 #include <array>
@@ -206,18 +207,7 @@ TEST_CASE("scene writer: write -> read -> write is the same text and the same ta
             apps::scene_text(scene_in(f.parent_path(), nlohmann::json::parse(twice), name));
         CHECK(again == twice);
         CHECK(back.urdf.has_value() == first.urdf.has_value());
-        REQUIRE(back.task.obstacles.size() == first.task.obstacles.size());
-        for (std::size_t k = 0; k < first.task.obstacles.size(); ++k) {
-            const auto &a = first.task.obstacles[k], &b = back.task.obstacles[k];
-            CHECK(a.name == b.name);
-            CHECK(a.kind == b.kind);
-            CHECK(a.dims == b.dims);
-            CHECK(a.centre == b.centre);
-            // The rotation read back is the one read first, to the last bit (a unit axis is kept
-            // as written, not normalized again).
-            CHECK(a.axis == b.axis);
-            CHECK(a.angle == b.angle);
-        }
+        pcaprm::test::check_same_obstacles(first.task.obstacles, back.task.obstacles);
         if (!first.urdf) {
             CHECK(back.task.init == first.task.init);
             CHECK(back.task.goal == first.task.goal);

@@ -8,6 +8,8 @@
 #include <pcaprm/apps/task_files.hpp>
 #include <pcaprm/apps/tx90_sah_checker.hpp>
 
+#include "scene_compare.hpp"
+
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -26,18 +28,7 @@ void check_same_task(const tasks::task& a, const tasks::task& b) {
     CHECK(a.base.yaw == b.base.yaw);
     CHECK(a.init == b.init);
     CHECK(a.goal == b.goal);
-    REQUIRE(a.obstacles.size() == b.obstacles.size());
-    for (std::size_t i = 0; i < a.obstacles.size(); ++i) {
-        const auto &x = a.obstacles[i], &y = b.obstacles[i];
-        CAPTURE(x.name);
-        CHECK(x.name == y.name);
-        CHECK(x.kind == y.kind);
-        CHECK(x.dims == y.dims);
-        CHECK(x.centre == y.centre);
-        CHECK(x.axis == y.axis);
-        CHECK(x.angle == y.angle);
-        CHECK(x.pose().matrix() == y.pose().matrix()); // bit for bit, so FCL sees the same scene
-    }
+    test::check_same_obstacles(a.obstacles, b.obstacles); // bit for bit, so FCL sees the same scene
 }
 
 nlohmann::json minimal_scene() {

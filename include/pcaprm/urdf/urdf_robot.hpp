@@ -56,6 +56,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <numbers>
 #include <optional>
 #include <set>
@@ -425,9 +426,11 @@ namespace urdf_detail {
 // level) go into `lines` instead of stderr, so that a program shows them as its own lines
 // (urdf_robot::warnings, or the error of a URDF urdfdom refuses). console_bridge's handler is
 // process-wide: load robots from one thread at a time.
+// console_bridge's handler is process-wide: one capture at a time (a mutex held for the
+// capture's life), so that two threads loading robots never mix their lines.
 class console_capture final : public console_bridge::OutputHandler {
 public:
-    explicit console_capture(std::vector<std::string>& lines) : lines_(lines) {
+    explicit console_capture(std::vector<std::string>& lines) : hold_(mutex()), lines_(lines) {
         console_bridge::useOutputHandler(this);
     }
     ~console_capture() override { console_bridge::restorePreviousOutputHandler(); }
@@ -442,6 +445,11 @@ public:
     }
 
 private:
+    [[nodiscard]] static std::mutex& mutex() {
+        static std::mutex m;
+        return m;
+    }
+    std::lock_guard<std::mutex> hold_;
     std::vector<std::string>& lines_;
 };
 
