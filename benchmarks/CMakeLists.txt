@@ -88,7 +88,15 @@ if(PCAPRM_BUILD_TESTS AND TARGET bench_narrowness)
            COMMAND sh -c "rm -f ${_n}/*.json && $0 $1 --json ${_n}/one.json --threads 2 && $0 $1 --shard 0/2 --json ${_n}/s0.json && $0 $1 --shard 1/2 --json ${_n}/s1.json && $0 --merge ${_n}/s0.json ${_n}/s1.json --json ${_n}/merged.json && python3 ${PROJECT_SOURCE_DIR}/benchmarks/compare_records.py ${_n}/one.json ${_n}/merged.json && python3 ${PROJECT_SOURCE_DIR}/benchmarks/narrowness_stats.py ${_n}/one.json"
                    $<TARGET_FILE:bench_narrowness> "${_nargs_text}")
   set_tests_properties(bench_narrowness_shards_merge_to_one_run PROPERTIES
-    PASS_REGULAR_EXPRESSION "runs, [0-9]+ fields compared \\(times aside\\): the same.*every solved path verified: True.*\\| 6 \\| 0.03 \\| pca \\| [0-2]/2 \\|")
+    PASS_REGULAR_EXPRESSION "runs, [0-9]+ fields compared \\(times aside\\): the same.*every solved path verified: True.*\\| 6 \\| 5 \\| 0.03 \\| pca \\| [0-2]/2 \\|")
+  # Where PCA pays (docs/narrowness.md): in an 8-D corridor of width 0.03 (narrow in 7
+  # directions), 20 fixed seeds, 20,000 samples: PCA solved 18/20 and the Gaussian baseline 7/20
+  # when measured; the test asserts at least 15 against at most 10.
+  add_test(NAME bench_narrowness_pca_pays_in_a_corridor
+           COMMAND bench_narrowness --dims 8 --widths 0.03 --narrow all --runs 20 --time 120
+                   --max-samples 20000 --planners pca,gaussian --quiet)
+  set_tests_properties(bench_narrowness_pca_pays_in_a_corridor PROPERTIES
+    PASS_REGULAR_EXPRESSION "slot-d8-w0.03-m7 +(1[5-9]|20)/20 +([0-9]|10)/20")
   foreach(case
       "dims_one|--dims 1|--dims: 1 is outside 2 .. 64"
       "width_zero|--widths 0|--widths: 0.000000 is outside \\(0, 0.2\\]"

@@ -56,6 +56,10 @@ def sign_test(wins, losses):
     return min(1.0, 2 * p)
 
 
+def narrow(r):
+    return r.get("narrow_dims", 1)
+
+
 def checks_of(r):
     return r["collision_checks"] if r["solved"] else math.inf
 
@@ -87,39 +91,41 @@ def report(config, runs):
     rng = random.Random(1)
     cells = defaultdict(list)
     for r in runs:
-        cells[(r["dim"], r["width"], r["planner"])].append(r)
+        cells[(r["dim"], r["width"], narrow(r), r["planner"])].append(r)
     planners = list(dict.fromkeys(r["planner"] for r in runs))
-    problems = sorted({(r["dim"], r["width"]) for r in runs}, key=lambda p: (p[0], -p[1]))
-    out = ["| d | width | planner | solved | 95 % interval | median checks | 95 % interval |",
-           "|---|---|---|---|---|---|---|"]
+    problems = sorted({(r["dim"], r["width"], narrow(r)) for r in runs},
+                      key=lambda p: (p[2] != 1, p[0], -p[1]))
+    out = ["| d | narrow in | width | planner | solved | 95 % interval | median checks | "
+           "95 % interval |", "|---|---|---|---|---|---|---|---|"]
     summary = {}
-    for d, w in problems:
+    for d, w, m in problems:
         for p in planners:
-            rs = cells.get((d, w, p), [])
+            rs = cells.get((d, w, m, p), [])
             if not rs:
                 continue
             k = sum(r["solved"] for r in rs)
             lo, hi = wilson(k, len(rs))
             xs = [checks_of(r) for r in rs]
-            m = median(xs)
+            med = median(xs)
             blo, bhi = bootstrap_median(xs, rng)
-            summary[(d, w, p)] = (k, len(rs), m)
-            out.append(f"| {d} | {w:g} | {p} | {k}/{len(rs)} | [{lo:.2f}, {hi:.2f}] | {fmt(m)} | "
-                       f"[{fmt(blo)}, {fmt(bhi)}] |")
+            summary[(d, w, m, p)] = (k, len(rs), med)
+            out.append(f"| {d} | {m} | {w:g} | {p} | {k}/{len(rs)} | [{lo:.2f}, {hi:.2f}] | "
+                       f"{fmt(med)} | [{fmt(blo)}, {fmt(bhi)}] |")
     # Paired: pca against each other planner, same problem and seed.
-    out += ["", "| d | width | pca vs | pca better | worse | ties | sign test p |",
-            "|---|---|---|---|---|---|---|"]
-    by_key = {(r["dim"], r["width"], r["planner"], r["run"], r["seed"]): r for r in runs}
+    out += ["", "| d | narrow in | width | pca vs | pca better | worse | ties | sign test p |",
+            "|---|---|---|---|---|---|---|---|"]
+    by_key = {(r["dim"], r["width"], narrow(r), r["planner"], r["run"], r["seed"]): r
+              for r in runs}
     totals = defaultdict(lambda: [0, 0, 0])
-    for d, w in problems:
+    for d, w, m in problems:
         for other in planners:
             if other == "pca":
                 continue
             wins = losses = ties = 0
-            for (dd, ww, p, run, seed), r in by_key.items():
-                if (dd, ww, p) != (d, w, "pca"):
+            for (dd, ww, mm, p, run, seed), r in by_key.items():
+                if (dd, ww, mm, p) != (d, w, m, "pca"):
                     continue
-                o = by_key.get((d, w, other, run, seed))
+                o = by_key.get((d, w, m, other, run, seed))
                 if o is None:
                     continue
                 a, b = checks_of(r), checks_of(o)
@@ -131,16 +137,16 @@ def report(config, runs):
                     ties += 1
             if wins + losses + ties == 0:
                 continue
-            t = totals[other]
+            t = totals[(other, "1" if m == 1 else "d - 1")]
             t[0] += wins
             t[1] += losses
             t[2] += ties
-            out.append(f"| {d} | {w:g} | {other} | {wins} | {losses} | {ties} | "
+            out.append(f"| {d} | {m} | {w:g} | {other} | {wins} | {losses} | {ties} | "
                        f"{sign_test(wins, losses):.3g} |")
-    out += ["", "| over every problem: pca vs | pca better | worse | ties | sign test p |",
-            "|---|---|---|---|---|"]
-    for other, (wn, ls, ti) in totals.items():
-        out.append(f"| {other} | {wn} | {ls} | {ti} | {sign_test(wn, ls):.3g} |")
+    out += ["", "| every problem narrow in | pca vs | pca better | worse | ties | sign test p |",
+            "|---|---|---|---|---|---|"]
+    for (other, cls), (wn, ls, ti) in sorted(totals.items(), key=lambda x: (x[0][1], x[0][0])):
+        out.append(f"| {cls} | {other} | {wn} | {ls} | {ti} | {sign_test(wn, ls):.3g} |")
     head = (f"{len(runs)} runs: d in {sorted({r['dim'] for r in runs})}, widths "
             f"{sorted({r['width'] for r in runs}, reverse=True)}, planners {', '.join(planners)}; "
             f"time budget {config.get('time')} s, sample budget {config.get('max_samples')}, "
@@ -160,18 +166,18 @@ def plots(summary, problems, planners, folder):
         return
     import os
     os.makedirs(folder, exist_ok=True)
-    dims = sorted({d for d, _ in problems})
+    dims = sorted({d for d, _, _ in problems})
     for what, idx, name in (("success rate", 0, "success"), ("median collision checks", 2, "checks")):
         fig, axes = plt.subplots(1, len(dims), figsize=(3 * len(dims), 3), squeeze=False)
         for ax, d in zip(axes[0], dims):
-            widths = sorted({w for dd, w in problems if dd == d})
+            widths = sorted({w for dd, w, mm in problems if dd == d and mm == d - 1})
             for p in planners:
                 ys = []
                 for w in widths:
-                    k, n, m = summary.get((d, w, p), (0, 0, math.nan))
+                    k, n, m = summary.get((d, w, d - 1, p), (0, 0, math.nan))
                     ys.append(k / n if idx == 0 and n else (m if math.isfinite(m) else math.nan))
                 ax.plot(widths, ys, marker="o", label=p)
-            ax.set_title(f"d = {d}")
+            ax.set_title(f"d = {d}, a corridor")
             ax.set_xlabel("slot width")
             ax.set_xscale("log")
             if idx == 2:

@@ -35,9 +35,8 @@ namespace pcaprm::apps {
 }
 
 namespace cli_detail {
-template <class Options>
-void add_setting_flags(CLI::App& app, std::vector<std::string>& settings,
-                       std::span<const std::string_view> which, bool all) {
+// --set: every value appended to `settings`.
+inline void add_set_option(CLI::App& app, std::vector<std::string>& settings) {
     app.add_option_function<std::vector<std::string>>(
         "--set",
         [&settings](const std::vector<std::string>& v) {
@@ -45,6 +44,25 @@ void add_setting_flags(CLI::App& app, std::vector<std::string>& settings,
         },
         "key=value on top of the profile (e.g. neighbours=20, baseline=authors_2013); "
         "--list-settings lists the keys (docs/settings.md)");
+}
+
+// The shortcut flag of one entry (`--k-vs V` appends "k_vs=V"), checked like --set.
+inline void add_shortcut_flag(CLI::App& app, std::vector<std::string>& settings,
+                              const setting_info& info) {
+    const std::string key(info.key);
+    std::string help(info.doc);
+    if (!info.unit.empty()) help += " [" + std::string(info.unit) + "]";
+    app.add_option_function<std::string>(
+           std::string(info.flag),
+           [&settings, key](const std::string& v) { settings.push_back(key + "=" + v); },
+           help + " (default: the profile's; = --set " + key + "=VALUE)")
+        ->check(setting_check(info));
+}
+
+template <class Options>
+void add_setting_flags(CLI::App& app, std::vector<std::string>& settings,
+                       std::span<const std::string_view> which, bool all) {
+    add_set_option(app, settings);
     app.add_flag_callback(
         "--list-settings",
         [] {
@@ -58,15 +76,7 @@ void add_setting_flags(CLI::App& app, std::vector<std::string>& settings,
         bool wanted = all;
         for (const auto w : which)
             wanted = wanted || w == info.flag;
-        if (!wanted) return;
-        const std::string key(info.key);
-        std::string help(info.doc);
-        if (!info.unit.empty()) help += " [" + std::string(info.unit) + "]";
-        app.add_option_function<std::string>(
-               std::string(info.flag),
-               [&settings, key](const std::string& v) { settings.push_back(key + "=" + v); },
-               help + " (default: the profile's; = --set " + key + "=VALUE)")
-            ->check(setting_check(info));
+        if (wanted) add_shortcut_flag(app, settings, info);
     });
 }
 } // namespace cli_detail

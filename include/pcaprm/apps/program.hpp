@@ -71,13 +71,7 @@ struct command_line {
 // settings, each flag once.
 template <robot_package... Ps>
 void add_settings(CLI::App& app, std::vector<std::string>& settings) {
-    app.add_option_function<std::vector<std::string>>(
-        "--set",
-        [&settings](const std::vector<std::string>& v) {
-            settings.insert(settings.end(), v.begin(), v.end());
-        },
-        "key=value on top of the profile (e.g. neighbours=20, baseline=authors_2013); "
-        "--list-settings lists the keys (docs/settings.md)");
+    cli_detail::add_set_option(app, settings);
     app.add_flag_callback(
         "--list-settings",
         [] {
@@ -91,16 +85,8 @@ void add_settings(CLI::App& app, std::vector<std::string>& settings) {
     std::set<std::string> seen;
     const auto add = [&]<class Options>() {
         for_each_setting<Options>([&](const auto& e) {
-            const setting_info& info = e.info;
-            if (info.flag.empty() || !seen.insert(std::string(info.flag)).second) return;
-            const std::string key(info.key);
-            std::string help(info.doc);
-            if (!info.unit.empty()) help += " [" + std::string(info.unit) + "]";
-            app.add_option_function<std::string>(
-                   std::string(info.flag),
-                   [&settings, key](const std::string& v) { settings.push_back(key + "=" + v); },
-                   help + " (default: the profile's; = --set " + key + "=VALUE)")
-                ->check(setting_check(info));
+            if (!e.info.flag.empty() && seen.insert(std::string(e.info.flag)).second)
+                cli_detail::add_shortcut_flag(app, settings, e.info);
         });
     };
     (add.template operator()<typename Ps::options>(), ...);
