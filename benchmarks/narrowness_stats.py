@@ -171,16 +171,21 @@ def plots(summary, problems, planners, folder):
         fig, axes = plt.subplots(1, len(dims), figsize=(3 * len(dims), 3), squeeze=False)
         for ax, d in zip(axes[0], dims):
             widths = sorted({w for dd, w, mm in problems if dd == d and mm == d - 1})
+            drawn = False
             for p in planners:
                 ys = []
                 for w in widths:
                     k, n, m = summary.get((d, w, d - 1, p), (0, 0, math.nan))
                     ys.append(k / n if idx == 0 and n else (m if math.isfinite(m) else math.nan))
                 ax.plot(widths, ys, marker="o", label=p)
+                drawn = drawn or any(y > 0 for y in ys if math.isfinite(y))
             ax.set_title(f"d = {d}, a corridor")
             ax.set_xlabel("slot width")
-            ax.set_xscale("log")
-            if idx == 2:
+            ax.set_xticks(widths)
+            ax.set_xticklabels([f"{w:g}" for w in widths])
+            if idx == 0:
+                ax.set_ylim(-0.05, 1.05)
+            if idx == 2 and drawn:  # (a panel where nothing solved has no median to draw)
                 ax.set_yscale("log")
         axes[0][0].set_ylabel(what)
         axes[0][-1].legend(fontsize=6)
