@@ -181,12 +181,15 @@ sweep_record run_ompl(const sweep_job& j, const sweep_settings& b) {
     space->setBounds(0.0, 1.0);
     og::SimpleSetup ss(space);
     auto checker = std::make_shared<counted_slot>(counted_slot{&s});
-    ss.setStateValidityChecker([checker, n](const ob::State* st) {
+    // One buffer per run, filled per check: no allocation inside OMPL's checks (pcaprm's
+    // planners pass their configurations by reference; OMPL's must not pay a heap allocation
+    // per check either, or their time-bound runs would be slowed). A run is one thread.
+    auto buffer = std::make_shared<vector>(n);
+    ss.setStateValidityChecker([checker, buffer, n](const ob::State* st) {
         const auto* v = st->as<ob::RealVectorStateSpace::StateType>()->values;
-        vector q(n);
         for (unsigned i = 0; i < n; ++i)
-            q[i] = v[i];
-        return checker->is_valid(q);
+            (*buffer)[i] = v[i];
+        return checker->is_valid(*buffer);
     });
     const auto si = ss.getSpaceInformation();
     si->setStateValidityCheckingResolution(b.resolution / space->getMaximumExtent());
