@@ -132,10 +132,10 @@ if(TARGET plan_with_sphere)
                    --scene ${_r3}/init-in-wall.json)
   pcaprm_cli_error(robot3_no_view_file plan_with_sphere "--viewer-out: the robot package sphere has no view file"
                    --scene ${_r3}/sphere-hole.json --viewer-out ${CMAKE_BINARY_DIR}/robot3-never-written-view.json)
-  # A program without the package refuses the model by name.
-  pcaprm_cli_error(plan_unknown_robot_model pcaprm_plan "sphere-hole.json: /robot/model: unknown robot \\(tx90-sah, or give \"urdf\": a URDF file\\)"
-                   --scene ${_r3}/sphere-hole.json)
 endif()
+# A program without the package refuses the model by name.
+pcaprm_cli_error(plan_unknown_robot_model pcaprm_plan "sphere-hole.json: /robot/model: unknown robot \\(tx90-sah, or give \"urdf\": a URDF file\\)"
+                 --scene ${_src}/tests/data/scenes/robot3/sphere-hole.json)
 
 # The side-by-side check of two benchmark runs (benchmarks/compare_records.py, docs/benchmarks.md
 # "One stack") finds a changed field and a missing run, and ignores times.
