@@ -236,7 +236,7 @@ foreach(t ompl_pca_sampler bench_table1 bench_fig6 bench_ompl_peer test_hand_arm
     pcaprm_use_apps_compiled(${t})
   endif()
 endforeach()
-foreach(t pcaprm_plan tx90_sah_grasp bench_mbm bench_micro bench_certify certify_edges) # + the URDF robot's
+foreach(t pcaprm_plan pcaprm_narrow tx90_sah_grasp bench_mbm bench_micro bench_certify certify_edges) # + the URDF robot's
   if(TARGET ${t})
     pcaprm_use_apps_compiled(${t} URDF)
   endif()
@@ -264,4 +264,5 @@ if(PCAPRM_BUILD_TESTS)
   include(tests/cmake/robot_tests.cmake)
   include(tests/cmake/mbm_tests.cmake)
   include(tests/cmake/reliability_tests.cmake)
+  include(tests/cmake/narrowing_tests.cmake)
 endif()

@@ -58,6 +58,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <pcaprm/apps/grasp_cli.hpp>
+#include <pcaprm/apps/narrowing.hpp>
 #include <pcaprm/apps/robot_planning.hpp>
 #include <pcaprm/apps/scene_file.hpp>
 #include <pcaprm/apps/settings.hpp>
@@ -108,6 +109,8 @@ struct mbm_job {
     std::string sampler;   // the planner ("pca-joint", "ompl-rrtconnect")
     std::size_t run = 0;
     std::uint64_t seed = 0;
+    double clearance_mm = 0.0; // --clearances: the goal's clearance the problem is narrowed to
+                               // (apps/narrowing.hpp); 0: the problem as written
 };
 
 struct mbm_record {
@@ -121,6 +124,8 @@ struct mbm_record {
     bool certified = false; // the returned path was certified free (verification certified)
     double time_s = 0.0, collision_time_s = 0.0, path_length_raw = 0.0, path_length = 0.0,
            shortcut_s = 0.0, verify_s = 0.0;
+    // Narrowed problems: the goal's clearance before and after (measured), the growth (mm).
+    double original_clearance_mm = 0.0, goal_clearance_mm = 0.0, growth_mm = 0.0;
 };
 
 template <class R, class F>
@@ -154,6 +159,10 @@ void for_each_field(R& r, F&& f) {
     f("verify_s", r.verify_s, ompl_property{});
     f("time_s", r.time_s, ompl_property{"time"});
     f("collision_time_s", r.collision_time_s, ompl_property{"collision time"});
+    f("clearance_mm", r.j.clearance_mm, ompl_property{"target goal clearance mm"});
+    f("original_clearance_mm", r.original_clearance_mm, ompl_property{});
+    f("goal_clearance_mm", r.goal_clearance_mm, ompl_property{"goal clearance mm"});
+    f("growth_mm", r.growth_mm, ompl_property{});
 }
 
 namespace {
@@ -171,6 +180,8 @@ using timed_robot_checker = timed_checker<robot_checker>;
 
 struct loaded_problem {
     std::string file;
+    double clearance_mm = 0.0; // narrowed to this goal clearance (0: as written)
+    std::optional<pcaprm::apps::narrowing> narrowed;
     std::optional<pcaprm::apps::scene_file> scene;
     std::optional<robot_task> task;
     std::optional<robot_checker> checker; // the prototype: each run copies it (shared geometry)
@@ -192,13 +203,24 @@ shared_robot(const pcaprm::robots::urdf_robot_options& o) {
     return r;
 }
 
-const loaded_problem& load_problem(const std::string& file) {
+// `clearance_mm` > 0: the problem narrowed to that goal clearance first (apps/narrowing.hpp,
+// obstacles within `near` m of the goal grown); a level it cannot reach (above the goal's
+// clearance, a start that collides after growing) is refused with the narrowing's message.
+const loaded_problem& load_problem(const std::string& file, double clearance_mm, double near) {
     thread_local loaded_problem p;
-    if (p.file == file && (p.task || !p.refused.empty())) return p;
+    if (p.file == file && p.clearance_mm == clearance_mm && (p.task || !p.refused.empty()))
+        return p;
     p = loaded_problem{};
     p.file = file;
+    p.clearance_mm = clearance_mm;
     try {
         p.scene = pcaprm::apps::load_scene(file);
+        if (clearance_mm > 0.0) {
+            auto n = pcaprm::apps::narrow_scene(
+                *p.scene, {.clearance = clearance_mm * 1e-3, .near = near}, file);
+            p.scene = std::move(n.scene);
+            p.narrowed = std::move(n.result);
+        }
         std::shared_ptr<const pcaprm::robots::urdf_robot> robot;
         if (p.scene->urdf) {
             try {
@@ -306,6 +328,8 @@ struct bench_settings {
     pcaprm::path_check verification = pcaprm::path_check::certified;
     std::size_t smooth = 100;
     std::vector<std::string> settings; // --set, on top of the scene's
+    std::vector<double> clearances_mm; // --clearances: the problems narrowed to each (mm)
+    double near = 0.05;                // --near (m)
 };
 
 // pcaprm's options for a problem: the region space's defaults, the scene's settings, --set;
@@ -455,7 +479,12 @@ mbm_record run_mbm_job(const mbm_job& j, const std::vector<planner_spec>& planne
                        const bench_settings& b) {
     mbm_record r;
     r.j = j;
-    const loaded_problem& lp = load_problem(j.file);
+    const loaded_problem& lp = load_problem(j.file, j.clearance_mm, b.near);
+    if (lp.narrowed) {
+        r.original_clearance_mm = 1e3 * lp.narrowed->original;
+        r.goal_clearance_mm = 1e3 * lp.narrowed->clearance;
+        r.growth_mm = 1e3 * lp.narrowed->growth;
+    }
     if (!lp.refused.empty()) {
         r.status = "refused";
         r.reason = lp.refused;
@@ -670,6 +699,14 @@ std::vector<problem> find_problems(const problem_options& o, std::optional<tempo
     return out;
 }
 
+// A class at a narrowing level: "cage@2mm" (0: the class).
+std::string level_label(const std::string& cls, double clearance_mm) {
+    if (clearance_mm <= 0.0) return cls;
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "@%gmm", clearance_mm);
+    return cls + buf;
+}
+
 // FNV-1a: a problem's name as a stable number (its runs' seeds).
 constexpr std::uint64_t fnv1a(std::string_view s) {
     std::uint64_t h = 0xcbf29ce484222325ULL;
@@ -797,8 +834,10 @@ void print_mbm(const std::vector<mbm_record>& records, const nlohmann::json& con
         std::printf("%zu runs refused (counted as failed above):\n", refused);
         std::set<std::string> seen;
         for (const auto& r : records)
-            if (r.status == "refused" && seen.insert(r.j.problem).second)
-                std::printf("  %s: %s\n", r.j.problem.c_str(), r.reason.c_str());
+            if (r.status == "refused" &&
+                seen.insert(level_label(r.j.problem, r.j.clearance_mm)).second)
+                std::printf("  %s: %s\n", level_label(r.j.problem, r.j.clearance_mm).c_str(),
+                            r.reason.c_str());
     }
 }
 
@@ -853,6 +892,16 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     app.add_option("--set", bs.settings,
                    "key=value: a pcaprm setting on top of each scene's (docs/settings.md)");
+    app.add_option("--clearances", bs.clearances_mm,
+                   "Goal clearances (mm, comma-separated): every problem narrowed to each "
+                   "(apps/narrowing.hpp, pcaprm_narrow); a level above a problem's clearance, or "
+                   "whose start then collides, is a refused run")
+        ->delimiter(',')
+        ->check(pcaprm::apps::positive_number());
+    app.add_option("--near", bs.near,
+                   "--clearances: obstacles within this distance of the robot at the goal grow [m]")
+        ->check(pcaprm::apps::positive_number())
+        ->capture_default_str();
     app.add_option("--runs", runs, "Runs per problem and planner")
         ->check(pcaprm::apps::count_in(1, 1'000'000))
         ->capture_default_str();
@@ -893,12 +942,26 @@ int main(int argc, char** argv) {
             names.push_back(p.name);
         // Problem-major: every planner runs problem p before any runs p + 1 (machine drift
         // affects all alike; each thread loads a problem once).
+        // With --clearances, each problem at each level (the level a class of its own in the
+        // tables: "cage@2mm"); a run's seed does not depend on the level (paired comparisons).
+        std::vector<double> levels = bs.clearances_mm;
+        if (levels.empty()) levels.push_back(0.0);
+        if (!bs.clearances_mm.empty()) {
+            classes.clear();
+            for (const auto& p : problems)
+                for (const double c : levels) {
+                    const auto label = level_label(p.cls, c);
+                    if (std::find(classes.begin(), classes.end(), label) == classes.end())
+                        classes.push_back(label);
+                }
+        }
         std::vector<mbm_job> all;
         for (std::size_t r = 0; r < runs; ++r)
             for (const auto& p : problems)
-                for (const auto& n : names)
-                    all.push_back(mbm_job{all.size(), p.cls, p.name, p.number, p.file, n, r,
-                                          run_seed(seed ^ fnv1a(p.name), r)});
+                for (const double c : levels)
+                    for (const auto& n : names)
+                        all.push_back(mbm_job{all.size(), level_label(p.cls, c), p.name, p.number,
+                                              p.file, n, r, run_seed(seed ^ fnv1a(p.name), r), c});
         config = {{"tasks", classes},
                   {"planners", names},
                   {"problems", problems.size()},
@@ -911,7 +974,9 @@ int main(int argc, char** argv) {
                   {"verify_resolution", bs.verify_resolution},
                   {"verification", pcaprm::to_string(bs.verification)},
                   {"smooth", bs.smooth},
-                  {"settings", bs.settings}};
+                  {"settings", bs.settings},
+                  {"clearances_mm", bs.clearances_mm},
+                  {"near", bs.near}};
         return all;
     };
     e.run = [&](const mbm_job& j) { return run_mbm_job(j, planners, bs); };

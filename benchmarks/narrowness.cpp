@@ -104,6 +104,13 @@ struct sweep_settings {
     double time_budget = 2.0;        // s per run
     std::size_t max_samples = 20000; // pcaprm's sample budget
     double resolution = 0.002;       // motion-check step (configuration units)
+    // V_S (pca): the box's half-width in standard deviations, the forgetting window S (0: the
+    // paper's), and the baselines' Gaussian / bridge sigma: --pca-sigmas, --pca-window, --sigma.
+    double pca_sigmas = 3.0;
+    std::size_t pca_window = 0;
+    double sigma = 0.05;
+    double delta_r = pcaprm::region_prm_parameters{}.delta_r; // R_S's radius (--delta-r)
+    double delta_i = pcaprm::region_prm_parameters{}.delta_i; // I_S's radius (--delta-i)
 };
 
 // The slot's exact test, counted.
@@ -146,13 +153,15 @@ sweep_record run_pcaprm(const sweep_job& j, const sweep_settings& b) {
     pcaprm::region_prm_parameters prm;
     prm.resolution = b.resolution;
     prm.max_samples = b.max_samples;
+    prm.delta_r = b.delta_r;
+    prm.delta_i = b.delta_i;
     const pcaprm::apps::strategy_options<Eigen::Dynamic> opt{
-        3.0,
+        b.pca_sigmas,
         1e-3,
-        0,
+        b.pca_window,
         pcaprm::baseline_region::component_ball,
-        vector::Constant(static_cast<Eigen::Index>(n), 0.05),
-        vector::Constant(static_cast<Eigen::Index>(n), 0.05),
+        vector::Constant(static_cast<Eigen::Index>(n), b.sigma),
+        vector::Constant(static_cast<Eigen::Index>(n), b.sigma),
         1};
     const pcaprm::ball_regions<vector> regions;
     std::mt19937_64 rng(j.seed);
@@ -326,6 +335,23 @@ int main(int argc, char** argv) {
     app.add_option("--resolution", bs.resolution, "Motion-check step of every planner")
         ->check(CLI::PositiveNumber & CLI::Range(0.0, 0.1))
         ->capture_default_str();
+    app.add_option("--pca-sigmas", bs.pca_sigmas,
+                   "pca: V_S's half-width in standard deviations of the free samples")
+        ->check(CLI::PositiveNumber & CLI::Range(0.0, 100.0))
+        ->capture_default_str();
+    app.add_option("--pca-window", bs.pca_window,
+                   "pca: the forgetting window S of the covariance (0: the paper's, every sample)")
+        ->check(pcaprm::apps::count_in(0, 1'000'000'000))
+        ->capture_default_str();
+    app.add_option("--sigma", bs.sigma, "gaussian, bridge: the per-coordinate sigma")
+        ->check(CLI::PositiveNumber & CLI::Range(0.0, 1.0))
+        ->capture_default_str();
+    app.add_option("--delta-r", bs.delta_r, "R_S's radius (free samples in it form S)")
+        ->check(CLI::PositiveNumber & CLI::Range(0.0, 1.0))
+        ->capture_default_str();
+    app.add_option("--delta-i", bs.delta_i, "I_S's radius (and delta_M's start and step)")
+        ->check(CLI::PositiveNumber & CLI::Range(0.0, 1.0))
+        ->capture_default_str();
     app.add_option("--runs", runs, "Runs per problem and planner")
         ->check(pcaprm::apps::count_in(1, 1'000'000))
         ->capture_default_str();
@@ -423,6 +449,11 @@ int main(int argc, char** argv) {
                   {"max_samples", bs.max_samples},
                   {"resolution", bs.resolution},
                   {"narrow", narrow_arg},
+                  {"pca_sigmas", bs.pca_sigmas},
+                  {"pca_window", bs.pca_window},
+                  {"sigma", bs.sigma},
+                  {"delta_r", bs.delta_r},
+                  {"delta_i", bs.delta_i},
                   {"family", "oblique_slot (scenarios/oblique_slot.hpp)"}};
         return all;
     };

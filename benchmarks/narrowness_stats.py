@@ -9,16 +9,29 @@ only, with fixed seeds:
     losses and ties in collision checks (a failure loses to any success), and the exact
     two-sided sign test's p-value.
 
-  narrowness_stats.py RECORDS.json [--md OUT.md] [--plots DIR]
+  narrowness_stats.py RECORDS.json[.gz] [--md OUT.md] [--plots DIR]
 
---plots draws success and median checks against slot width, one panel per dimension (needs
-matplotlib; without it, says so and draws nothing). Exit 2 on a file that is not a sweep's
-records."""
+The records are bench_narrowness's (the synthetic slots: by dimension, width and narrow
+directions) or bench_mbm --clearances' (MotionBenchMaker problems narrowed to goal clearances:
+by class and clearance; a level a problem cannot take, above its goal's clearance or with its
+start then in collision, is dropped and counted, not a failure). For the latter, also the
+hypothesis of issue 29 per class at clearances <= 2 mm: pca "pays" against a baseline when it
+solves more runs, or as many with more paired wins than losses in collision checks; and the
+crossover, the largest clearance from which down pca pays against every pcaprm baseline.
+
+--plots draws success and median checks against slot width (one panel per dimension) or against
+clearance (one panel per class) (needs matplotlib; without it, says so and draws nothing). The
+outputs are written atomically (a temporary file renamed); an output that exists and is not a
+regular file (a FIFO, a device), or that names the records, is refused. Exit 2 on a file that is
+not a sweep's records or a refused output."""
 import argparse
 import json
 import math
+import os
 import random
+import stat
 import sys
+import tempfile
 from collections import defaultdict
 
 Z = 1.959963984540054  # the normal quantile of 97.5 %
@@ -74,13 +87,21 @@ def fmt(x):
 
 def load(path):
     try:
-        with open(path) as f:
-            j = json.load(f)
+        if path.endswith(".gz"):
+            import gzip
+            with gzip.open(path, "rt") as f:
+                j = json.load(f)
+        else:
+            with open(path) as f:
+                j = json.load(f)
         runs = j["runs"]
+        mbm = j["config"].get("experiment") == "mbm"
+        keys = ("class", "clearance_mm", "status", "reason") if mbm else ("dim", "width")
         for r in runs:
-            for k in ("problem", "dim", "width", "planner", "run", "seed", "solved",
-                      "collision_checks"):
+            for k in ("problem", "planner", "run", "seed", "solved", "collision_checks") + keys:
                 r[k]
+        if mbm and not j["config"].get("clearances_mm"):
+            raise ValueError("bench_mbm records without --clearances")
         return j["config"], runs
     except (OSError, ValueError, KeyError, TypeError) as e:
         print(f"error: {path}: not a narrowness sweep's records ({e})", file=sys.stderr)
@@ -156,16 +177,10 @@ def report(config, runs):
 
 
 def plots(summary, problems, planners, folder):
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:
-        print("matplotlib is not installed: no plots (apt install python3-matplotlib)",
-              file=sys.stderr)
-        return
-    import os
-    os.makedirs(folder, exist_ok=True)
+    plt = pyplot()
+    if plt is None:
+        return []
+    written = []
     dims = sorted({d for d, _, _ in problems})
     for what, idx, name in (("success rate", 0, "success"), ("median collision checks", 2, "checks")):
         fig, axes = plt.subplots(1, len(dims), figsize=(3 * len(dims), 3), squeeze=False)
@@ -190,8 +205,224 @@ def plots(summary, problems, planners, folder):
         axes[0][0].set_ylabel(what)
         axes[0][-1].legend(fontsize=6)
         fig.tight_layout()
-        fig.savefig(f"{folder}/narrowness-{name}.png", dpi=120)
-        print(f"wrote {folder}/narrowness-{name}.png")
+        written.append((f"{folder}/narrowness-{name}.png", fig))
+    return written
+
+
+BASELINES = ("growth-region", "gaussian", "bridge")
+
+
+def strategy(planner):
+    """pca-joint -> pca; growth-region-joint -> growth-region; ompl-prm -> ompl-prm."""
+    if planner.startswith("ompl-"):
+        return planner
+    for s in ("growth-region", "gaussian", "bridge", "pca"):
+        if planner.startswith(s + "-") or planner == s:
+            return s
+    return planner
+
+
+def mbm_report(config, runs):
+    rng = random.Random(1)
+    levels = sorted({r["clearance_mm"] for r in runs}, reverse=True)
+    classes = sorted({r["class"].split("@")[0] for r in runs})
+    planners = list(dict.fromkeys(r["planner"] for r in runs))
+    pca = next((p for p in planners if strategy(p) == "pca"), None)
+    cls = lambda r: r["class"].split("@")[0]
+    kept = [r for r in runs if r["status"] != "refused"]
+    dropped = defaultdict(set)
+    for r in runs:
+        if r["status"] == "refused":
+            dropped[(cls(r), r["clearance_mm"])].add(r["problem"])
+    cells = defaultdict(list)
+    for r in kept:
+        cells[(cls(r), r["clearance_mm"], r["planner"])].append(r)
+    by_key = {(cls(r), r["clearance_mm"], r["problem"], r["run"], r["planner"]): r for r in kept}
+
+    def time_of(r):
+        return r["time_s"] if r["solved"] else math.inf
+
+    def paired(c, levels_, other):
+        wins = losses = ties = 0
+        for (cc, lv, prob, run, p), r in by_key.items():
+            if cc != c or lv not in levels_ or p != pca:
+                continue
+            o = by_key.get((cc, lv, prob, run, other))
+            if o is None:
+                continue
+            a, b = checks_of(r), checks_of(o)
+            wins, losses, ties = (wins + (a < b), losses + (a > b), ties + (a == b))
+        return wins, losses, ties
+
+    def solved(c, levels_, p):
+        rs = [r for lv in levels_ for r in cells.get((c, lv, p), [])]
+        return sum(r["solved"] for r in rs), len(rs)
+
+    def pays(c, levels_, other):
+        (k, n), (ko, no) = solved(c, levels_, pca), solved(c, levels_, other)
+        w, l, _ = paired(c, levels_, other)
+        return n > 0 and no > 0 and (k > ko or (k == ko and w > l))
+
+    out = ["| class | clearance (mm) | problems (dropped) | planner | solved | 95 % interval | "
+           "median time (ms) | 95 % interval | median checks | 95 % interval |",
+           "|---|---|---|---|---|---|---|---|---|---|"]
+    summary = {}
+    for c in classes:
+        for lv in levels:
+            probs = {r["problem"] for r in runs if cls(r) == c and r["clearance_mm"] == lv}
+            d = len(dropped[(c, lv)])
+            for p in planners:
+                rs = cells.get((c, lv, p), [])
+                if not rs:
+                    if p == planners[0]:
+                        out.append(f"| {c} | {lv:g} | {len(probs) - d} ({d}) | all | - | | | | | |")
+                    continue
+                k = sum(r["solved"] for r in rs)
+                lo, hi = wilson(k, len(rs))
+                ts = [time_of(r) * 1e3 for r in rs]
+                xs = [checks_of(r) for r in rs]
+                tm, (tlo, thi) = median(ts), bootstrap_median(ts, rng)
+                cm, (clo, chi) = median(xs), bootstrap_median(xs, rng)
+                summary[(c, lv, p)] = (k, len(rs), cm, tm)
+                ms = lambda x: "fail" if math.isinf(x) else f"{x:.1f}"
+                out.append(f"| {c} | {lv:g} | {len(probs) - d} ({d}) | {p} | {k}/{len(rs)} | "
+                           f"[{lo:.2f}, {hi:.2f}] | {ms(tm)} | [{ms(tlo)}, {ms(thi)}] | {fmt(cm)} | "
+                           f"[{fmt(clo)}, {fmt(chi)}] |")
+    # Paired: pca against every other planner, same problem, level and run (the same seed).
+    out += ["", "| class | clearance (mm) | pca vs | pca better | worse | ties | sign test p |",
+            "|---|---|---|---|---|---|---|"]
+    for c in classes:
+        for lv in levels:
+            for other in planners:
+                if other == pca:
+                    continue
+                w, l, t = paired(c, [lv], other)
+                if w + l + t:
+                    out.append(f"| {c} | {lv:g} | {other} | {w} | {l} | {t} | "
+                               f"{sign_test(w, l):.3g} |")
+    # The hypothesis at <= 2 mm, and the crossover.
+    narrow_levels = [lv for lv in levels if lv <= 2.0]
+    base = [p for p in planners if strategy(p) in BASELINES]
+    out += ["", "Hypothesis (issue 29), clearances <= 2 mm pooled: pca pays against a baseline "
+            "when it solves more runs, or as many with more paired wins than losses in collision "
+            "checks.", "",
+            "| class | " + " | ".join(f"pca vs {b}: solved, wins-losses (p)" for b in base) +
+            " | pays against all | crossover (mm) |",
+            "|---|" + "---|" * len(base) + "---|---|"]
+    held = 0
+    for c in classes:
+        row, all_pay = [], bool(narrow_levels) and bool(base)
+        for b in base:
+            (k, n), (ko, no) = solved(c, narrow_levels, pca), solved(c, narrow_levels, b)
+            w, l, _ = paired(c, narrow_levels, b)
+            ok = pays(c, narrow_levels, b)
+            all_pay = all_pay and ok
+            row.append(f"{k}/{n} vs {ko}/{no}, {w}-{l} ({sign_test(w, l):.2g}){' **yes**' if ok else ''}")
+        held += all_pay
+        # The crossover: the largest level L such that pca pays against every baseline at every
+        # level <= L that has runs.
+        cross = None
+        for lv in sorted(levels):
+            if any(cells.get((c, lv, p)) for p in planners):
+                if all(pays(c, [lv], b) for b in base):
+                    cross = lv
+                else:
+                    break
+        out.append(f"| {c} | " + " | ".join(row) + f" | {'yes' if all_pay else 'no'} | "
+                   f"{'-' if cross is None else f'{cross:g}'} |")
+    out.append(f"\nThe hypothesis holds on {held} of {len(classes)} classes (it asks for 5 of 7).")
+    ndrop = sum(len(v) for v in dropped.values())
+    head = (f"{len(runs)} runs ({len(runs) - len(kept)} refused: {ndrop} problem-levels dropped), "
+            f"{len(classes)} classes, {len({r['problem'] for r in runs})} problems, clearances "
+            f"{', '.join(f'{lv:g}' for lv in levels)} mm, planners {', '.join(planners)}; "
+            f"{config.get('runs')} runs each, time budget {config.get('time')} s, resolution "
+            f"{config.get('resolution')} rad; every solved path verified "
+            f"({config.get('verification')}): {all(r['verified'] for r in kept if r['solved'])}")
+    return head, "\n".join(out), summary, classes, levels, planners
+
+
+def mbm_plots(summary, classes, levels, planners, folder):
+    plt = pyplot()
+    if plt is None:
+        return []
+    written = []
+    for idx, name, what in ((0, "success", "success rate"), (2, "checks", "median collision checks")):
+        fig, axes = plt.subplots(1, len(classes), figsize=(2.6 * len(classes), 3), squeeze=False)
+        for ax, c in zip(axes[0], classes):
+            drawn = False
+            for p in planners:
+                ys = []
+                for lv in levels:
+                    k, n, m, _ = summary.get((c, lv, p), (0, 0, math.nan, math.nan))
+                    ys.append((k / n if n else math.nan) if idx == 0 else (m if math.isfinite(m) else math.nan))
+                ax.plot(levels, ys, marker="o", label=p, linestyle="--" if p.startswith("ompl-") else "-")
+                drawn = drawn or any(math.isfinite(y) and y > 0 for y in ys)
+            ax.set_xscale("log")
+            ax.invert_xaxis()
+            ax.set_xticks(levels)
+            ax.set_xticklabels([f"{lv:g}" for lv in levels], fontsize=6)
+            ax.set_title(c, fontsize=8)
+            ax.set_xlabel("goal clearance (mm)", fontsize=7)
+            if idx == 0:
+                ax.set_ylim(-0.05, 1.05)
+            elif drawn:
+                ax.set_yscale("log")
+        axes[0][0].set_ylabel(what)
+        axes[0][-1].legend(fontsize=5)
+        fig.tight_layout()
+        written.append((f"{folder}/narrowness-mbm-{name}.png", fig))
+    return written
+
+
+def pyplot():
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        return plt
+    except ImportError:
+        print("matplotlib is not installed: no plots (apt install python3-matplotlib)",
+              file=sys.stderr)
+        return None
+
+
+def check_output(path, records):
+    """An output must be a regular file or a new name in an existing folder, and not the input."""
+    try:
+        st = os.stat(path)
+    except FileNotFoundError:
+        st = None
+    if st is not None and not stat.S_ISREG(st.st_mode):
+        kind = "a FIFO" if stat.S_ISFIFO(st.st_mode) else "a device" if (
+            stat.S_ISCHR(st.st_mode) or stat.S_ISBLK(st.st_mode)) else "a folder" if stat.S_ISDIR(
+            st.st_mode) else "not a regular file"
+        fail(f"{path}: {kind}: refusing to write")
+    folder = os.path.dirname(os.path.abspath(path))
+    if not os.path.isdir(folder):
+        fail(f"{path}: folder {folder} does not exist")
+    if os.path.exists(path) and os.path.samefile(path, records):
+        fail(f"{path} names the records {records}: refusing to overwrite them")
+
+
+def fail(msg):
+    print(f"error: {msg}", file=sys.stderr)
+    sys.exit(2)
+
+
+def write_atomically(path, write):
+    """write(file object) into a temporary file of path's folder, then renamed over path."""
+    folder = os.path.dirname(os.path.abspath(path))
+    fd, tmp = tempfile.mkstemp(prefix=".tmp-", dir=folder)
+    try:
+        with os.fdopen(fd, "wb") as f:
+            write(f)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
 
 
 def main():
@@ -201,15 +432,28 @@ def main():
     ap.add_argument("--plots")
     a = ap.parse_args()
     config, runs = load(a.records)
-    head, table, summary, problems, planners = report(config, runs)
+    mbm = config.get("experiment") == "mbm"
+    if a.md:
+        check_output(a.md, a.records)
+    if a.plots:
+        if not os.path.isdir(a.plots):
+            fail(f"--plots {a.plots}: not a folder")
+    if mbm:
+        head, table, summary, classes, levels, planners = mbm_report(config, runs)
+    else:
+        head, table, summary, problems, planners = report(config, runs)
     text = head + "\n\n" + table + "\n"
     if a.md:
-        with open(a.md, "w") as f:
-            f.write(text)
+        write_atomically(a.md, lambda f: f.write(text.encode()))
     else:
         print(text)
     if a.plots:
-        plots(summary, problems, planners, a.plots)
+        figs = mbm_plots(summary, classes, levels, planners, a.plots) if mbm else plots(
+            summary, problems, planners, a.plots)
+        for path, fig in figs:
+            check_output(path, a.records)
+            write_atomically(path, lambda f: fig.savefig(f, format="png", dpi=120))
+            print(f"wrote {path}")
     return 0
 
 

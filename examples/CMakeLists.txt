@@ -28,4 +28,7 @@ if(TARGET pcaprm::apps)
   # Any URDF robot's scene file (the Panda's in data/examples).
   add_executable(pcaprm_plan pcaprm_plan.cpp)
   target_link_libraries(pcaprm_plan PRIVATE pcaprm::apps pcaprm_warnings)
+  # The narrowness knob (issue 29): a scene's goal brought to a given clearance.
+  add_executable(pcaprm_narrow pcaprm_narrow.cpp)
+  target_link_libraries(pcaprm_narrow PRIVATE pcaprm::apps pcaprm_warnings)
 endif()

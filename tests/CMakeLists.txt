@@ -41,6 +41,11 @@ if(PCAPRM_WITH_FCL)
   if(TARGET pcaprm::apps)
     add_executable(certify_edges EXCLUDE_FROM_ALL tools/certify_edges.cpp)
     target_link_libraries(certify_edges PRIVATE pcaprm::apps pcaprm_warnings)
+    # The free space near a goal at narrowed clearances (docs/narrowness.md):
+    # `cmake --build build --target goal_pocket`.
+    add_executable(goal_pocket EXCLUDE_FROM_ALL tools/goal_pocket.cpp)
+    target_link_libraries(goal_pocket PRIVATE pcaprm::apps pcaprm_warnings)
+    pcaprm_use_apps_compiled(goal_pocket URDF)
     # The checker with and without its sphere tier on many configurations (docs/benchmarks.md,
     # "Covering spheres"): `cmake --build build --target sphere_tier_diff`.
     add_executable(sphere_tier_diff EXCLUDE_FROM_ALL tools/sphere_tier_diff.cpp)

@@ -1,8 +1,12 @@
 // Scene files of URDF robots through the application layer (apps/robot_scene.hpp): the scene's
 // allowed collisions (MoveIt's allowed collision matrix) and the writer's round trip, on the
-// planar arm of tests/data/urdf and on the shipped Panda.
+// planar arm of tests/data/urdf and on the shipped Panda; the narrowness knob (apps/narrowing.hpp)
+// on the planar arm, the Panda and the TX90 + SAH.
 #include <doctest/doctest.h>
 
+#include <fcl/narrowphase/distance.h>
+
+#include "pcaprm/apps/narrowing.hpp"
 #include "pcaprm/apps/robot_planning.hpp"
 #include "pcaprm/apps/robot_scene.hpp"
 #include "pcaprm/apps/scene_file.hpp"
@@ -10,8 +14,10 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <random>
 #include <set>
 #include <string>
@@ -249,4 +255,171 @@ TEST_CASE("a URDF robot names the mesh files it read, each once (the inputs no o
     CHECK(apps::load_robot_task(scene_in(bad_scenes, planar_start_in_collision(), "x.json"))
               .robot->mesh_files()
               .empty());
+}
+
+// ---------------------------------------------------------------------------------------------
+// The narrowness knob (issue 29)
+
+namespace {
+
+// The goal's clearance to the obstacles of a narrowed scene, measured again from its file text
+// (robot-obstacle pairs only, FCL's exact tests), and the start's.
+struct measured {
+    double goal = 0.0, init = 0.0;
+};
+template <class Model, class Config>
+measured measure(const Model& m, const std::vector<pcaprm::geometry::obstacle_exclusion>& allowed,
+                 const std::vector<pcaprm::tasks::obstacle>& obstacles, const Config& init,
+                 const Config& goal) {
+    auto c = apps::narrowing_detail::obstacle_checker(m, allowed, obstacles);
+    return {c.clearance(goal), c.clearance(init)};
+}
+
+// What every narrowed scene must satisfy: the measured clearance in [c, c + tolerance]; growing
+// once more by 2 tolerances brings it below c (the growth is the largest, not merely one that
+// works); every grown obstacle is the original grown by the growth, every other one unchanged;
+// the file's text reads back to the same text and the same record.
+template <class Model, class Config>
+void check_narrowed(const apps::scene_file& in, const apps::narrowed_scene& n, const Model& m,
+                    const std::vector<pcaprm::geometry::obstacle_exclusion>& allowed,
+                    const Config& init, const Config& goal, double c) {
+    const auto& r = n.result;
+    const apps::narrowing_options o{.clearance = c};
+    CHECK(r.original > c);
+    CHECK(r.clearance >= c);
+    CHECK(r.clearance - c <= o.tolerance);
+    CHECK(r.growth > 0.0);
+    CHECK(r.growth <= r.original - c + 1e-9);
+    REQUIRE(!r.grown.empty());
+    const std::string text = apps::scene_text(n.scene);
+    const auto back = apps::parse_scene(nlohmann::json::parse(text), in.file);
+    CHECK(apps::scene_text(back) == text);
+    CHECK(back.narrowing == n.scene.narrowing);
+    CHECK(back.narrowing.at("clearance").get<double>() == r.clearance);
+    CHECK(back.narrowing.at("target").get<double>() == c);
+    // The file's numbers give the clearance recorded (round-trip precision).
+    const auto again = measure(m, allowed, back.task.obstacles, init, goal);
+    CHECK(std::abs(again.goal - r.clearance) <= 1e-12);
+    CHECK(again.init > 0.0);
+    auto more = n.scene.task.obstacles;
+    for (std::size_t k = 0; k < more.size(); ++k) {
+        const auto& name = in.task.obstacles[k].name;
+        const bool grown = std::find(r.grown.begin(), r.grown.end(), name) != r.grown.end();
+        CAPTURE(name);
+        const auto expect =
+            grown ? apps::grown_obstacle(in.task.obstacles[k], r.growth) : in.task.obstacles[k];
+        CHECK((n.scene.task.obstacles[k].dims - expect.dims).norm() == 0.0);
+        CHECK(n.scene.task.obstacles[k].centre == in.task.obstacles[k].centre);
+        if (grown) more[k] = apps::grown_obstacle(in.task.obstacles[k], r.growth + 2 * o.tolerance);
+    }
+    CHECK(measure(m, allowed, more, init, goal).goal < c);
+}
+
+std::string narrowing_error(const apps::scene_file& s, const apps::narrowing_options& o) {
+    try {
+        (void)apps::narrow_scene(s, o, s.file);
+    } catch (const pcaprm::error& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+} // namespace
+
+TEST_CASE("narrowing: the goal's clearance becomes the target on the planar arm and the Panda "
+          "(URDF robots), the largest growth that keeps it") {
+    for (const auto& [file, c] : {std::pair{"tests/data/scenes/planar-arm-slot.json", 0.01},
+                                  std::pair{"tests/data/scenes/planar-arm-slot.json", 0.002},
+                                  std::pair{"data/mbm/panda/cage-0001.json", 0.002},
+                                  std::pair{"data/mbm/panda/bookshelf_thin-0002.json", 0.0005}}) {
+        CAPTURE(file);
+        CAPTURE(c);
+        const auto s = apps::load_scene((source_dir / file).string());
+        const auto n = apps::narrow_scene(s, {.clearance = c}, file);
+        const auto t = apps::load_robot_task(n.scene);
+        check_narrowed(s, n, *t.robot, t.allowed_obstacles, t.init, t.goal, c);
+        // The planner's strict checker (every self pair too) still calls both ends free.
+        auto strict = apps::make_robot_task_checker(t, pcaprm::collision::narrow_phase::fcl);
+        CHECK(strict.is_valid(t.init));
+        CHECK(strict.is_valid(t.goal));
+    }
+    // A narrower target grows more.
+    const auto s =
+        apps::load_scene((source_dir / "tests/data/scenes/planar-arm-slot.json").string());
+    CHECK(apps::narrow_scene(s, {.clearance = 0.002}, "x").result.growth >
+          apps::narrow_scene(s, {.clearance = 0.01}, "x").result.growth);
+}
+
+TEST_CASE("narrowing: a shipped TX90 + SAH task's grasp pocket, to 1 mm") {
+    const auto s = apps::load_scene((source_dir / "data/tasks/t-object.json").string());
+    const auto n = apps::narrow_scene(s, {.clearance = 0.001}, "task t-object");
+    check_narrowed(s, n, apps::make_tx90_sah(s.task), {}, s.task.init, s.task.goal, 0.001);
+    CHECK(n.scene.task.name == "t-object-c1mm");
+}
+
+TEST_CASE("narrowing: a grown obstacle holds the original's points within d (its Minkowski sum "
+          "with a ball), so the clearance falls at least as fast as the growth") {
+    using pcaprm::geometry::shape_kind;
+    using pcaprm::tasks::obstacle;
+    std::mt19937_64 rng(29);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const auto point = std::make_shared<fcl::Sphered>(1e-9);
+    int tested = 0;
+    for (const auto kind :
+         {shape_kind::box, shape_kind::cylinder, shape_kind::capsule, shape_kind::sphere}) {
+        obstacle o;
+        o.kind = kind;
+        o.dims = Eigen::Vector3d(0.1, 0.2, 0.3);
+        o.centre = Eigen::Vector3d(0.05, -0.02, 0.1);
+        o.axis = Eigen::Vector3d(1, 2, 3).normalized();
+        o.angle = 0.7;
+        for (const double d : {0.001, 0.02, 0.1}) {
+            const auto g = apps::grown_obstacle(o, d);
+            const auto a = pcaprm::tasks::scene_primitives({o}).front();
+            const auto b = pcaprm::tasks::scene_primitives({g}).front();
+            const auto ga = pcaprm::collision::fcl_detail::make_geometry(a);
+            const auto gb = pcaprm::collision::fcl_detail::make_geometry(b);
+            for (int i = 0; i < 200; ++i) {
+                fcl::Transform3d at = fcl::Transform3d::Identity();
+                at.translation() = Eigen::Vector3d(u(rng), u(rng), u(rng)) * 0.6;
+                fcl::DistanceRequestd req;
+                fcl::DistanceResultd ra, rb;
+                const double x = fcl::distance(point.get(), at, ga.get(), a.pose, req, ra);
+                const double y = fcl::distance(point.get(), at, gb.get(), b.pose, req, rb);
+                if (x < d) continue; // inside the grown shape: nothing to compare
+                CAPTURE(static_cast<int>(kind));
+                CAPTURE(d);
+                CHECK(y <= x - d + 1e-6);
+                ++tested;
+            }
+        }
+    }
+    CHECK(tested > 1000);
+}
+
+TEST_CASE("narrowing: bad input is refused by name (docs/errors.md w1-w6)") {
+    const auto slot =
+        apps::load_scene((source_dir / "tests/data/scenes/planar-arm-slot.json").string());
+    CHECK(narrowing_error(slot, {.clearance = -0.001})
+              .find("--clearance: must be a finite number > 0") != std::string::npos);
+    CHECK(narrowing_error(slot, {.clearance = std::numeric_limits<double>::quiet_NaN()})
+              .find("--clearance: must be a finite number > 0") != std::string::npos);
+    CHECK(narrowing_error(slot, {.clearance = 0.0}).find("--clearance: must be") !=
+          std::string::npos);
+    CHECK(narrowing_error(slot, {.clearance = 0.03})
+              .find("--clearance: 0.03 m is larger than the goal's clearance in") !=
+          std::string::npos);
+    CHECK(narrowing_error(slot, {.clearance = 0.005, .near = 0.001})
+              .find("no obstacle to grow within --near 0.001 m of the robot at the goal (its "
+                    "clearance is 0.02 m)") != std::string::npos);
+    auto empty = slot;
+    empty.task.obstacles.clear();
+    CHECK(narrowing_error(empty, {.clearance = 0.005})
+              .find("/obstacles: no obstacle near the goal") != std::string::npos);
+    const auto by_slot = apps::load_scene(
+        (source_dir / "tests/data/scenes/narrowing/planar-arm-start-by-slot.json").string());
+    CHECK(narrowing_error(by_slot, {.clearance = 0.001})
+              .find("/query/init: in collision after growing the obstacles near the goal by "
+                    "0.019 m (to a goal clearance of 0.001 m): robot body 'link3' with obstacle "
+                    "'block-above-slot'") != std::string::npos);
 }

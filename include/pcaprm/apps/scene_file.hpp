@@ -75,6 +75,10 @@ struct scene_file {
     // for the package to read; the name and obstacles are read here for every robot.
     std::string model = "tx90-sah";
     nlohmann::json robot, query;
+    // "narrowing": what made the file from another by growing the obstacles near its goal
+    // (apps/narrowing.hpp, pcaprm_narrow): the target and measured goal clearance, the growth,
+    // the obstacles grown, the source file. Not used for planning; null when absent.
+    nlohmann::json narrowing;
     bool has_reference = false; // the file has a "reference" section
     std::optional<std::string> profile;
     std::vector<std::string> settings; // "key=value"

@@ -344,7 +344,8 @@ template <int N>
                                                         std::span<const std::string_view> models) {
     using namespace scene_detail;
     const reader r(file);
-    r.only(j, "", {"format", "name", "robot", "obstacles", "query", "planner", "reference"});
+    r.only(j, "",
+           {"format", "name", "robot", "obstacles", "query", "narrowing", "planner", "reference"});
     if (r.text(r.field(j, "", "format"), "/format") != scene_format)
         r.fail("/format", "must be \"" + std::string(scene_format) + "\"");
     scene_file s;
@@ -407,6 +408,17 @@ template <int N>
                                           base_pose, nullptr);
         s.task.goal = query_configuration(r, r.field(query, "/query", "goal"), "/query/goal",
                                           base_pose, &s.task.init);
+    }
+
+    if (j.contains("narrowing")) {
+        const json& n = j["narrowing"];
+        if (!n.is_object()) r.fail("/narrowing", "expected an object");
+        r.only(n, "/narrowing",
+               {"source", "target", "clearance", "original", "growth", "near", "grown", "kept",
+                "nearest", "start_clearance"});
+        for (const char* key : {"target", "clearance", "original", "growth", "near"})
+            if (n.contains(key)) (void)r.number(n[key], "/narrowing/" + std::string(key));
+        s.narrowing = n;
     }
 
     if (j.contains("planner")) {
@@ -702,6 +714,7 @@ namespace scene_detail {
     const nlohmann::ordered_json ref =
         reference ? reference_json(s.task) : nlohmann::ordered_json{};
     j.erase("reference");
+    if (!s.narrowing.is_null()) j["narrowing"] = nlohmann::ordered_json(s.narrowing);
     if (!planner.empty()) j["planner"] = planner;
     if (reference) j["reference"] = ref;
     return j;
@@ -721,6 +734,7 @@ namespace scene_detail {
         out += "  " + j["obstacles"][i].dump() + (i + 1 < j["obstacles"].size() ? ",\n" : "\n");
     out += " ],\n \"query\": {\n  \"init\": " + j["query"]["init"].dump() +
            ",\n  \"goal\": " + j["query"]["goal"].dump() + "\n },\n";
+    if (j.contains("narrowing")) field("narrowing", j["narrowing"].dump());
     if (j.contains("planner")) {
         out += " \"planner\": {\n";
         std::size_t n = 0;
