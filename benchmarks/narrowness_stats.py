@@ -194,19 +194,29 @@ def plots(summary, problems, planners, folder):
                     ys.append(k / n if idx == 0 and n else (m if math.isfinite(m) else math.nan))
                 ax.plot(widths, ys, marker="o", label=p)
                 drawn = drawn or any(y > 0 for y in ys if math.isfinite(y))
-            ax.set_title(f"d = {d}, a corridor")
-            ax.set_xlabel("slot width")
-            ax.set_xticks(widths)
-            ax.set_xticklabels([f"{w:g}" for w in widths])
-            if idx == 0:
-                ax.set_ylim(-0.05, 1.05)
-            if idx == 2 and drawn:  # (a panel where nothing solved has no median to draw)
-                ax.set_yscale("log")
-        axes[0][0].set_ylabel(what)
-        axes[0][-1].legend(fontsize=6)
-        fig.tight_layout()
-        written.append((f"{folder}/narrowness-{name}.png", fig))
+            axes_of(ax, widths, f"d = {d}, a corridor", "slot width", idx == 0, drawn)
+        written.append(figure_of(fig, axes, what, f"{folder}/narrowness-{name}.png"))
     return written
+
+
+def axes_of(ax, xs, title, xlabel, rate, drawn, size=None):
+    """A panel's x ticks at the levels, its title and labels; a rate's y in [0, 1], checks on a
+    log axis (not where nothing solved: a panel with no median to draw)."""
+    ax.set_xticks(xs)
+    ax.set_xticklabels([f"{x:g}" for x in xs], fontsize=size)
+    ax.set_title(title, fontsize=size and size + 2)
+    ax.set_xlabel(xlabel, fontsize=size and size + 1)
+    if rate:
+        ax.set_ylim(-0.05, 1.05)
+    elif drawn:
+        ax.set_yscale("log")
+
+
+def figure_of(fig, axes, what, path):
+    axes[0][0].set_ylabel(what)
+    axes[0][-1].legend(fontsize=5)
+    fig.tight_layout()
+    return (path, fig)
 
 
 BASELINES = ("growth-region", "gaussian", "bridge")
@@ -359,18 +369,8 @@ def mbm_plots(summary, classes, levels, planners, folder):
                 drawn = drawn or any(math.isfinite(y) and y > 0 for y in ys)
             ax.set_xscale("log")
             ax.invert_xaxis()
-            ax.set_xticks(levels)
-            ax.set_xticklabels([f"{lv:g}" for lv in levels], fontsize=6)
-            ax.set_title(c, fontsize=8)
-            ax.set_xlabel("goal clearance (mm)", fontsize=7)
-            if idx == 0:
-                ax.set_ylim(-0.05, 1.05)
-            elif drawn:
-                ax.set_yscale("log")
-        axes[0][0].set_ylabel(what)
-        axes[0][-1].legend(fontsize=5)
-        fig.tight_layout()
-        written.append((f"{folder}/narrowness-mbm-{name}.png", fig))
+            axes_of(ax, levels, c, "goal clearance (mm)", idx == 0, drawn, size=6)
+        written.append(figure_of(fig, axes, what, f"{folder}/narrowness-mbm-{name}.png"))
     return written
 
 
@@ -418,6 +418,9 @@ def write_atomically(path, write):
             write(f)
             f.flush()
             os.fsync(f.fileno())
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)  # mkstemp's 0600 would make a private file
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):
