@@ -328,10 +328,12 @@ std::string narrowing_error(const apps::scene_file& s, const apps::narrowing_opt
 
 TEST_CASE("narrowing: the goal's clearance becomes the target on the planar arm and the Panda "
           "(URDF robots), the largest growth that keeps it") {
-    for (const auto& [file, c] : {std::pair{"tests/data/scenes/planar-arm-slot.json", 0.01},
-                                  std::pair{"tests/data/scenes/planar-arm-slot.json", 0.002},
-                                  std::pair{"data/mbm/panda/cage-0001.json", 0.002},
-                                  std::pair{"data/mbm/panda/bookshelf_thin-0002.json", 0.0005}}) {
+    for (const auto& fc : {std::pair{"tests/data/scenes/planar-arm-slot.json", 0.01},
+                           std::pair{"tests/data/scenes/planar-arm-slot.json", 0.002},
+                           std::pair{"data/mbm/panda/cage-0001.json", 0.002},
+                           std::pair{"data/mbm/panda/bookshelf_thin-0002.json", 0.0005}}) {
+        const std::string file = fc.first; // not a structured binding: CAPTURE's lambda
+        const double c = fc.second;        // cannot capture one in clang 14
         CAPTURE(file);
         CAPTURE(c);
         const auto s = apps::load_scene((source_dir / file).string());
