@@ -64,8 +64,8 @@ else()
                    -DROBOT=${_src}/tests/data/urdf/renamed_panda -DROBOT_LINK=renamed_panda
                    "-DARGS=${_src}/tests/data/mbm/renamed/joints_arm;--source;a problem made for the converter's tests ({class} {number}), not from MotionBenchMaker"
                    -DCOMPARE=${_src}/tests/data/mbm/renamed/expected -DCOUNT=2 -P ${_mbm_run})
-  # VAMP's archive itself (not in the repository: -DPCAPRM_MBM_TARBALL=.../problems.tar.bz2)
-  # gives the 21 shipped files.
+  # VAMP's archive itself (shipped as data/mbm/problems.tar.bz2 since issue 29:
+  # -DPCAPRM_MBM_TARBALL=data/mbm/problems.tar.bz2) gives the 21 shipped files.
   set(PCAPRM_MBM_TARBALL "" CACHE FILEPATH
       "VAMP's resources/panda/problems.tar.bz2, to check data/mbm/panda against (optional)")
   if(PCAPRM_MBM_TARBALL)
