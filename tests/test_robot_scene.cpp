@@ -262,27 +262,12 @@ TEST_CASE("a URDF robot names the mesh files it read, each once (the inputs no o
 
 namespace {
 
-// The goal's clearance to the obstacles of a narrowed scene, measured again from its file text
-// (robot-obstacle pairs only, FCL's exact tests), and the start's.
-struct measured {
-    double goal = 0.0, init = 0.0;
-};
-template <class Model, class Config>
-measured measure(const Model& m, const std::vector<pcaprm::geometry::obstacle_exclusion>& allowed,
-                 const std::vector<pcaprm::tasks::obstacle>& obstacles, const Config& init,
-                 const Config& goal) {
-    auto c = apps::narrowing_detail::obstacle_checker(m, allowed, obstacles);
-    return {c.clearance(goal), c.clearance(init)};
-}
-
 // What every narrowed scene must satisfy: the measured clearance in [c, c + tolerance]; growing
 // once more by 2 tolerances brings it below c (the growth is the largest, not merely one that
 // works); every grown obstacle is the original grown by the growth, every other one unchanged;
-// the file's text reads back to the same text and the same record.
-template <class Model, class Config>
-void check_narrowed(const apps::scene_file& in, const apps::narrowed_scene& n, const Model& m,
-                    const std::vector<pcaprm::geometry::obstacle_exclusion>& allowed,
-                    const Config& init, const Config& goal, double c) {
+// the file's text reads back to the same text and the same record, and its numbers give the
+// recorded clearance (obstacle_clearances: robot-obstacle pairs, FCL's exact tests).
+void check_narrowed(const apps::scene_file& in, const apps::narrowed_scene& n, double c) {
     const auto& r = n.result;
     const apps::narrowing_options o{.clearance = c};
     CHECK(r.original > c);
@@ -297,12 +282,12 @@ void check_narrowed(const apps::scene_file& in, const apps::narrowed_scene& n, c
     CHECK(back.narrowing == n.scene.narrowing);
     CHECK(back.narrowing.at("clearance").get<double>() == r.clearance);
     CHECK(back.narrowing.at("target").get<double>() == c);
-    // The file's numbers give the clearance recorded (round-trip precision).
-    const auto again = measure(m, allowed, back.task.obstacles, init, goal);
+    const auto again = apps::obstacle_clearances(back);
     CHECK(std::abs(again.goal - r.clearance) <= 1e-12);
     CHECK(again.init > 0.0);
-    auto more = n.scene.task.obstacles;
-    for (std::size_t k = 0; k < more.size(); ++k) {
+    CHECK(std::abs(apps::obstacle_clearances(in).goal - r.original) <= 1e-12);
+    auto more = back;
+    for (std::size_t k = 0; k < more.task.obstacles.size(); ++k) {
         const auto& name = in.task.obstacles[k].name;
         const bool grown = std::find(r.grown.begin(), r.grown.end(), name) != r.grown.end();
         CAPTURE(name);
@@ -310,9 +295,11 @@ void check_narrowed(const apps::scene_file& in, const apps::narrowed_scene& n, c
             grown ? apps::grown_obstacle(in.task.obstacles[k], r.growth) : in.task.obstacles[k];
         CHECK((n.scene.task.obstacles[k].dims - expect.dims).norm() == 0.0);
         CHECK(n.scene.task.obstacles[k].centre == in.task.obstacles[k].centre);
-        if (grown) more[k] = apps::grown_obstacle(in.task.obstacles[k], r.growth + 2 * o.tolerance);
+        if (grown)
+            more.task.obstacles[k] =
+                apps::grown_obstacle(in.task.obstacles[k], r.growth + 2 * o.tolerance);
     }
-    CHECK(measure(m, allowed, more, init, goal).goal < c);
+    CHECK(apps::obstacle_clearances(more).goal < c);
 }
 
 std::string narrowing_error(const apps::scene_file& s, const apps::narrowing_options& o) {
@@ -338,8 +325,8 @@ TEST_CASE("narrowing: the goal's clearance becomes the target on the planar arm 
         CAPTURE(c);
         const auto s = apps::load_scene((source_dir / file).string());
         const auto n = apps::narrow_scene(s, {.clearance = c}, file);
+        check_narrowed(s, n, c);
         const auto t = apps::load_robot_task(n.scene);
-        check_narrowed(s, n, *t.robot, t.allowed_obstacles, t.init, t.goal, c);
         // The planner's strict checker (every self pair too) still calls both ends free.
         auto strict = apps::make_robot_task_checker(t, pcaprm::collision::narrow_phase::fcl);
         CHECK(strict.is_valid(t.init));
@@ -355,7 +342,7 @@ TEST_CASE("narrowing: the goal's clearance becomes the target on the planar arm 
 TEST_CASE("narrowing: a shipped TX90 + SAH task's grasp pocket, to 1 mm") {
     const auto s = apps::load_scene((source_dir / "data/tasks/t-object.json").string());
     const auto n = apps::narrow_scene(s, {.clearance = 0.001}, "task t-object");
-    check_narrowed(s, n, apps::make_tx90_sah(s.task), {}, s.task.init, s.task.goal, 0.001);
+    check_narrowed(s, n, 0.001);
     CHECK(n.scene.task.name == "t-object-c1mm");
 }
 

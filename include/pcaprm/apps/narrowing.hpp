@@ -5,8 +5,8 @@
 // between the robot's collision bodies and the scene's obstacles; self pairs do not count), so
 // that the goal's clearance is the target c (within `tolerance` above it):
 //
-//   auto n = narrow_goal(file, model, allowed, obstacles, init, goal, {.clearance = 0.002});
-//   // n.obstacles: the scene's, near ones grown; n.clearance: measured, in [c, c + tolerance]
+//   auto n = narrow_scene(scene, {.clearance = 0.002}, "cage-0001.json");
+//   // n.scene: the scene, near obstacles grown; n.result.clearance: measured, in [c, c + 1 um]
 //
 // Growing contains the obstacle's Minkowski sum with a ball of radius d, so a robot point at
 // distance x from it is at most x - d away after (the clearance falls at least as fast as d
@@ -20,7 +20,9 @@
 //   mesh       not grown (a mesh near the goal keeps its distance; it is named in `kept`)
 // The start must stay free of the grown obstacles, else the level is refused by name.
 //
-// Errors (pcaprm::error, invalid_parameter; docs/errors.md w1-w6) name the file and what is
+// The template narrow_goal (any robot model with an FCL checker) and narrow_scene are defined in
+// impl/narrowing.ipp (with PCAPRM_SEPARATE_COMPILATION compiled once, in the apps' program unit).
+// Errors (pcaprm::error, invalid_parameter; docs/errors.md w1-w7) name the file and what is
 // wrong: a target that is not a finite number > 0, a target above the goal's clearance, no
 // growable obstacle near the goal, a start that collides after growing.
 #include <algorithm>
@@ -37,10 +39,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "pcaprm/apps/robot_scene.hpp"
+#include "pcaprm/apps/impl/config.hpp"
 #include "pcaprm/apps/scene_file.hpp"
-#include "pcaprm/apps/tx90_sah_checker.hpp"
-#include "pcaprm/collision/fcl_checker.hpp"
 #include "pcaprm/error.hpp"
 #include "pcaprm/geometry/shapes.hpp"
 #include "pcaprm/tasks/task.hpp"
@@ -91,143 +91,6 @@ struct narrowing {
     return o.kind != geometry::shape_kind::mesh;
 }
 
-namespace narrowing_detail {
-
-[[nodiscard]] inline std::string metres(double x) {
-    char buf[48];
-    std::snprintf(buf, sizeof buf, "%.6g m", x);
-    return buf;
-}
-
-// The robot's bodies against `obstacles` only (no self pair, no fixed body of the robot), the
-// scene's allowed (link, obstacle) pairs left out, FCL's exact tests.
-template <class Model>
-[[nodiscard]] collision::fcl_checker<Model>
-obstacle_checker(const Model& model, const std::vector<geometry::obstacle_exclusion>& allowed,
-                 const std::vector<tasks::obstacle>& obstacles) {
-    collision::fcl_checker<Model> c(model, model.collision_bodies(),
-                                    tasks::scene_primitives(obstacles), {}, allowed);
-    c.set_narrow_phase(collision::narrow_phase::fcl);
-    return c;
-}
-
-} // namespace narrowing_detail
-
-// The goal's clearance made o.clearance by growing the obstacles near it (the header's
-// comment). `file` names the scene in errors; `allowed`: (link, obstacle index) pairs the scene
-// does not test.
-template <class Model>
-[[nodiscard]] narrowing narrow_goal(const std::string& file, const Model& model,
-                                    const std::vector<geometry::obstacle_exclusion>& allowed,
-                                    const std::vector<tasks::obstacle>& obstacles,
-                                    const typename Model::configuration& init,
-                                    const typename Model::configuration& goal,
-                                    const narrowing_options& o) {
-    using narrowing_detail::metres;
-    const auto fail = [&](const std::string& what) {
-        throw error(errc::invalid_parameter, file + ": " + what);
-    };
-    if (!(std::isfinite(o.clearance) && o.clearance > 0.0))
-        throw error(errc::invalid_parameter,
-                    "--clearance: must be a finite number > 0 (metres), not " +
-                        std::to_string(o.clearance));
-    if (!(std::isfinite(o.near) && o.near > 0.0))
-        throw error(errc::invalid_parameter, "--near: must be a finite number > 0 (metres)");
-    if (obstacles.empty()) fail("/obstacles: no obstacle near the goal (the scene has none)");
-
-    narrowing n;
-    n.near = o.near;
-    struct closest {
-        double distance;
-        std::string obstacle;
-    };
-    const auto clearance_with = [&](const std::vector<tasks::obstacle>& obs) {
-        auto c = narrowing_detail::obstacle_checker(model, allowed, obs);
-        const auto x = c.closest(goal);
-        return closest{x.distance, std::string(x.other_shape)};
-    };
-    const auto before = clearance_with(obstacles);
-    n.original = before.distance;
-    if (!(n.original > 0.0))
-        fail("/query/goal: in collision with obstacle '" + before.obstacle + "'");
-
-    // Each obstacle's distance to the robot at the goal: its own checker (the allowed pairs of
-    // that obstacle kept, renumbered).
-    std::vector<std::size_t> near;
-    double nearest_growable = std::numeric_limits<double>::infinity();
-    for (std::size_t k = 0; k < obstacles.size(); ++k) {
-        std::vector<geometry::obstacle_exclusion> own;
-        for (const auto& a : allowed)
-            if (a.obstacle == k) own.push_back({a.link, 0});
-        auto c = narrowing_detail::obstacle_checker(model, own, {obstacles[k]});
-        const double d = c.clearance(goal);
-        if (!(d <= o.near)) continue;
-        if (!growable(obstacles[k])) {
-            n.kept.push_back(obstacles[k].name);
-            continue;
-        }
-        near.push_back(k);
-        n.grown.push_back(obstacles[k].name);
-        nearest_growable = std::min(nearest_growable, d);
-    }
-    if (near.empty())
-        fail("no obstacle to grow within --near " + metres(o.near) +
-             " of the robot at the goal (its clearance is " + metres(n.original) +
-             (n.kept.empty() ? std::string(")")
-                             : std::string("; the meshes near it are not grown)")));
-    if (o.clearance > n.original)
-        throw error(errc::invalid_parameter, "--clearance: " + metres(o.clearance) +
-                                                 " is larger than the goal's clearance in " + file +
-                                                 " (" + metres(n.original) + ")");
-
-    const auto grow = [&](double d) {
-        std::vector<tasks::obstacle> obs = obstacles;
-        for (const std::size_t k : near)
-            obs[k] = grown_obstacle(obstacles[k], d);
-        return obs;
-    };
-    // Bisection for the largest d whose clearance is still >= c: lo keeps >= c, hi < c (or = c).
-    double lo = 0.0, hi = std::max(0.0, nearest_growable - o.clearance);
-    double at_lo = n.original;
-    if (at_lo - o.clearance > o.tolerance) {
-        double at_hi = clearance_with(grow(hi)).distance;
-        ++n.evaluations;
-        if (at_hi >= o.clearance) { // a goal that is exactly at c after growing by hi
-            lo = hi;
-            at_lo = at_hi;
-        }
-        while (at_lo - o.clearance > o.tolerance && hi - lo > 1e-13) {
-            const double mid = 0.5 * (lo + hi);
-            const double at = clearance_with(grow(mid)).distance;
-            ++n.evaluations;
-            if (at >= o.clearance) {
-                lo = mid;
-                at_lo = at;
-            } else {
-                hi = mid;
-            }
-        }
-    }
-    n.growth = lo;
-    n.obstacles = grow(lo);
-    const auto after = clearance_with(n.obstacles);
-    n.clearance = after.distance;
-    n.nearest = after.obstacle;
-    if (!(n.clearance >= o.clearance && n.clearance - o.clearance <= o.tolerance))
-        fail("the goal's clearance cannot be brought to " + metres(o.clearance) +
-             " by growing the obstacles near it (reached " + metres(n.clearance) + " at growth " +
-             metres(lo) + ")");
-
-    auto start = narrowing_detail::obstacle_checker(model, allowed, n.obstacles);
-    const auto s = start.closest(init);
-    n.start_clearance = s.distance;
-    if (!start.is_valid(init) || !(s.distance > 0.0))
-        fail("/query/init: in collision after growing the obstacles near the goal by " +
-             metres(lo) + " (to a goal clearance of " + metres(o.clearance) + "): robot body '" +
-             std::string(s.robot_shape) + "' with obstacle '" + std::string(s.other_shape) + "'");
-    return n;
-}
-
 // The scene file's "narrowing" record of n (scene_file::narrowing; docs/scene-format.md).
 [[nodiscard]] inline nlohmann::json narrowing_json(const narrowing& n, const narrowing_options& o,
                                                    const std::string& source) {
@@ -276,27 +139,21 @@ struct narrowed_scene {
     narrowing result;
 };
 
-[[nodiscard]] inline narrowed_scene narrow_scene(const scene_file& s, const narrowing_options& o,
-                                                 const std::string& source) {
-    narrowed_scene out{s, {}};
-    if (s.urdf) {
-        const robot_task t = load_robot_task(s);
-        out.result =
-            narrow_goal(s.file, *t.robot, t.allowed_obstacles, t.obstacles, t.init, t.goal, o);
-    } else if (s.model == "tx90-sah") {
-        const auto model = make_tx90_sah(s.task);
-        out.result = narrow_goal(s.file, model, {}, s.task.obstacles, s.task.init, s.task.goal, o);
-    } else {
-        throw error(errc::invalid_parameter,
-                    s.file + ": /robot/model: the robot package '" + s.model +
-                        "' cannot be narrowed (tx90-sah and URDF robots can)");
-    }
-    out.scene.task.obstacles = out.result.obstacles;
-    out.scene.narrowing = narrowing_json(out.result, o, source);
-    char mm[32];
-    std::snprintf(mm, sizeof mm, "-c%gmm", o.clearance * 1000.0);
-    out.scene.task.name = s.task.name + mm;
-    return out;
-}
+// The scene narrowed (the URDF robot's loaded, or the TX90 + SAH placed at its base).
+[[nodiscard]] PCAPRM_APPS_INLINE narrowed_scene narrow_scene(const scene_file& s,
+                                                             const narrowing_options& o,
+                                                             const std::string& source);
+
+// The goal's and the start's clearance to the scene's obstacles, as narrow_goal measures them
+// (robot-obstacle pairs only, FCL's exact tests; the scene's allowed pairs left out): what a
+// narrowed file's numbers give back (tests, goal_pocket).
+struct scene_clearances {
+    double goal = 0.0, init = 0.0;
+};
+[[nodiscard]] PCAPRM_APPS_INLINE scene_clearances obstacle_clearances(const scene_file& s);
 
 } // namespace pcaprm::apps
+
+#ifndef PCAPRM_SEPARATE_COMPILATION
+#include "pcaprm/apps/impl/narrowing.ipp"
+#endif
