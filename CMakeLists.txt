@@ -14,6 +14,7 @@ option(PCAPRM_WITH_FCL "Provide the FCL collision checker and the TX90+SAH flags
 option(PCAPRM_BUILD_TESTS "Build the doctest suites" ${PCAPRM_IS_TOP_LEVEL})
 option(PCAPRM_BUILD_EXAMPLES "Build the examples" ${PCAPRM_IS_TOP_LEVEL})
 option(PCAPRM_BUILD_BENCHMARKS "Build the benchmarks" ${PCAPRM_IS_TOP_LEVEL})
+option(PCAPRM_EXTRAS "Also build what the README's test command leaves out: the third robot package's program (tests/robot3) and bench_micro, bench_certify (.ci/extras)" OFF)
 option(PCAPRM_SANITIZE "Build tests and examples with ASan + UBSan" OFF)
 option(PCAPRM_FUZZ "Build only the libFuzzer targets of tests/fuzz (needs clang)" OFF)
 

@@ -1,4 +1,12 @@
 # Benchmarks are built by CI so they keep compiling; they are run by hand (docs/benchmarks.md).
+# bench_micro and bench_certify are not in `all` unless -DPCAPRM_EXTRAS=ON (`cmake --build build
+# --target bench_micro` builds one): .ci/extras builds them after the README's test command, with
+# bench_micro's smoke CTest (they cost about two minutes of CPU the README's command does not need).
+if(PCAPRM_EXTRAS)
+  set(_extra "")
+else()
+  set(_extra EXCLUDE_FROM_ALL)
+endif()
 #   bench_table1  Table 1 of the paper (tasks x samplers, R runs)          CLI11, nlohmann_json
 #   bench_fig6    Fig. 6: success over the k_MS x k_VS grid                 CLI11, nlohmann_json
 #   bench_micro   Google Benchmark micro-benchmarks                         benchmark
@@ -26,17 +34,17 @@ endforeach()
 
 # The certified re-check against the sampled one (TX90 + SAH tasks and URDF scene files).
 if(TARGET pcaprm::apps)
-  add_executable(bench_certify certify.cpp)
+  add_executable(bench_certify ${_extra} certify.cpp)
   target_link_libraries(bench_certify PRIVATE pcaprm::apps pcaprm_warnings)
 endif()
 
 if(benchmark_FOUND AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/micro.cpp)
   if(TARGET pcaprm::urdf) # + the Panda's whole-robot check (its own TU: compiles in parallel)
-    add_executable(bench_micro micro.cpp micro_panda.cpp)
+    add_executable(bench_micro ${_extra} micro.cpp micro_panda.cpp)
     target_link_libraries(bench_micro PRIVATE pcaprm::pcaprm pcaprm::urdf nlohmann_json::nlohmann_json
                           benchmark::benchmark pcaprm_warnings)
   else()
-    add_executable(bench_micro micro.cpp)
+    add_executable(bench_micro ${_extra} micro.cpp)
     target_link_libraries(bench_micro PRIVATE pcaprm::pcaprm benchmark::benchmark pcaprm_warnings)
   endif()
 else()
@@ -114,12 +122,14 @@ if(PCAPRM_BUILD_TESTS AND TARGET bench_narrowness)
 endif()
 
 # Smoke runs in CTest (a few seconds): the benchmarks keep compiling *and* running.
-if(PCAPRM_BUILD_TESTS AND TARGET bench_table1 AND TARGET bench_micro)
+if(PCAPRM_BUILD_TESTS AND TARGET bench_table1)
   add_test(NAME bench_table1_smoke
            COMMAND bench_table1 --runs 2 --tasks t-object --samplers pca --max-samples 2000
                    --profiles strict,kautham-2013 --quiet)
   set_tests_properties(bench_table1_smoke PROPERTIES
     PASS_REGULAR_EXPRESSION "t-object, profile strict.*t-object, profile kautham-2013")
+endif()
+if(PCAPRM_BUILD_TESTS AND PCAPRM_EXTRAS AND TARGET bench_micro)
   add_test(NAME bench_micro_smoke COMMAND bench_micro --benchmark_filter=Tx90Fk --benchmark_min_time=0.01)
   set_tests_properties(bench_micro_smoke PROPERTIES PASS_REGULAR_EXPRESSION "BM_Tx90Fk")
 endif()

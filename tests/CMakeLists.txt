@@ -74,10 +74,9 @@ endif()
 # Robot #3 (docs/robots.md, "A third robot"): the one planning program with one more robot
 # package, a sphere in a box (tests/robot3/sphere_package.hpp); CTests robot3_* in
 # tests/cmake/robot_tests.cmake. Its build (a program over three packages, about a minute of CPU) is
-# not in the README's test command: .ci/run configures with -DPCAPRM_ROBOT3=ON afterwards and runs
-# `ctest -R robot3`.
-option(PCAPRM_ROBOT3 "Build the third robot package's program and its CTests (robot3_*)" OFF)
-if(PCAPRM_ROBOT3 AND TARGET pcaprm::apps)
+# not in the README's test command: .ci/extras configures with -DPCAPRM_EXTRAS=ON afterwards and
+# runs `ctest -R 'robot3|bench_micro'` (option in the top-level CMakeLists.txt).
+if(PCAPRM_EXTRAS AND TARGET pcaprm::apps)
   add_executable(plan_with_sphere robot3/plan_with_sphere.cpp)
   target_link_libraries(plan_with_sphere PRIVATE pcaprm::apps pcaprm_warnings)
   pcaprm_use_apps_compiled(plan_with_sphere URDF)
