@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -50,9 +51,20 @@ int main(int argc, char** argv) {
         const std::string in =
             scene_path.empty() ? apps::task_file(task_name).string() : scene_path;
         apps::check_output_file(out);
-        if (!scene_path.empty())
-            apps::check_distinct_outputs({{"--out", out}}, {{"--scene", scene_path}});
         const apps::scene_file s = apps::load_scene(in);
+        // The output must not name an input: the scene (or the shipped task file), the robot's
+        // URDF and SRDF, a mesh obstacle's file.
+        std::vector<apps::file_argument> inputs{{scene_path.empty() ? "--task" : "--scene", in}};
+        if (s.urdf) {
+            inputs.push_back({"--scene /robot/urdf", s.urdf->urdf.string()});
+            if (s.urdf->srdf) inputs.push_back({"--scene /robot/srdf", s.urdf->srdf->string()});
+        }
+        for (const auto& o : s.task.obstacles)
+            if (o.mesh)
+                inputs.push_back(
+                    {"--scene /obstacles " + o.name,
+                     (std::filesystem::path(in).parent_path() / o.mesh->file).string()});
+        apps::check_distinct_outputs({{"--out", out}}, inputs);
         auto n = apps::narrow_scene(s, o, scene_path.empty() ? "task " + task_name : scene_path);
         const auto folder = [](const std::string& f) {
             const auto p = std::filesystem::path(f).parent_path();

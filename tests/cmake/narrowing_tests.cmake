@@ -23,6 +23,10 @@ pcaprm_rel(narrow_start_collides pcaprm_narrow
 pcaprm_rel(narrow_out_is_the_scene pcaprm_narrow
   "cp ${_slot} scene.json && sum1=$(cksum < scene.json) && timeout 60 $P --scene scene.json --out scene.json --clearance 0.005 2>&1; echo \"exit=$?\"; test \"$sum1\" = \"$(cksum < scene.json)\" && echo scene-intact"
   "--out scene.json names the input --scene scene.json \\([^)]*\\): refusing to overwrite it\nexit=2\nscene-intact")
+# (On copies: a regression must not overwrite the source tree's files.)
+pcaprm_rel(narrow_out_is_the_urdf pcaprm_narrow
+  "mkdir -p scenes urdf && cp ${_slot} scenes/s.json && cp ${_src}/tests/data/urdf/planar_arm.urdf urdf/ && sum1=$(cksum < urdf/planar_arm.urdf) && timeout 60 $P --scene scenes/s.json --out urdf/planar_arm.urdf --clearance 0.005 2>&1; echo \"exit=$?\"; test \"$sum1\" = \"$(cksum < urdf/planar_arm.urdf)\" && echo urdf-intact"
+  "--out urdf/planar_arm.urdf names the input --scene /robot/urdf [^\n]*planar_arm.urdf [^\n]*refusing to overwrite it\nexit=2\nurdf-intact")
 pcaprm_rel(narrow_other_robot_package pcaprm_narrow
   "timeout 60 $P --scene ${_src}/tests/data/scenes/robot3/sphere-hole.json --out out.json --clearance 0.001 2>&1; echo \"exit=$?\"; ${_left}"
   "sphere-hole.json: /robot/model: unknown robot \\(tx90-sah, or give \"urdf\": a URDF file\\)\nexit=2\nnothing-written")
